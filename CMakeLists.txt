@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+project(rrl VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the learners are the hot path of every experiment.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(RRL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RRL_BUILD_EXPERIMENTS "Build the experiment programs" ON)
+option(RRL_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
+option(RRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(RRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.0 REQUIRED)
+find_package(NLopt 2.6 REQUIRED)
+
+add_subdirectory(src)
+
+if(RRL_BUILD_EXPERIMENTS)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_subdirectory(experiments)
+endif()
+
+if(RRL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest 1.10 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(RRL_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# ---- install: headers, the library and a package config (find_package(rrl CONFIG)) ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/rrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS rrl EXPORT rrlTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rrlTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+configure_package_config_file(cmake/rrlConfig.cmake.in ${CMAKE_BINARY_DIR}/rrlConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/rrlConfig.cmake ${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)

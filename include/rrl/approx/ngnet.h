@@ -1,0 +1,306 @@
+#pragma once
+/// \file
+/// The normalized Gaussian network of appendix D, on a grid of centres, for any input dimension
+/// and any number of outputs.
+///
+///   out(x) = Σ_k W_k b_k(x),  b_k(x) = a_k(x) / Σ_l a_l(x),  a_k(x) = exp(-‖s_k ∘ (x - c_k)‖²)
+///                                                                         (D.1, D.2, also 4.1)
+///
+/// Centres lie on a grid over a box, one Axis per input dimension; the size s_k of every basis
+/// is 1/σ_d per dimension with σ_d the grid spacing of that axis. Because the centres form a grid
+/// and s_k is diagonal, a_k is a product of per-axis factors and so is the normaliser, hence
+///
+///   b_k(x) = Π_d β_{d,i_d(k)}(x_d),   β_{d,i}(x_d) = α_{d,i}(x_d) / Σ_j α_{d,j}(x_d)
+///
+/// with α_{d,i}(x_d) = exp(-((x_d - c_{d,i})/σ_d)²): the "outer product of the activation vectors
+/// for individual input variables" of appendix D, exactly, not as an approximation.
+///
+/// Periodic axes (angles) place `count` centres over one period [lo, hi) and measure x_d - c
+/// modulo the period (the nearest image), so the network is periodic in x_d.
+///
+/// Truncation: α decays like exp(-(distance/σ)²). With `window_radius` r > 0 only the 2r + 1
+/// centres nearest to x_d on each axis are evaluated (all of them when the axis has fewer); the
+/// neglected factors are below exp(-(r + 1/2)²) relative to the nearest one (r = 4: 1.6e-9).
+/// window_radius = 0 evaluates every basis (the exact, dense network).
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
+
+namespace rrl {
+
+/// The value part of a double or a ceres::Jet (what a comparison sees).
+inline double scalar_value(double x) { return x; }
+template <typename T, int N>
+inline double scalar_value(const ceres::Jet<T, N>& x) {
+  return scalar_value(x.a);
+}
+
+/// One input dimension of a grid network.
+struct Axis {
+  double lo = 0.0;        ///< lower end of the box
+  double hi = 1.0;        ///< upper end of the box (for periodic axes: lo + period)
+  int count = 1;          ///< number of centres, >= 1
+  bool periodic = false;  ///< an angle with period hi - lo
+
+  /// Grid spacing σ: the period / count on a periodic axis, (hi - lo)/(count - 1) otherwise
+  /// (hi - lo for a single centre).
+  double spacing() const {
+    if (periodic) return (hi - lo) / count;
+    return count > 1 ? (hi - lo) / (count - 1) : (hi - lo);
+  }
+  /// Centre i: lo + i σ (a single centre on a non-periodic axis sits in the middle).
+  double center(int i) const {
+    if (!periodic && count == 1) return 0.5 * (lo + hi);
+    return lo + i * spacing();
+  }
+  /// Throws std::invalid_argument if the axis is unusable.
+  void validate() const {
+    if (count < 1) throw std::invalid_argument("NGnet axis: grid size must be >= 1");
+    if (!(std::isfinite(lo) && std::isfinite(hi) && hi > lo))
+      throw std::invalid_argument("NGnet axis: needs finite lo < hi");
+  }
+};
+
+/// The activations of a network at one point, for the double fast path: the indices of the bases
+/// in the window, b_k(x) and ∂b_k/∂x. Computed once per step, reused for the value, its
+/// gradient and the learning updates. Its storage is allocated once, by NGnet::make_features().
+struct NGnetFeatures {
+  int active = 0;             ///< number of bases in the window
+  std::vector<int> index;     ///< flat basis index of each active basis
+  std::vector<double> b;      ///< b_k(x) of each active basis
+  std::vector<double> db;     ///< ∂b_k/∂x_d, active-major: db[j * dims + d]
+  // Per-axis scratch: window start, length, β and dβ/dx per axis.
+  std::vector<int> first, length;
+  std::vector<double> beta, dbeta;
+};
+
+/// Normalized Gaussian network with grid centres (appendix D).
+class NGnet {
+ public:
+  static constexpr int kDense = 0;
+
+  NGnet() = default;
+  /// A network over `axes` with `outputs` outputs, weights zero.
+  NGnet(std::vector<Axis> axes, int outputs = 1, int window_radius = kDense)
+      : axes_(std::move(axes)), outputs_(outputs), radius_(window_radius) {
+    if (axes_.empty()) throw std::invalid_argument("NGnet: needs at least one axis");
+    if (outputs_ < 1) throw std::invalid_argument("NGnet: needs at least one output");
+    if (radius_ < 0) throw std::invalid_argument("NGnet: window radius must be >= 0");
+    size_ = 1;
+    max_window_ = 0;
+    stride_.assign(axes_.size(), 1);
+    for (int d = static_cast<int>(axes_.size()) - 1; d >= 0; --d) {
+      axes_[d].validate();
+      stride_[d] = size_;
+      size_ *= axes_[d].count;
+      max_window_ = std::max(max_window_, window_length(d));
+    }
+    weights_ = Eigen::MatrixXd::Zero(outputs_, size_);
+  }
+
+  int dims() const { return static_cast<int>(axes_.size()); }
+  int size() const { return size_; }  ///< number of bases K
+  int outputs() const { return outputs_; }
+  int window_radius() const { return radius_; }
+  const std::vector<Axis>& axes() const { return axes_; }
+
+  /// Weights, outputs × K; column k holds W_k of (D.1).
+  Eigen::MatrixXd& weights() { return weights_; }
+  const Eigen::MatrixXd& weights() const { return weights_; }
+
+  /// Storage for features() sized for this network.
+  NGnetFeatures make_features() const {
+    NGnetFeatures f;
+    int most = 1;
+    for (int d = 0; d < dims(); ++d) most *= window_length(d);
+    f.index.resize(most);
+    f.b.resize(most);
+    f.db.resize(static_cast<size_t>(most) * dims());
+    f.first.resize(dims());
+    f.length.resize(dims());
+    f.beta.resize(static_cast<size_t>(dims()) * max_window_);
+    f.dbeta.resize(static_cast<size_t>(dims()) * max_window_);
+    return f;
+  }
+
+  /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
+  void features(const double* x, NGnetFeatures* f) const {
+    const int D = dims();
+    for (int d = 0; d < D; ++d) {
+      double dsum = 0.0;
+      double* beta = &f->beta[static_cast<size_t>(d) * max_window_];
+      double* dbeta = &f->dbeta[static_cast<size_t>(d) * max_window_];
+      const int len = axis_activations(d, x[d], beta, &f->first[d], dbeta, &dsum);
+      f->length[d] = len;
+      // β' = (α' - β Σα') / Σα, with beta holding β and dbeta holding α'/Σα on return.
+      for (int j = 0; j < len; ++j) dbeta[j] -= beta[j] * dsum;
+    }
+    // Odometer over the per-axis windows, the first axis slowest (same order as evaluate()).
+    int counter[kMaxDims] = {0};
+    int active = 0;
+    while (true) {
+      int flat = 0;
+      double b = 1.0;
+      for (int d = 0; d < D; ++d) {
+        flat += wrap_index(d, f->first[d] + counter[d]) * stride_[d];
+        b = b * f->beta[static_cast<size_t>(d) * max_window_ + counter[d]];
+      }
+      f->index[active] = flat;
+      f->b[active] = b;
+      double* g = &f->db[static_cast<size_t>(active) * D];
+      for (int d = 0; d < D; ++d) {
+        double p = 1.0;
+        for (int e = 0; e < D; ++e) {
+          const size_t at = static_cast<size_t>(e) * max_window_ + counter[e];
+          p *= (e == d) ? f->dbeta[at] : f->beta[at];
+        }
+        g[d] = p;
+      }
+      ++active;
+      int d = D - 1;
+      while (d >= 0 && ++counter[d] == f->length[d]) counter[d--] = 0;
+      if (d < 0) break;
+    }
+    f->active = active;
+  }
+
+  /// Output o at the point whose features are `f`. Same arithmetic, in the same order, as
+  /// evaluate<double>(), so the two agree exactly.
+  double value(const NGnetFeatures& f, int o = 0) const {
+    double v = 0.0;
+    for (int j = 0; j < f.active; ++j) v += weights_(o, f.index[j]) * f.b[j];
+    return v;
+  }
+
+  /// ∂out_o/∂x at the point whose features are `f`, into grad[0..dims).
+  void gradient(const NGnetFeatures& f, double* grad, int o = 0) const {
+    const int D = dims();
+    for (int d = 0; d < D; ++d) grad[d] = 0.0;
+    for (int j = 0; j < f.active; ++j) {
+      const double wk = weights_(o, f.index[j]);
+      const double* g = &f.db[static_cast<size_t>(j) * D];
+      for (int d = 0; d < D; ++d) grad[d] += wk * g[d];
+    }
+  }
+
+  /// The network for any scalar type (double or ceres::Jet): out[o] = Σ_k W_ok b_k(x).
+  /// Use it with rrl::evaluate_jacobian for exact derivatives with respect to the inputs.
+  template <class T>
+  void evaluate(const T* x, T* out) const {
+    const int D = dims();
+    std::vector<T> beta(static_cast<size_t>(D) * max_window_);
+    std::vector<int> first(D), length(D);
+    for (int d = 0; d < D; ++d)
+      length[d] = axis_activations(d, x[d], &beta[static_cast<size_t>(d) * max_window_],
+                                   &first[d], static_cast<T*>(nullptr), static_cast<T*>(nullptr));
+    for (int o = 0; o < outputs_; ++o) out[o] = T(0.0);
+    int counter[kMaxDims] = {0};
+    while (true) {
+      int flat = 0;
+      T b(1.0);
+      for (int d = 0; d < D; ++d) {
+        flat += wrap_index(d, first[d] + counter[d]) * stride_[d];
+        b = b * beta[static_cast<size_t>(d) * max_window_ + counter[d]];
+      }
+      for (int o = 0; o < outputs_; ++o) out[o] += weights_(o, flat) * b;
+      int d = D - 1;
+      while (d >= 0 && ++counter[d] == length[d]) counter[d--] = 0;
+      if (d < 0) break;
+    }
+  }
+
+  /// Convenience: output 0 at x (double).
+  double operator()(const double* x) const {
+    double out[kMaxOutputs];
+    if (outputs_ > kMaxOutputs) throw std::logic_error("NGnet: too many outputs for operator()");
+    evaluate(x, out);
+    return out[0];
+  }
+
+  static constexpr int kMaxDims = 8;
+  static constexpr int kMaxOutputs = 16;
+
+ private:
+  // Number of centres evaluated on axis d.
+  int window_length(int d) const {
+    const int c = axes_[d].count;
+    return (radius_ == kDense || 2 * radius_ + 1 >= c) ? c : 2 * radius_ + 1;
+  }
+  int wrap_index(int d, int i) const {
+    const int c = axes_[d].count;
+    return axes_[d].periodic ? ((i % c) + c) % c : i;
+  }
+
+  // Normalised per-axis activations β of the window on axis d at x_d (written to beta), the
+  // window's first centre index (may be negative or past the end on a periodic axis: wrap it),
+  // and, when dalpha is non-null, α'/Σα into dalpha and Σα'/Σα into *dsum. Returns the length.
+  template <class T>
+  int axis_activations(int d, const T& x, T* beta, int* first, T* dalpha, T* dsum) const {
+    const Axis& ax = axes_[d];
+    const double sigma = ax.spacing();
+    const double inv_sigma = 1.0 / sigma;
+    const double period = ax.hi - ax.lo;
+    const int len = window_length(d);
+    // Window placement compares values only (piecewise-constant in x: no derivative).
+    int start = 0;
+    if (len < ax.count) {
+      const int nearest =
+          static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
+      start = nearest - radius_;
+      if (!ax.periodic) start = std::clamp(start, 0, ax.count - len);
+    }
+    *first = start;
+    T sum(0.0);
+    T dsum_raw(0.0);
+    for (int j = 0; j < len; ++j) {
+      const int i = wrap_index(d, start + j);
+      T diff = x - ax.center(i);
+      if (ax.periodic) {
+        // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
+        // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
+        diff = diff - period * std::floor(scalar_value(diff) / period + 0.5);
+      }
+      const T z = diff * inv_sigma;
+      const T a = exp(-(z * z));
+      beta[j] = a;
+      sum = sum + a;
+      if (dalpha) {
+        dalpha[j] = (-2.0 * inv_sigma) * z * a;  // dα/dx
+        dsum_raw = dsum_raw + dalpha[j];
+      }
+    }
+    const T inv_sum = reciprocal_of(sum);
+    for (int j = 0; j < len; ++j) beta[j] = beta[j] * inv_sum;
+    if (dalpha) {
+      for (int j = 0; j < len; ++j) dalpha[j] = dalpha[j] * inv_sum;
+      *dsum = dsum_raw * inv_sum;
+    }
+    return len;
+  }
+  template <class T>
+  static T reciprocal_of(const T& y) {
+    return T(1.0) / y;
+  }
+  static double exp(double v) { return std::exp(v); }
+  template <typename T, int N>
+  static ceres::Jet<T, N> exp(const ceres::Jet<T, N>& v) {
+    return ceres::exp(v);
+  }
+
+  std::vector<Axis> axes_;
+  std::vector<int> stride_;
+  int outputs_ = 1;
+  int radius_ = kDense;
+  int size_ = 0;
+  int max_window_ = 0;
+  Eigen::MatrixXd weights_;
+};
+
+}  // namespace rrl

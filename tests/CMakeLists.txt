@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+# One executable per unit; each test's cases are registered with ctest by name.
+function(rrl_add_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE rrl::rrl GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rrl_add_test(plant_test)
+rrl_add_test(ngnet_test)
+rrl_add_test(costs_test)
+#HINF rrl_add_test(hinf_test)

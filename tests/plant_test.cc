@@ -1,0 +1,216 @@
+// Plants: Jacobians through Jets against central differences, double/Jet agreement, physics
+// identities, parameters by name.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "rrl/plant/cart_pole.h"
+#include "rrl/plant/jacobian.h"
+#include "rrl/plant/pendulum.h"
+#include "rrl/plant/rk4.h"
+#include "rrl/reward/costs.h"
+#include "test_util.h"
+
+namespace rrl {
+namespace {
+
+using rrl::testing::CentralDifferenceJacobian;
+using rrl::testing::MatricesNear;
+
+// Central differences with h = 1e-6 on functions whose third derivatives are O(10) carry a
+// truncation error ~h²·10 = 1e-11 and a rounding error ~ε·|f|/h ≈ 1e-9: agreement to 1e-7 is
+// far above both and far below any real mistake.
+constexpr double kFiniteDifferenceStep = 1e-6;
+constexpr double kFiniteDifferenceTolerance = 1e-7;
+
+template <class Plant>
+void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const StateOf<Plant>& x,
+                                           const ControlOf<Plant>& u,
+                                           const DisturbanceOf<Plant>& w) {
+  const auto jac = plant_jacobians(plant, x, u, w);
+  const Eigen::MatrixXd fd = CentralDifferenceJacobian(plant, x, u, w, kFiniteDifferenceStep);
+  constexpr int n = Plant::kStates, m = Plant::kControls;
+  EXPECT_TRUE(MatricesNear(jac.dfdx, fd.leftCols(n), kFiniteDifferenceTolerance)) << "df/dx at " << x.transpose();
+  EXPECT_TRUE(MatricesNear(jac.dfdu, fd.middleCols(n, m), kFiniteDifferenceTolerance)) << "df/du at " << x.transpose();
+  EXPECT_TRUE(MatricesNear(jac.dfdw, fd.rightCols(Plant::kDisturbances), kFiniteDifferenceTolerance))
+      << "df/dw at " << x.transpose();
+  // The value part of the Jet evaluation is the double evaluation, to the last bit.
+  const StateOf<Plant> f = flow(plant, x, u, w);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(jac.f[i], f[i]) << "row " << i;
+}
+
+TEST(PendulumJacobian, MatchesCentralDifferences) {
+  Pendulum p;
+  p.mu = 0.3;
+  p.m = 1.7;
+  for (double theta : {0.0, 0.4, -2.5, 3.1, 9.0}) {
+    for (double rate : {0.0, -1.3, 4.0}) {
+      ExpectJacobiansMatchFiniteDifferences(p, Eigen::Vector2d(theta, rate),
+                                            Eigen::Matrix<double, 1, 1>(0.7),
+                                            Eigen::Matrix<double, 1, 1>(-0.2));
+    }
+  }
+}
+
+TEST(PendulumJacobian, InputGainIsOneOverMassLengthSquared) {
+  Pendulum p;
+  p.m = 2.0;
+  p.l = 0.5;
+  const auto jac = plant_jacobians(p, Eigen::Vector2d(1.0, 2.0), Eigen::Matrix<double, 1, 1>(3.0),
+                                   Eigen::Matrix<double, 1, 1>(0.0));
+  EXPECT_EQ(jac.dfdu(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(jac.dfdu(1, 0), 1.0 / (p.m * p.l * p.l));  // (A.2)
+  EXPECT_EQ(jac.dfdw(0, 0), 0.0);
+  EXPECT_EQ(jac.dfdw(1, 0), 1.0);
+  // ∂θ̈/∂θ = (g/l) cos θ, ∂θ̈/∂θ̇ = -μ/(m l²)
+  EXPECT_NEAR(jac.dfdx(1, 0), p.g / p.l * std::cos(1.0), 1e-14);
+  EXPECT_NEAR(jac.dfdx(1, 1), -p.mu / (p.m * p.l * p.l), 1e-14);
+}
+
+TEST(PendulumPhysics, EquilibriaAtUprightAndHanging) {
+  Pendulum p;
+  const Eigen::Matrix<double, 1, 1> zero(0.0);
+  EXPECT_EQ(flow(p, Eigen::Vector2d(0.0, 0.0), zero, zero).norm(), 0.0);
+  // sin(π) in double is 1.2e-16, not 0.
+  EXPECT_LT(flow(p, Eigen::Vector2d(kPi, 0.0), zero, zero).norm(), 1e-14);
+  // Holding torque at θ: T = -m g l sin θ.
+  const double theta = 0.6;
+  const Eigen::Matrix<double, 1, 1> hold(-p.m * p.g * p.l * std::sin(theta));
+  EXPECT_LT(flow(p, Eigen::Vector2d(theta, 0.0), hold, zero).norm(), 1e-14);
+}
+
+TEST(PendulumPhysics, Rk4ConservesEnergyWithoutFriction) {
+  // E = ½ m l² θ̇² + m g l cos θ is conserved when μ = 0, u = w = 0. RK4's global error with
+  // Δt = 0.01 s over 20 s of large swings (θ(0) = 2.5 rad) is O(Δt⁴) ≈ 1e-8 relative per unit
+  // time; we allow 1e-6 relative drift over the trial.
+  constexpr double kEnergyDriftTolerance = 1e-6;
+  Pendulum p;
+  p.mu = 0.0;
+  auto energy = [&](const Eigen::Vector2d& x) {
+    return 0.5 * p.m * p.l * p.l * x[1] * x[1] + p.m * p.g * p.l * std::cos(x[0]);
+  };
+  Eigen::Vector2d x(2.5, 0.0);
+  const double e0 = energy(x);
+  const Eigen::Matrix<double, 1, 1> zero(0.0);
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    x = rk4_step(p, x, zero, zero, kPaperTimeStep);
+    worst = std::max(worst, std::abs(energy(x) - e0) / std::abs(e0));
+  }
+  EXPECT_LT(worst, kEnergyDriftTolerance);
+}
+
+TEST(Rk4, MatchesMatrixExponentialOnTheLinearPendulum) {
+  // One RK4 step of a linear system is the 4th-order Taylor polynomial of exp(AΔt): the local
+  // error is (AΔt)⁵/120 ≈ (3.1·0.01)⁵/120 ≈ 3e-10 relative.
+  constexpr double kOneStepTolerance = 1e-9;
+  LinearPendulum lp;
+  const Eigen::Matrix2d A = lp.A();
+  Eigen::Matrix2d expm = Eigen::Matrix2d::Identity(), term = Eigen::Matrix2d::Identity();
+  for (int k = 1; k < 30; ++k) {
+    term = term * A * kPaperTimeStep / k;
+    expm += term;
+  }
+  const Eigen::Vector2d x0(0.3, -0.2);
+  const Eigen::Matrix<double, 1, 1> zero(0.0);
+  EXPECT_TRUE(MatricesNear(rk4_step(lp, x0, zero, zero, kPaperTimeStep), expm * x0, kOneStepTolerance));
+}
+
+TEST(LinearPendulum, JacobiansAreTheMatricesOfB1) {
+  LinearPendulum lp;
+  lp.m = 1.3;
+  lp.mu = 0.2;
+  const auto jac = plant_jacobians(lp, Eigen::Vector2d(0.1, 0.2), Eigen::Matrix<double, 1, 1>(0.3),
+                                   Eigen::Matrix<double, 1, 1>(0.4));
+  EXPECT_TRUE(MatricesNear(jac.dfdx, lp.A(), 1e-15));
+  EXPECT_TRUE(MatricesNear(jac.dfdu, lp.B1(), 1e-15));
+  EXPECT_TRUE(MatricesNear(jac.dfdw, lp.B2(), 1e-15));
+  // and they are the nonlinear pendulum's Jacobians at upright
+  Pendulum p;
+  p.m = lp.m;
+  p.mu = lp.mu;
+  const auto at_top = plant_jacobians(p, Eigen::Vector2d(0.0, 0.0), Eigen::Matrix<double, 1, 1>(0.0),
+                                      Eigen::Matrix<double, 1, 1>(0.0));
+  EXPECT_TRUE(MatricesNear(at_top.dfdx, lp.A(), 1e-15));
+  EXPECT_TRUE(MatricesNear(at_top.dfdu, lp.B1(), 1e-15));
+  ExpectJacobiansMatchFiniteDifferences(lp, Eigen::Vector2d(0.1, -0.4), Eigen::Matrix<double, 1, 1>(1.0),
+                                        Eigen::Matrix<double, 1, 1>(0.5));
+}
+
+TEST(CartPoleJacobian, MatchesCentralDifferencesOnBothSidesOfTheFrictionKink) {
+  CartPole cp;
+  cp.mu_c = 0.5;  // make the Coulomb term visible
+  cp.mu_p = 0.01;
+  const Eigen::Matrix<double, 1, 1> force(3.0);
+  const Eigen::Vector2d w(0.2, -0.1);
+  for (double v : {-0.7, -1e-3, 1e-3, 0.7}) {  // both sides of sgn(ẋ)
+    for (double theta : {0.0, 0.5, -2.0, kPi}) {
+      ExpectJacobiansMatchFiniteDifferences(cp, Eigen::Vector4d(0.3, v, theta, 1.2), force, w);
+    }
+  }
+}
+
+TEST(CartPoleJacobian, ExactCartInputGainDiffersFromPrintedC5) {
+  CartPole cp;
+  const double total = cp.mc + cp.mp;
+  for (double theta : {0.0, 0.7, 2.0}) {
+    const auto jac = plant_jacobians(cp, Eigen::Vector4d(0.0, 0.5, theta, 0.3),
+                                     Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero());
+    const double c = std::cos(theta);
+    // ∂θ̈/∂F = -cosθ/(mc+mp) / (l (4/3 - mp cos²θ/(mc+mp)))   (row 4 of C.5, correct as printed)
+    const double dtheta = -c / total / (cp.l * (4.0 / 3.0 - cp.mp * c * c / total));
+    EXPECT_NEAR(jac.dfdu(3, 0), dtheta, 1e-14);
+    // ∂ẍ/∂F = (1 - mp l cosθ ∂θ̈/∂F)/(mc+mp)   (NOTES.md), not the printed 1/(mc+mp)
+    const double dcart = (1.0 - cp.mp * cp.l * c * dtheta) / total;
+    EXPECT_NEAR(jac.dfdu(1, 0), dcart, 1e-14);
+    if (std::abs(c) > 0.1) {
+      EXPECT_GT(std::abs(jac.dfdu(1, 0) - 1.0 / total), 1e-3) << theta;
+    }
+    // rows 1 and 3 of the gain are 0, not v and θ̇ as printed
+    EXPECT_EQ(jac.dfdu(0, 0), 0.0);
+    EXPECT_EQ(jac.dfdu(2, 0), 0.0);
+  }
+  // at θ = 0 the printed row is 7% off: 0.9091 against 0.9756
+  const auto top = plant_jacobians(cp, Eigen::Vector4d::Zero(), Eigen::Matrix<double, 1, 1>(0.0),
+                                   Eigen::Vector2d::Zero());
+  EXPECT_NEAR(top.dfdu(1, 0), 0.97561, 1e-5);
+}
+
+TEST(CartPolePhysics, UprightAtRestIsAnEquilibriumAndDisturbancesEnterAsB2) {
+  CartPole cp;
+  const Eigen::Vector4d rest(0.5, 0.0, 0.0, 0.0);
+  EXPECT_EQ(flow(cp, rest, Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero()).norm(), 0.0);
+  const auto jac = plant_jacobians(cp, Eigen::Vector4d(0.1, 0.4, 1.0, -2.0),
+                                   Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0.3, 0.1));
+  Eigen::Matrix<double, 4, 2> b2;
+  b2 << 0, 0, 1, 0, 0, 0, 0, 1;  // (C.6)
+  EXPECT_TRUE(MatricesNear(jac.dfdw, b2, 0.0));
+}
+
+TEST(Parameters, ByNameWithValidation) {
+  Pendulum p;
+  set_parameter(p, "m", 3.0);
+  EXPECT_EQ(p.m, 3.0);
+  EXPECT_EQ(get_parameter(p, "mu"), 0.01);
+  EXPECT_THROW(set_parameter(p, "m", 0.0), std::invalid_argument);
+  EXPECT_THROW(set_parameter(p, "l", -1.0), std::invalid_argument);
+  EXPECT_THROW(set_parameter(p, "mu", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(set_parameter(p, "mass", 1.0), std::invalid_argument);
+  EXPECT_EQ(p.m, 3.0);  // unchanged by the failed calls
+  set_parameter(p, "mu", 0.0);  // zero friction is allowed
+  CartPole cp;
+  set_parameter(cp, "mp", 0.35);
+  EXPECT_EQ(cp.mp, 0.35);
+  EXPECT_THROW(set_parameter(cp, "mc", -1.0), std::invalid_argument);
+  try {
+    set_parameter(cp, "m", 1.0);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("known: mc, mp"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rrl

@@ -1,0 +1,60 @@
+#pragma once
+// Shared helpers of the test suite: matrix comparison with a readable failure, and central finite
+// differences of a plant's flow.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <sstream>
+
+#include "rrl/plant/plant.h"
+
+namespace rrl::testing {
+
+/// |a - b| <= tol·max(1, |b|) entry by entry; on failure prints both matrices.
+template <class A, class B>
+::testing::AssertionResult MatricesNear(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
+                                        double tol) {
+  if (a.rows() != b.rows() || a.cols() != b.cols())
+    return ::testing::AssertionFailure() << "size mismatch " << a.rows() << "x" << a.cols()
+                                         << " vs " << b.rows() << "x" << b.cols();
+  for (int i = 0; i < a.rows(); ++i)
+    for (int j = 0; j < a.cols(); ++j) {
+      const double scale = std::max(1.0, std::abs(b(i, j)));
+      if (!(std::abs(a(i, j) - b(i, j)) <= tol * scale)) {
+        std::ostringstream s;
+        s << "entry (" << i << "," << j << ") differs by " << std::abs(a(i, j) - b(i, j))
+          << " > " << tol << "·" << scale << "\nfirst:\n"
+          << a << "\nsecond:\n"
+          << b;
+        return ::testing::AssertionFailure() << s.str();
+      }
+    }
+  return ::testing::AssertionSuccess();
+}
+
+/// Central differences of the flow with respect to all of (x, u, w), step h per coordinate.
+template <class Plant>
+Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const StateOf<Plant>& x,
+                                          const ControlOf<Plant>& u,
+                                          const DisturbanceOf<Plant>& w, double h) {
+  constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
+  Eigen::Matrix<double, n + m + l, 1> z;
+  z << x, u, w;
+  Eigen::MatrixXd J(n, n + m + l);
+  for (int k = 0; k < n + m + l; ++k) {
+    auto zp = z, zm = z;
+    zp[k] += h;
+    zm[k] -= h;
+    const StateOf<Plant> fp = flow(plant, StateOf<Plant>(zp.template head<n>()),
+                                   ControlOf<Plant>(zp.template segment<m>(n)),
+                                   DisturbanceOf<Plant>(zp.template tail<l>()));
+    const StateOf<Plant> fm = flow(plant, StateOf<Plant>(zm.template head<n>()),
+                                   ControlOf<Plant>(zm.template segment<m>(n)),
+                                   DisturbanceOf<Plant>(zm.template tail<l>()));
+    J.col(k) = (fp - fm) / (2.0 * h);
+  }
+  return J;
+}
+
+}  // namespace rrl::testing
