@@ -1,1 +1,7 @@
+function(rrl_add_experiment name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE rrl::rrl CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
 
+rrl_add_experiment(linear_hinf)

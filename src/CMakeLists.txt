@@ -1,5 +1,6 @@
 add_library(rrl STATIC
   hinf/game_riccati.cc
+  io/files.cc
 )
 add_library(rrl::rrl ALIAS rrl)
 target_include_directories(rrl PUBLIC

@@ -33,6 +33,8 @@
 
 #include <Eigen/Core>
 
+#include "rrl/approx/features.h"
+
 namespace rrl {
 
 /// The value part of a double or a ceres::Jet (what a comparison sees).
@@ -68,19 +70,6 @@ struct Axis {
   }
 };
 
-/// The activations of a network at one point, for the double fast path: the indices of the bases
-/// in the window, b_k(x) and ∂b_k/∂x. Computed once per step, reused for the value, its
-/// gradient and the learning updates. Its storage is allocated once, by NGnet::make_features().
-struct NGnetFeatures {
-  int active = 0;             ///< number of bases in the window
-  std::vector<int> index;     ///< flat basis index of each active basis
-  std::vector<double> b;      ///< b_k(x) of each active basis
-  std::vector<double> db;     ///< ∂b_k/∂x_d, active-major: db[j * dims + d]
-  // Per-axis scratch: window start, length, β and dβ/dx per axis.
-  std::vector<int> first, length;
-  std::vector<double> beta, dbeta;
-};
-
 /// Normalized Gaussian network with grid centres (appendix D).
 class NGnet {
  public:
@@ -93,6 +82,8 @@ class NGnet {
     if (axes_.empty()) throw std::invalid_argument("NGnet: needs at least one axis");
     if (outputs_ < 1) throw std::invalid_argument("NGnet: needs at least one output");
     if (radius_ < 0) throw std::invalid_argument("NGnet: window radius must be >= 0");
+    if (static_cast<int>(axes_.size()) > kMaxDims)
+      throw std::invalid_argument("NGnet: at most " + std::to_string(kMaxDims) + " input dimensions");
     size_ = 1;
     max_window_ = 0;
     stride_.assign(axes_.size(), 1);
@@ -116,8 +107,8 @@ class NGnet {
   const Eigen::MatrixXd& weights() const { return weights_; }
 
   /// Storage for features() sized for this network.
-  NGnetFeatures make_features() const {
-    NGnetFeatures f;
+  Features make_features() const {
+    Features f;
     int most = 1;
     for (int d = 0; d < dims(); ++d) most *= window_length(d);
     f.index.resize(most);
@@ -131,7 +122,7 @@ class NGnet {
   }
 
   /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
-  void features(const double* x, NGnetFeatures* f) const {
+  void features(const double* x, Features* f) const {
     const int D = dims();
     for (int d = 0; d < D; ++d) {
       double dsum = 0.0;
@@ -173,14 +164,14 @@ class NGnet {
 
   /// Output o at the point whose features are `f`. Same arithmetic, in the same order, as
   /// evaluate<double>(), so the two agree exactly.
-  double value(const NGnetFeatures& f, int o = 0) const {
+  double value(const Features& f, int o = 0) const {
     double v = 0.0;
     for (int j = 0; j < f.active; ++j) v += weights_(o, f.index[j]) * f.b[j];
     return v;
   }
 
   /// ∂out_o/∂x at the point whose features are `f`, into grad[0..dims).
-  void gradient(const NGnetFeatures& f, double* grad, int o = 0) const {
+  void gradient(const Features& f, double* grad, int o = 0) const {
     const int D = dims();
     for (int d = 0; d < D; ++d) grad[d] = 0.0;
     for (int j = 0; j < f.active; ++j) {
@@ -195,8 +186,14 @@ class NGnet {
   template <class T>
   void evaluate(const T* x, T* out) const {
     const int D = dims();
-    std::vector<T> beta(static_cast<size_t>(D) * max_window_);
-    std::vector<int> first(D), length(D);
+    // Per-axis activations on the stack when they fit (the input-gain path runs every step and
+    // must not allocate), on the heap for very wide dense grids.
+    constexpr int kStack = 64;
+    const size_t needed = static_cast<size_t>(D) * max_window_;
+    T stack_beta[kStack];
+    std::vector<T> heap_beta(needed > kStack ? needed : 0);
+    T* beta = needed > kStack ? heap_beta.data() : stack_beta;
+    int first[kMaxDims], length[kMaxDims];
     for (int d = 0; d < D; ++d)
       length[d] = axis_activations(d, x[d], &beta[static_cast<size_t>(d) * max_window_],
                                    &first[d], static_cast<T*>(nullptr), static_cast<T*>(nullptr));

@@ -1,0 +1,63 @@
+#pragma once
+// What every experiment program shares: one-line errors with exit code 2 for bad input, 3 for a
+// learning run that diverged, 1 for anything else; nothing is written before the work is done.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "rrl/learn/learner.h"
+
+namespace rrl::cli {
+
+inline constexpr int kBadInput = 2;
+inline constexpr int kDiverged = 3;
+
+/// Parses the command line and runs `body`, turning exceptions into one-line errors.
+inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  const std::string name = app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return kBadInput;
+  }
+  try {
+    return body();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return kBadInput;
+  } catch (const DivergenceError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return kDiverged;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return 1;
+  }
+}
+
+/// A CLI11 validator for finite numbers > 0.
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        try {
+          size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used != s.size() || !std::isfinite(v) || !(v > 0)) return "must be a finite number > 0";
+        } catch (...) {
+          return "must be a finite number > 0";
+        }
+        return {};
+      },
+      "POSITIVE");
+}
+
+}  // namespace rrl::cli

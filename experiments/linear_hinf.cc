@@ -1,0 +1,215 @@
+// linear_hinf: Fig. 3 of the paper. Learns the linear H∞ controller of the linearised pendulum
+// online with the actor-disturber-critic (4.1.1) and the value-gradient policy (4.1.2), and
+// compares both with the analytic solution of the game Riccati equation (corrected 3.24).
+//
+//   linear_hinf --out DIR [--trials N] [--seed S] [--tau-n T] [--no-offset]
+//
+// Writes DIR/adc.csv, DIR/value_gradient.csv (parameters against trial) and DIR/summary.json.
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "cli.h"
+#include "rrl/hinf/game_riccati.h"
+#include "rrl/io/files.h"
+#include "rrl/learn/linear_case.h"
+
+namespace {
+
+using nlohmann::json;
+using rrl::LinearLearner;
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  if (m.rows() == 1 || m.cols() == 1) {
+    json v = json::array();
+    for (int i = 0; i < m.size(); ++i) v.push_back(m(i));
+    return v;
+  }
+  json rows = json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    json r = json::array();
+    for (int j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// What one learner holds after a trial, in the convention V = -x'Px (+ c), u = K_u x, w = K_w x.
+struct Snapshot {
+  Eigen::Matrix2d P = Eigen::Matrix2d::Zero();
+  double offset = 0.0;
+  Eigen::RowVector2d K_u = Eigen::RowVector2d::Zero(), K_w = Eigen::RowVector2d::Zero();
+  Eigen::Matrix2d A_hat = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d B1_hat = Eigen::Vector2d::Zero();
+
+  Snapshot& operator+=(const Snapshot& o) {
+    P += o.P, offset += o.offset, K_u += o.K_u, K_w += o.K_w, A_hat += o.A_hat, B1_hat += o.B1_hat;
+    return *this;
+  }
+  Snapshot& operator*=(double s) {
+    P *= s, offset *= s, K_u *= s, K_w *= s, A_hat *= s, B1_hat *= s;
+    return *this;
+  }
+};
+
+Snapshot snapshot(const LinearLearner& learner, const rrl::LinearBalance& task) {
+  Snapshot s;
+  s.P = learner.critic().P();
+  s.offset = learner.critic().offset();
+  const double R = task.control_cost[0].weight, g2 = task.disturbance_cost[0].weight;
+  if (learner.actor()) {  // actor-disturber-critic: the gains are the actor's and disturber's
+    s.K_u = learner.actor()->weights();
+    s.K_w = learner.disturber()->weights();
+  } else {  // value gradient: u = -R⁻¹B̂1'Px (3.25 with the model), w = γ⁻²B2'Px (3.26)
+    const Eigen::MatrixXd& W = learner.model()->weights();  // [Â B̂1]
+    s.A_hat = W.leftCols(2);
+    s.B1_hat = W.col(2);
+    s.K_u = -(s.B1_hat.transpose() * s.P) / R;
+    s.K_w = (task.plant.B2().transpose() * s.P) / g2;
+  }
+  return s;
+}
+
+std::string csv_row(int trial, const Snapshot& s, bool model) {
+  std::ostringstream r;
+  r.precision(10);
+  r << trial << ',' << s.P(0, 0) << ',' << s.P(0, 1) << ',' << s.P(1, 1) << ',' << s.offset << ','
+    << s.K_u[0] << ',' << s.K_u[1] << ',' << s.K_w[0] << ',' << s.K_w[1];
+  if (model)
+    r << ',' << s.A_hat(0, 0) << ',' << s.A_hat(0, 1) << ',' << s.A_hat(1, 0) << ',' << s.A_hat(1, 1)
+      << ',' << s.B1_hat[0] << ',' << s.B1_hat[1];
+  r << '\n';
+  return r.str();
+}
+
+// Runs `trials` trials, returns the CSV and the average of the iterates over the last quarter of
+// the trials (and the final iterate through *final).
+std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int trials, bool model,
+                  Snapshot* average, Snapshot* final) {
+  std::string csv = "trial,p11,p12,p22,c,ku1,ku2,kw1,kw2";
+  csv += model ? ",a11,a12,a21,a22,b1,b2\n" : "\n";
+  const int every = std::max(1, trials / 2000);
+  const int first_averaged = trials - std::max(1, trials / 4);
+  Snapshot sum;
+  int counted = 0;
+  csv += csv_row(0, snapshot(learner, task), model);
+  for (int t = 0; t < trials; ++t) {
+    learner.run_trial(task.initial_state(learner.rng()), rrl::Mode::kLearn, t);
+    const Snapshot s = snapshot(learner, task);
+    if ((t + 1) % every == 0 || t + 1 == trials) csv += csv_row(t + 1, s, model);
+    if (t >= first_averaged) {
+      sum += s;
+      ++counted;
+    }
+    if (t + 1 == trials) *final = s;
+  }
+  sum *= 1.0 / counted;
+  *average = sum;
+  return csv;
+}
+
+double max_relative_error(const Eigen::MatrixXd& learned, const Eigen::MatrixXd& exact) {
+  double worst = 0.0;
+  for (int i = 0; i < exact.size(); ++i)
+    worst = std::max(worst, std::abs(learned(i) - exact(i)) / std::abs(exact(i)));
+  return worst;
+}
+
+json closed_loop_norm(const rrl::hinf::GameProblem& game, const Eigen::MatrixXd& K_u) {
+  try {
+    return rrl::hinf::closed_loop_hinf_norm(game, K_u);
+  } catch (const std::invalid_argument&) {
+    return nullptr;  // the learned closed loop is not stable: no finite norm
+  }
+}
+
+json snapshot_json(const Snapshot& s, bool model) {
+  json j = {{"P", matrix_json(s.P)}, {"c", s.offset}, {"K_u", matrix_json(s.K_u)},
+            {"K_w", matrix_json(s.K_w)}};
+  if (model) {
+    j["A_hat"] = matrix_json(s.A_hat);
+    j["B1_hat"] = matrix_json(s.B1_hat);
+  }
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fig. 3: online learning of the linear H-infinity controller", "linear_hinf"};
+  std::string out;
+  int trials = 30000;
+  std::uint64_t seed = 1;
+  rrl::LinearCaseOptions options;
+  bool no_offset = false;
+  app.add_option("--out", out, "results folder")->required();
+  app.add_option("--trials", trials, "learning trials of each learner")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--tau-n", options.tau_n, "exploration-noise time constant [s] (paper: 0.02)")
+      ->check(rrl::cli::positive_number());
+  app.add_flag("--no-offset", no_offset, "critic V = -x'Px exactly as (4.2), without the offset c");
+  return rrl::cli::run(app, argc, argv, [&] {
+    options.critic_offset = !no_offset;
+    const rrl::LinearBalance task;
+    task.validate();
+    const auto settings = rrl::linear_case_settings(rrl::Scheme::kActorDisturberCritic, options);
+    const rrl::hinf::GameProblem game = rrl::linear_game(task, settings.tau);
+    const rrl::hinf::GameSolution exact = rrl::hinf::solve_game_riccati(game);
+    const double gamma_star = rrl::hinf::critical_gamma(game, 0.0, game.gamma, 1e-9);
+
+    LinearLearner adc = rrl::make_linear_adc(task, options, seed);
+    LinearLearner vg = rrl::make_linear_value_gradient(task, options, seed);
+    Snapshot adc_avg, adc_final, vg_avg, vg_final;
+    const std::string adc_csv = learn(adc, task, trials, false, &adc_avg, &adc_final);
+    const std::string vg_csv = learn(vg, task, trials, true, &vg_avg, &vg_final);
+
+    const Eigen::Vector2d b1 = task.plant.B1();
+    json summary;
+    summary["analytic"] = {{"P", matrix_json(exact.P)},
+                           {"K_u", matrix_json(exact.K_u)},
+                           {"K_w", matrix_json(exact.K_w)},
+                           {"gamma_star", gamma_star},
+                           {"residual", exact.residual},
+                           {"symmetry_error", exact.symmetry_error},
+                           {"min_eig_P", exact.min_eig_P},
+                           {"shifted_game_closed_loop_max_re", exact.max_re_game_shifted},
+                           {"game_closed_loop_max_re", exact.max_re_game},
+                           {"control_closed_loop_max_re", exact.max_re_control},
+                           {"hinf_norm_shifted", closed_loop_norm(game, exact.K_u)}};
+    summary["adc"] = snapshot_json(adc_avg, false);
+    summary["adc"]["final"] = snapshot_json(adc_final, false);
+    summary["adc"]["hinf_norm_shifted"] = closed_loop_norm(game, adc_avg.K_u);
+    summary["value_gradient"] = snapshot_json(vg_avg, true);
+    summary["value_gradient"]["final"] = snapshot_json(vg_final, true);
+    summary["value_gradient"]["hinf_norm_shifted"] = closed_loop_norm(game, vg_avg.K_u);
+    auto errors = [&](const Snapshot& s) {
+      return json{{"P", max_relative_error(s.P, exact.P)},
+                  {"K_u", max_relative_error(s.K_u, exact.K_u)},
+                  {"K_w", max_relative_error(s.K_w, exact.K_w)}};
+    };
+    summary["relative_errors"] = {{"adc", errors(adc_avg)}, {"value_gradient", errors(vg_avg)}};
+    summary["relative_errors"]["value_gradient"]["B1_hat"] =
+        (vg_avg.B1_hat - b1).cwiseAbs().maxCoeff() / b1.cwiseAbs().maxCoeff();
+    summary["gamma"] = game.gamma;
+    summary["trials"] = trials;
+    summary["seed"] = seed;
+    summary["averaged_over_last_trials"] = std::max(1, trials / 4);
+    summary["settings"] = {{"eta", settings.eta},         {"eta_u", settings.eta_u},
+                           {"eta_w", settings.eta_w},     {"eta_model", settings.eta_model},
+                           {"tau", settings.tau},         {"kappa", settings.kappa},
+                           {"tau_n", settings.tau_n},     {"sigma_u", settings.sigma_u},
+                           {"sigma_w", settings.sigma_w}, {"critic_offset", options.critic_offset},
+                           {"dt", settings.dt}};
+
+    rrl::make_directories(out);
+    rrl::write_file_atomically(out + "/adc.csv", adc_csv);
+    rrl::write_file_atomically(out + "/value_gradient.csv", vg_csv);
+    rrl::write_file_atomically(out + "/summary.json", summary.dump(2) + "\n");
+    std::printf("%s\n", summary["relative_errors"].dump().c_str());
+    return 0;
+  });
+}

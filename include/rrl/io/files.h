@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// Writing result files so that a reader never sees half of one: every file is written to a
+/// temporary name in the same folder and renamed over the target (rename is atomic on POSIX).
+
+#include <string>
+
+namespace rrl {
+
+/// Writes `content` to `path` atomically; throws std::runtime_error naming the path on failure.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Creates the folder `path` (and its parents) if missing; throws std::runtime_error if it
+/// cannot, or if `path` exists and is not a folder.
+void make_directories(const std::string& path);
+
+/// The whole content of `path`; throws std::runtime_error naming the path if it cannot be read.
+std::string read_file(const std::string& path);
+
+}  // namespace rrl

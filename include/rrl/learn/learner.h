@@ -1,0 +1,428 @@
+#pragma once
+/// \file
+/// Continuous-time TD learning with eligibility traces (3.7-3.10, after Doya 2000), and the four
+/// learning schemes of the paper over any task, plant and linear-in-parameters approximators:
+///   - actor-disturber-critic (3.11-3.14, 4.6, 4.7) and its standard counterpart, actor-critic;
+///   - the value-gradient robust policy (3.20, 3.21, 4.8-4.11, D.5, D.6) with an online-learned
+///     dynamics model for the input gain (4.3-4.5, D.7-D.9), and its standard counterpart.
+///
+/// Discretisation (NOTES.md, Doya 2000): the plant by RK4, the learning dynamics by Euler, both
+/// with Δt. For the transition x_k → x_{k+1} under (u_k, w_k) with augmented reward q_k:
+///   δ_k = q_k - V(x_{k+1})/τ + (V(x_{k+1}) - V(x_k))/Δt          (3.7)
+///   e ← (1 - Δt/κ) e + Δt ∂V(x_k)/∂v                              (3.10)
+///   v ← v + Δt η δ_k e                                              (3.9)
+///   v^u ← v^u + Δt η_u δ_k n^u_k ∂A_u(x_k)/∂v^u                    (3.13)
+///   v^w ← v^w - Δt η_w δ_k n^w_k ∂A_w(x_k)/∂v^w                    (3.14)
+///   v^M ← v^M + Δt η_M (ẋ_k - ∂f/∂w w_k - f̂(x_k, u_k)) ∂f̂/∂v^M     (D.8)
+/// with ẋ_k measured as (x_{k+1} - x_k)/Δt, what a learner on a real plant would see. Both values
+/// in δ_k use the current weights. Traces and noise are reset to zero at the start of a trial.
+///
+/// Failure (task.failed): the state is frozen where it failed and, for task.terminal_duration,
+/// the critic keeps learning from q = task.terminal_reward with V̇ = 0 (NOTES.md: "the learner
+/// keeps receiving r = -2 for 0.5 s"); then the trial ends.
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "rrl/approx/features.h"
+#include "rrl/autodiff.h"
+#include "rrl/learn/noise.h"
+#include "rrl/plant/jacobian.h"
+#include "rrl/plant/rk4.h"
+
+namespace rrl {
+
+/// The four learning schemes of section 4.2.
+enum class Scheme {
+  kActorDisturberCritic,   ///< "adc": model-free, robust (3.11-3.14)
+  kActorCritic,            ///< "ac": model-free, standard
+  kValueGradientRobust,    ///< "vg-robust": value gradient with disturber (3.20, 3.21)
+  kValueGradientStandard,  ///< "vg-standard": value gradient, γ = ∞, no disturbance
+};
+inline bool is_robust(Scheme s) {
+  return s == Scheme::kActorDisturberCritic || s == Scheme::kValueGradientRobust;
+}
+inline bool is_value_gradient(Scheme s) {
+  return s == Scheme::kValueGradientRobust || s == Scheme::kValueGradientStandard;
+}
+inline const char* scheme_name(Scheme s) {
+  switch (s) {
+    case Scheme::kActorDisturberCritic: return "adc";
+    case Scheme::kActorCritic: return "ac";
+    case Scheme::kValueGradientRobust: return "vg-robust";
+    case Scheme::kValueGradientStandard: return "vg-standard";
+  }
+  return "?";
+}
+/// Parses "adc", "ac", "vg-robust", "vg-standard"; throws std::invalid_argument otherwise.
+inline Scheme parse_scheme(const std::string& s) {
+  for (Scheme k : {Scheme::kActorDisturberCritic, Scheme::kActorCritic, Scheme::kValueGradientRobust,
+                   Scheme::kValueGradientStandard})
+    if (s == scheme_name(k)) return k;
+  throw std::invalid_argument("unknown scheme '" + s + "' (known: adc, ac, vg-robust, vg-standard)");
+}
+
+/// Where the value-gradient policies take the input gain ∂f/∂u from.
+enum class InputGain {
+  kLearnedModel,  ///< ∂f̂/∂u of the online dynamics model at u = 0, through Jets (D.9)
+  kExact,         ///< the plant's own ∂f/∂u through Jets (plant_jacobians)
+};
+
+/// The output functions s_u, s_w of the actor and disturber (3.11, 3.12).
+enum class ActorOutput {
+  kGreedyInverse,  ///< s = S'⁻¹ (Ω'⁻¹): u = (1/2R)(A_u + n) for a quadratic cost (4.6, 4.7)
+  kIdentity,       ///< s = identity: u = A_u + n (the linear case of 4.1)
+};
+
+/// Settings of a learner. Defaults are the paper's pendulum settings of 4.2.1.
+struct LearnerSettings {
+  Scheme scheme = Scheme::kValueGradientRobust;
+  InputGain input_gain = InputGain::kLearnedModel;
+  ActorOutput actor_output = ActorOutput::kGreedyInverse;
+  double dt = kPaperTimeStep;  ///< Δt of plant and learning [s]
+  double tau = 1.5;            ///< τ, time constant of evaluation (3.2) [s]
+  double kappa = 0.1;          ///< κ, eligibility-trace time constant (3.10) [s]
+  double eta = 10.0;           ///< η, critic learning rate (3.9)
+  double eta_u = 5.0;          ///< η_u, actor learning rate (3.13)
+  double eta_w = 5.0;          ///< η_w, disturber learning rate (3.14)
+  double eta_model = 10.0;     ///< η_M, dynamics-model learning rate (D.8)
+  double tau_n = 0.2;          ///< τ_n, exploration-noise time constant [s]
+  double sigma_u = 2.0;        ///< σ_u⁰, control noise size (maximum when modulated)
+  double sigma_w = 1.5;        ///< σ_w⁰, disturbance noise size
+  bool modulate_noise = true;  ///< σ modulated by V between V0 and V1 (4.2.1)
+  double v0 = -2.0;            ///< V0, minimal level of expected reward
+  double v1 = 0.0;             ///< V1, maximal level
+
+  /// Throws std::invalid_argument naming the first bad setting.
+  void validate() const {
+    auto positive = [](double v, const char* name) {
+      if (!(std::isfinite(v) && v > 0.0))
+        throw std::invalid_argument(std::string("setting ") + name + " must be finite and > 0");
+    };
+    auto nonnegative = [](double v, const char* name) {
+      if (!(std::isfinite(v) && v >= 0.0))
+        throw std::invalid_argument(std::string("setting ") + name + " must be finite and >= 0");
+    };
+    positive(dt, "dt");
+    positive(tau, "tau");
+    positive(kappa, "kappa");
+    nonnegative(eta, "eta");
+    nonnegative(eta_u, "eta_u");
+    nonnegative(eta_w, "eta_w");
+    nonnegative(eta_model, "eta_model");
+    positive(tau_n, "tau_n");
+    nonnegative(sigma_u, "sigma_u");
+    nonnegative(sigma_w, "sigma_w");
+    if (modulate_noise && !(v1 > v0)) throw std::invalid_argument("setting v1 must be > v0");
+  }
+};
+
+/// A learning run produced NaN or Inf, or a state that blew up.
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What one trial did.
+struct TrialResult {
+  double t_up = 0.0;         ///< time with task.up(x) [s]
+  double duration = 0.0;     ///< simulated time before the end or the failure [s]
+  bool failed = false;       ///< ended by task.failed
+  double mean_abs_td = 0.0;  ///< mean |δ| over the learning steps (0 when not learning)
+};
+
+/// How a trial runs.
+enum class Mode {
+  kLearn,   ///< exploration noise, disturber active (robust schemes), every update on
+  kGreedy,  ///< greedy policy, no noise, no disturber, no learning (evaluation)
+};
+
+/// One learner: critic, optional actor and disturber, optional dynamics model, over a task.
+/// `Critic`, `Actor` and `Model` meet the approximator concept of approx/features.h; the actor
+/// and disturber take the state, the model takes (x, u) and predicts ẋ - ∂f/∂w w.
+template <class Task, class Critic, class Actor = Critic, class Model = Critic>
+class Learner {
+ public:
+  using Plant = typename Task::Plant;
+  static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
+  using State = StateOf<Plant>;
+  using Control = ControlOf<Plant>;
+  using Disturbance = DisturbanceOf<Plant>;
+  /// Called after every simulated step with (t, x, u, w) when given to run_trial.
+  using Observer = std::function<void(double, const State&, const Control&, const Disturbance&)>;
+
+  /// `actor` needs m outputs, `disturber` l outputs, `model` n + m inputs and n outputs; the
+  /// ones a scheme does not use may be std::nullopt.
+  Learner(Task task, LearnerSettings settings, Critic critic, std::optional<Actor> actor,
+          std::optional<Actor> disturber, std::optional<Model> model, std::uint64_t seed)
+      : task_(std::move(task)),
+        s_(settings),
+        critic_(std::move(critic)),
+        actor_(std::move(actor)),
+        disturber_(std::move(disturber)),
+        model_(std::move(model)),
+        rng_(seed),
+        noise_u_(settings.dt, settings.tau_n),
+        noise_w_(settings.dt, settings.tau_n) {
+    s_.validate();
+    if (critic_.dims() != n || critic_.outputs() != 1)
+      throw std::invalid_argument("critic must take the state and have one output");
+    const bool model_free = !is_value_gradient(s_.scheme);
+    if (model_free && (!actor_ || actor_->dims() != n || actor_->outputs() != m))
+      throw std::invalid_argument("actor must take the state and have one output per control");
+    if (s_.scheme == Scheme::kActorDisturberCritic &&
+        (!disturber_ || disturber_->dims() != n || disturber_->outputs() != l))
+      throw std::invalid_argument("disturber must take the state and have one output per disturbance");
+    if (is_value_gradient(s_.scheme) && s_.input_gain == InputGain::kLearnedModel &&
+        (!model_ || model_->dims() != n + m || model_->outputs() != n))
+      throw std::invalid_argument("model must take (x, u) and predict every state derivative");
+    trace_ = Eigen::VectorXd::Zero(critic_.size());
+    phi_ = critic_.make_features();
+    phi_next_ = critic_.make_features();
+    if (actor_) psi_u_ = actor_->make_features();
+    if (disturber_) psi_w_ = disturber_->make_features();
+    if (model_) chi_ = model_->make_features();
+  }
+
+  const Task& task() const { return task_; }
+  Task& task() { return task_; }
+  const LearnerSettings& settings() const { return s_; }
+  const Critic& critic() const { return critic_; }
+  Critic& critic() { return critic_; }
+  const std::optional<Actor>& actor() const { return actor_; }
+  std::optional<Actor>& actor() { return actor_; }
+  const std::optional<Actor>& disturber() const { return disturber_; }
+  std::optional<Actor>& disturber() { return disturber_; }
+  const std::optional<Model>& model() const { return model_; }
+  std::optional<Model>& model() { return model_; }
+
+  /// The input gain ∂f/∂u the value-gradient policy uses at x: the model's (D.9) or the plant's.
+  Eigen::Matrix<double, n, m> input_gain(const State& x) const {
+    if (s_.input_gain == InputGain::kExact || !model_) return plant_gains(x).dfdu;
+    return model_input_gain(x);
+  }
+
+  /// ∂f̂/∂u at (x, u = 0) of the learned model, through Jets (D.9).
+  Eigen::Matrix<double, n, m> model_input_gain(const State& x) const {
+    Eigen::Matrix<double, n, m> gain;
+    const double zero[m > 0 ? m : 1] = {};
+    evaluate_jacobian<m, n>(ModelInControl{&*model_, &x}, zero, nullptr, &gain);
+    return gain;
+  }
+
+  /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
+  /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
+  std::pair<Control, Disturbance> greedy_action(const State& x) {
+    critic_.features(x.data(), &phi_);
+    Control u;
+    Disturbance w;
+    act(x, true, &u, &w, Eigen::Matrix<double, m, 1>::Zero(), Eigen::Matrix<double, l, 1>::Zero());
+    return {u, w};
+  }
+  /// V(x).
+  double value(const State& x) {
+    critic_.features(x.data(), &phi_);
+    return critic_.value(phi_);
+  }
+
+  /// Runs one trial from x0 for task.trial_duration. `trial` numbers the trial in errors.
+  TrialResult run_trial(const State& x0, Mode mode, int trial = 0, const Observer& observer = {}) {
+    const bool learn = mode == Mode::kLearn;
+    const double dt = s_.dt;
+    const int steps = static_cast<int>(std::lround(task_.trial_duration / dt));
+    const double decay = 1.0 - dt / s_.kappa;
+    trace_.setZero();
+    noise_u_.reset();
+    noise_w_.reset();
+    State x = x0;
+    critic_.features(x.data(), &phi_);
+    double v = critic_.value(phi_);
+    TrialResult result;
+    double sum_abs_td = 0.0;
+    int learn_steps = 0;
+    for (int k = 0; k < steps; ++k) {
+      Control u;
+      Disturbance w;
+      Eigen::Matrix<double, m, 1> nu;
+      Eigen::Matrix<double, l, 1> nw;
+      if (learn) {
+        const double su = s_.modulate_noise ? control_noise_scale(s_.sigma_u, v, s_.v0, s_.v1) : s_.sigma_u;
+        const double sw = s_.modulate_noise ? disturbance_noise_scale(s_.sigma_w, v, s_.v0, s_.v1) : s_.sigma_w;
+        noise_u_.step(su, rng_);
+        noise_w_.step(sw, rng_);
+      }
+      for (int i = 0; i < m; ++i) nu[i] = learn ? noise_u_[i] : 0.0;
+      for (int j = 0; j < l; ++j) nw[j] = learn ? noise_w_[j] : 0.0;
+      act(x, learn, &u, &w, nu, nw);
+      // Augmented reward (3.3, 3.15): L(x) - Σ S_i(u_i) + Σ Ω_j(w_j).
+      double q = task_.state_reward(x);
+      for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u[i]);
+      if (learn && is_robust(s_.scheme))
+        for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w[j]);
+      const State next = rk4_step(task_.plant, x, u, w, dt);
+      if (!next.allFinite() || !std::isfinite(q)) diverged(trial, k, "the state or the reward");
+      if (observer) observer((k + 1) * dt, next, u, w);
+      if (learn) {
+        if (model_ && is_value_gradient(s_.scheme)) learn_model(x, next, u, w);
+        critic_.features(next.data(), &phi_next_);
+        const double v_next = critic_.value(phi_next_);
+        const double td = q - v_next / s_.tau + (v_next - v) / dt;  // (3.7)
+        if (!std::isfinite(td)) diverged(trial, k, "the TD error");
+        sum_abs_td += std::abs(td);
+        ++learn_steps;
+        update_critic(phi_, td, decay);
+        if (!is_value_gradient(s_.scheme)) update_actors(td, nu, nw);
+        std::swap(phi_, phi_next_);
+      } else {
+        critic_.features(next.data(), &phi_);
+      }
+      x = next;
+      v = critic_.value(phi_);
+      result.duration = (k + 1) * dt;
+      if (task_.up(x)) result.t_up += dt;
+      if (task_.failed(x)) {
+        result.failed = true;
+        if (learn) {
+          // Terminal phase: x frozen, q = terminal reward, V̇ = 0.
+          const int terminal = static_cast<int>(std::lround(task_.terminal_duration / dt));
+          for (int t = 0; t < terminal; ++t) {
+            const double td = task_.terminal_reward - critic_.value(phi_) / s_.tau;
+            update_critic(phi_, td, decay);
+          }
+          if (!critic_.weights().allFinite()) diverged(trial, k, "the critic weights");
+        }
+        break;
+      }
+    }
+    if (learn && !critic_.weights().allFinite()) diverged(trial, steps, "the critic weights");
+    result.mean_abs_td = learn_steps ? sum_abs_td / learn_steps : 0.0;
+    return result;
+  }
+
+  /// The random-number engine (for initial states drawn by the caller).
+  std::mt19937_64& rng() { return rng_; }
+
+ private:
+  // The model seen as a map u -> f̂(x, u) for a fixed x, for evaluate_jacobian (D.9).
+  struct ModelInControl {
+    const Model* model;
+    const State* x;
+    template <class T>
+    void operator()(const T* u, T* out) const {
+      T in[n + m];
+      for (int i = 0; i < n; ++i) in[i] = T((*x)[i]);
+      for (int i = 0; i < m; ++i) in[n + i] = u[i];
+      model->evaluate(static_cast<const T*>(in), out);
+    }
+  };
+
+  PlantJacobians<Plant> plant_gains(const State& x) const {
+    return plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
+  }
+
+  [[noreturn]] void diverged(int trial, int step, const char* what) const {
+    std::ostringstream msg;
+    msg << "learning diverged: " << what << " became non-finite in trial " << trial << " at step "
+        << step << " (t = " << step * s_.dt << " s)";
+    throw DivergenceError(msg.str());
+  }
+
+  // The control and disturbance at x, whose critic features are in phi_, with noise nu, nw
+  // (zero in greedy mode). `disturb`: whether the scheme's disturber acts. Fills gains_ with
+  // the plant's gains at x when the scheme needs them.
+  void act(const State& x, bool disturb, Control* u, Disturbance* w,
+           const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
+    const bool robust = disturb && is_robust(s_.scheme);
+    if (is_value_gradient(s_.scheme)) {
+      gains_ = plant_gains(x);
+      double grad[n];
+      critic_.gradient(phi_, grad);
+      const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad);
+      const Eigen::Matrix<double, n, m> gu =
+          (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
+      for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
+        (*u)[i] = task_.control_cost[i].greedy(gu.col(i).dot(dv) + nu[i]);
+      for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
+        (*w)[j] = robust ? task_.disturbance_cost[j].greedy(-gains_.dfdw.col(j).dot(dv) + nw[j]) : 0.0;
+    } else {
+      actor_->features(x.data(), &psi_u_);
+      for (int i = 0; i < m; ++i)  // (3.11, D.3)
+        (*u)[i] = actor_output_u(i, actor_->value(psi_u_, i) + nu[i]);
+      if (robust) disturber_->features(x.data(), &psi_w_);
+      for (int j = 0; j < l; ++j)  // (3.12, D.4)
+        (*w)[j] = robust ? actor_output_w(j, disturber_->value(psi_w_, j) + nw[j]) : 0.0;
+    }
+  }
+
+  double actor_output_u(int i, double z) const {
+    return s_.actor_output == ActorOutput::kIdentity ? z : task_.control_cost[i].greedy(z);
+  }
+  double actor_output_w(int j, double z) const {
+    return s_.actor_output == ActorOutput::kIdentity ? z : task_.disturbance_cost[j].greedy(z);
+  }
+
+  void update_critic(const Features& phi, double td, double decay) {
+    trace_ *= decay;  // (3.10)
+    for (int j = 0; j < phi.active; ++j) trace_[phi.index[j]] += s_.dt * phi.b[j];
+    critic_.weights().row(0) += (s_.dt * s_.eta * td) * trace_.transpose();  // (3.9)
+  }
+
+  // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.
+  void update_actors(double td, const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
+    for (int i = 0; i < m; ++i) {
+      const double gain = s_.dt * s_.eta_u * td * nu[i];
+      for (int j = 0; j < psi_u_.active; ++j) actor_->weights()(i, psi_u_.index[j]) += gain * psi_u_.b[j];
+    }
+    if (s_.scheme == Scheme::kActorDisturberCritic) {
+      for (int k = 0; k < l; ++k) {
+        const double gain = -s_.dt * s_.eta_w * td * nw[k];
+        for (int j = 0; j < psi_w_.active; ++j) disturber_->weights()(k, psi_w_.index[j]) += gain * psi_w_.b[j];
+      }
+    }
+  }
+
+  void learn_model(const State& x, const State& next, const Control& u, const Disturbance& w) {
+    double in[n + m];
+    for (int i = 0; i < n; ++i) in[i] = x[i];
+    for (int i = 0; i < m; ++i) in[n + i] = u[i];
+    model_->features(in, &chi_);
+    const State measured = (next - x) / s_.dt;
+    const State target = measured - gains_.dfdw * w;  // ẋ - ∂f/∂w w   (4.3, D.7)
+    // (D.8) integrated exactly over the step with the features held: along φ the error decays
+    // as exp(-η_M |φ|² t), so the step is (1 - exp(-η_M Δt |φ|²))/|φ|² instead of Euler's η_M Δt.
+    // For NGnet features (|φ|² ≤ 1) the two differ by less than 5%; for the unbounded features
+    // of the linear model (4.5) Euler is unstable once η_M Δt |φ|² > 2, i.e. |u| > 4.5 with the
+    // paper's η_M = 10 (seen: the linear value-gradient run diverged within 0.13 s).
+    double norm2 = 0.0;
+    for (int j = 0; j < chi_.active; ++j) norm2 += chi_.b[j] * chi_.b[j];
+    const double a = s_.eta_model * s_.dt * norm2;
+    const double step = a > 1e-12 ? -std::expm1(-a) / norm2 : s_.eta_model * s_.dt;
+    for (int o = 0; o < n; ++o) {
+      const double err = target[o] - model_->value(chi_, o);
+      const double gain = step * err;
+      for (int j = 0; j < chi_.active; ++j) model_->weights()(o, chi_.index[j]) += gain * chi_.b[j];
+    }
+  }
+
+  Task task_;
+  LearnerSettings s_;
+  Critic critic_;
+  std::optional<Actor> actor_, disturber_;
+  std::optional<Model> model_;
+  std::mt19937_64 rng_;
+  FilteredNoise<m> noise_u_;
+  FilteredNoise<l> noise_w_;
+  Eigen::VectorXd trace_;
+  Features phi_, phi_next_, psi_u_, psi_w_, chi_;
+  PlantJacobians<Plant> gains_;  // the plant's gains at the current state (value gradient)
+};
+
+}  // namespace rrl

@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The linear-quadratic experiment of section 4.1: the learners of 4.1.1 and 4.1.2 over the
+/// linear pendulum, built with the paper's parameters, and the matching analytic game.
+
+#include <cmath>
+#include <cstdint>
+
+#include "rrl/approx/linear.h"
+#include "rrl/hinf/game_riccati.h"
+#include "rrl/learn/learner.h"
+#include "rrl/task/linear_balance.h"
+
+namespace rrl {
+
+/// Learner of the linear case: quadratic critic, linear actor and disturber, linear model.
+using LinearLearner = Learner<LinearBalance, QuadraticForm, LinearMap, LinearMap>;
+
+/// Choices the paper leaves open, or where its literal settings miss the analytic solution.
+struct LinearCaseOptions {
+  /// τ_n. The paper's 0.02 s makes the exploration noise a hidden state correlated over two
+  /// steps; the critic, which sees x only, then learns a biased P (p22 +14%) and the actor and
+  /// disturber follow it (K_u +70%, K_w -50% in θ̇). 0.005 s removes the bias (docs/LINEAR.md).
+  double tau_n = 0.005;
+  /// Critic V = -x'Px + c instead of (4.2)'s -x'Px: c absorbs the discounted running cost of the
+  /// exploration noise, which would otherwise distort P (VG: p22 +45% without it).
+  bool critic_offset = true;
+};
+
+/// The paper's learning parameters of 4.1 (η = 1, η_u = η_w = 0.1, τ = 1, κ = 0.1, σ_u = 3,
+/// σ_w = 2, no modulation) for the actor-disturber-critic or the value-gradient scheme.
+inline LearnerSettings linear_case_settings(Scheme scheme, const LinearCaseOptions& options) {
+  LearnerSettings s;
+  s.scheme = scheme;
+  s.input_gain = InputGain::kLearnedModel;
+  s.actor_output = ActorOutput::kIdentity;  // "The output functions s_u() and s_w() are identities."
+  s.tau = 1.0;
+  s.kappa = 0.1;
+  s.eta = 1.0;
+  s.eta_u = 0.1;
+  s.eta_w = 0.1;
+  s.eta_model = 10.0;
+  s.tau_n = options.tau_n;
+  s.sigma_u = 3.0;
+  s.sigma_w = 2.0;
+  s.modulate_noise = false;
+  return s;
+}
+
+/// The critic's initial P (4.1.1): {p11, p12, p22} = {-1, -10, -1} printed in the convention
+/// V = +x'Px, i.e. P = [[1, 10], [10, 1]] in rrl's V = -x'Px, consistent with the initial actor
+/// u = -10θ - θ̇ = -R⁻¹B1'Px (NOTES.md: the initial values are the effective feedback gain).
+inline QuadraticForm linear_initial_critic(const LinearCaseOptions& options) {
+  QuadraticForm critic(2, options.critic_offset);
+  Eigen::Matrix2d p;
+  p << 1.0, 10.0, 10.0, 1.0;
+  critic.set_P(p);
+  return critic;
+}
+
+/// The actor-disturber-critic of 4.1.1: v^u = (-10, -1), v^w = (0, 0).
+inline LinearLearner make_linear_adc(const LinearBalance& task, const LinearCaseOptions& options,
+                                     std::uint64_t seed) {
+  LinearMap actor(2, 1), disturber(2, 1);
+  actor.weights() << -10.0, -1.0;
+  return LinearLearner(task, linear_case_settings(Scheme::kActorDisturberCritic, options),
+                       linear_initial_critic(options), actor, disturber, std::nullopt, seed);
+}
+
+/// The value-gradient robust policy of 4.1.2 with the linear model ẋ - B2 w ≈ Â x + B̂1 u (4.5),
+/// Â = 0, B̂1 = 0 at the start. The model's weights are [Â B̂1].
+inline LinearLearner make_linear_value_gradient(const LinearBalance& task,
+                                                const LinearCaseOptions& options,
+                                                std::uint64_t seed) {
+  return LinearLearner(task, linear_case_settings(Scheme::kValueGradientRobust, options),
+                       linear_initial_critic(options), std::nullopt, std::nullopt, LinearMap(3, 2),
+                       seed);
+}
+
+/// The analytic game of the task: (B.1), Q, R, γ and τ.
+inline hinf::GameProblem linear_game(const LinearBalance& task, double tau) {
+  hinf::GameProblem p;
+  p.A = task.plant.A();
+  p.B1 = task.plant.B1();
+  p.B2 = task.plant.B2();
+  p.Q = task.Q;
+  p.R = Eigen::MatrixXd::Constant(1, 1, task.control_cost[0].weight);
+  p.gamma = task.gamma();
+  p.tau = tau;
+  return p;
+}
+
+}  // namespace rrl

@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// The pendulum swing-up task of section 4.2 and appendix A.
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <Eigen/Core>
+
+#include "rrl/plant/pendulum.h"
+#include "rrl/reward/costs.h"
+#include "rrl/task/task.h"
+
+namespace rrl {
+
+/// Swing-up of the pendulum (A.2) with the reward (A.3)
+///   q = (cos θ - 1) - R u² + γ² w²,  R = 0.05.
+/// Trials of 20 s from θ(0) ~ U(-π, π), θ̇(0) = 0; over-rotation |θ| > 5π ends a trial with
+/// r = -2 for 0.5 s; t_up is the time with |θ| < π/4, θ wrapped (4.2.1).
+/// γ = ∞ (the standard policy) means no disturbance and no Ω term.
+struct PendulumSwingUp {
+  using Plant = Pendulum;
+  static constexpr const char* kName = "pendulum_swing_up";
+
+  Pendulum plant;
+  std::array<QuadraticCost, 1> control_cost{{{0.05}}};           // R
+  std::array<QuadraticCost, 1> disturbance_cost{{{0.25 * 0.25}}};  // γ²
+  double trial_duration = 20.0;
+  double over_rotation = 5 * kPi;
+  double up_angle = kPi / 4;
+  double terminal_reward = -2.0;
+  double terminal_duration = 0.5;
+
+  double gamma() const { return std::sqrt(disturbance_cost[0].weight); }
+  void set_gamma(double g) { disturbance_cost[0].weight = g * g; }
+
+  double state_reward(const Eigen::Vector2d& x) const { return std::cos(x[0]) - 1.0; }  // (A.3)
+  bool failed(const Eigen::Vector2d& x) const { return std::abs(x[0]) > over_rotation; }
+  bool up(const Eigen::Vector2d& x) const { return std::abs(wrap_angle(x[0])) < up_angle; }
+  template <class Rng>
+  Eigen::Vector2d initial_state(Rng& rng) const {
+    std::uniform_real_distribution<double> u(-kPi, kPi);
+    return Eigen::Vector2d(u(rng), 0.0);
+  }
+  void validate() const {
+    validate_parameters(plant);
+    control_cost[0].validate();
+    disturbance_cost[0].validate();
+  }
+};
+
+}  // namespace rrl

@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// The task concept: a plant together with the reward and the trial protocol a learner needs.
+///
+/// A task T provides
+///   - `using Plant = ...;` a plant (plant/plant.h), and `Plant plant;`
+///   - `static constexpr const char* kName;`
+///   - the augmented reward of (3.15), q = L(x) - Σ_i S_i(u_i) + Σ_j Ω_j(w_j):
+///       `double state_reward(const StateOf<Plant>& x) const;`  L(x)
+///       `std::array<C, m> control_cost;`  S_i, each with cost(), derivative(), greedy() = S'⁻¹
+///       `std::array<D, l> disturbance_cost;`  Ω_j, likewise (reward/costs.h)
+///   - the trial protocol:
+///       `double trial_duration;` [s], `bool failed(const StateOf<Plant>&) const;` (ends a trial),
+///       `double terminal_reward, terminal_duration;` (given for terminal_duration after a
+///       failure), `bool up(const StateOf<Plant>&) const;` (what counts towards t_up),
+///       `template <class Rng> StateOf<Plant> initial_state(Rng&) const;`.
+///   - `void validate() const;` throwing std::invalid_argument.
+/// Tasks of the paper: task/linear_balance.h (4.1), task/pendulum_swing_up.h (4.2),
+/// task/cart_pole_swing_up.h (4.3).
+
+#include <cmath>
+
+#include "rrl/reward/costs.h"
+
+namespace rrl {
+
+/// θ wrapped to [-π, π).
+inline double wrap_angle(double theta) {
+  return theta - 2.0 * kPi * std::floor((theta + kPi) / (2.0 * kPi));
+}
+
+}  // namespace rrl
