@@ -13,3 +13,8 @@ rrl_add_test(plant_test)
 rrl_add_test(ngnet_test)
 rrl_add_test(costs_test)
 rrl_add_test(hinf_test)
+
+# An outside project built against an installed copy of rrl (find_package(rrl CONFIG)).
+add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/install_consumer)

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -254,6 +255,19 @@ class NGnet {
       if (!ax.periodic) start = std::clamp(start, 0, ax.count - len);
     }
     *first = start;
+    // β is unchanged when every α on the axis is multiplied by one constant: scale them by
+    // exp(z_near²), z_near the distance (in σ) to the nearest centre, so that the nearest α is
+    // exp(0) = 1 and nothing underflows far outside the box (exp(-z²) is 0 in double beyond
+    // z ≈ 27). The constant is a double: it carries no derivative, and needs none.
+    double z_near2 = 0.0;
+    if (!ax.periodic) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < len; ++j) {
+        const double dz = (scalar_value(x) - ax.center(wrap_index(d, start + j))) * inv_sigma;
+        best = std::min(best, dz * dz);
+      }
+      z_near2 = best;
+    }
     T sum(0.0);
     T dsum_raw(0.0);
     for (int j = 0; j < len; ++j) {
@@ -265,7 +279,7 @@ class NGnet {
         diff = diff - period * std::floor(scalar_value(diff) / period + 0.5);
       }
       const T z = diff * inv_sigma;
-      const T a = exp(-(z * z));
+      const T a = exp(z_near2 - z * z);
       beta[j] = a;
       sum = sum + a;
       if (dalpha) {

@@ -82,11 +82,24 @@ enum class ActorOutput {
   kIdentity,       ///< s = identity: u = A_u + n (the linear case of 4.1)
 };
 
+/// Where the exploration noise enters (section 4, "Exploration strategy").
+enum class NoisePlacement {
+  /// u = s_u(z + n), as printed in (3.11, 3.12, D.5, D.6). With the pendulum's quadratic cost,
+  /// s_u(z) = z/(2R) multiplies the noise by 1/(2R) = 10: a torque noise of up to 20 N·m whose
+  /// control cost R u² drives V far below V0, which keeps σ at its maximum (seen: V ≈ -15 after
+  /// 100 trials, no swing-up).
+  kInsideOutput,
+  /// u = s_u(z) + n: σ is the size of the perturbation of the action itself (torque [N·m],
+  /// disturbance [rad/s²]). The same as kInsideOutput for identity outputs (4.1).
+  kOnAction,
+};
+
 /// Settings of a learner. Defaults are the paper's pendulum settings of 4.2.1.
 struct LearnerSettings {
   Scheme scheme = Scheme::kValueGradientRobust;
   InputGain input_gain = InputGain::kLearnedModel;
   ActorOutput actor_output = ActorOutput::kGreedyInverse;
+  NoisePlacement noise = NoisePlacement::kOnAction;
   double dt = kPaperTimeStep;  ///< Δt of plant and learning [s]
   double tau = 1.5;            ///< τ, time constant of evaluation (3.2) [s]
   double kappa = 0.1;          ///< κ, eligibility-trace time constant (3.10) [s]
@@ -279,7 +292,16 @@ class Learner {
         sum_abs_td += std::abs(td);
         ++learn_steps;
         update_critic(phi_, td, decay);
-        if (!is_value_gradient(s_.scheme)) update_actors(td, nu, nw);
+        if (!is_value_gradient(s_.scheme)) {
+          // (3.13, 3.14) correlate δ with the perturbation of the actor's output A(x) before
+          // s_u. With the noise on the action that is s_u⁻¹(u) - A(x), not the action noise.
+          if (s_.noise == NoisePlacement::kOnAction) {
+            for (int i = 0; i < m; ++i) nu[i] = actor_input_u(i, u[i]) - actor_->value(psi_u_, i);
+            if (s_.scheme == Scheme::kActorDisturberCritic)
+              for (int j = 0; j < l; ++j) nw[j] = actor_input_w(j, w[j]) - disturber_->value(psi_w_, j);
+          }
+          update_actors(td, nu, nw);
+        }
         std::swap(phi_, phi_next_);
       } else {
         critic_.features(next.data(), &phi_);
@@ -349,17 +371,37 @@ class Learner {
       const Eigen::Matrix<double, n, m> gu =
           (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
       for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
-        (*u)[i] = task_.control_cost[i].greedy(gu.col(i).dot(dv) + nu[i]);
+        (*u)[i] = with_noise(gu.col(i).dot(dv), nu[i],
+                             [&](double z) { return task_.control_cost[i].greedy(z); });
       for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
-        (*w)[j] = robust ? task_.disturbance_cost[j].greedy(-gains_.dfdw.col(j).dot(dv) + nw[j]) : 0.0;
+        (*w)[j] = robust ? with_noise(-gains_.dfdw.col(j).dot(dv), nw[j],
+                                      [&](double z) { return task_.disturbance_cost[j].greedy(z); })
+                         : 0.0;
     } else {
       actor_->features(x.data(), &psi_u_);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
-        (*u)[i] = actor_output_u(i, actor_->value(psi_u_, i) + nu[i]);
+        (*u)[i] = with_noise(actor_->value(psi_u_, i), nu[i],
+                             [&](double z) { return actor_output_u(i, z); });
       if (robust) disturber_->features(x.data(), &psi_w_);
       for (int j = 0; j < l; ++j)  // (3.12, D.4)
-        (*w)[j] = robust ? actor_output_w(j, disturber_->value(psi_w_, j) + nw[j]) : 0.0;
+        (*w)[j] = robust ? with_noise(disturber_->value(psi_w_, j), nw[j],
+                                      [&](double z) { return actor_output_w(j, z); })
+                         : 0.0;
     }
+  }
+
+  // s(z + n) or s(z) + n, as settings().noise says.
+  template <class Output>
+  double with_noise(double z, double noise, const Output& s) const {
+    return s_.noise == NoisePlacement::kInsideOutput ? s(z + noise) : s(z) + noise;
+  }
+
+  // s_u⁻¹ and s_w⁻¹: the cost derivative S' (Ω') for greedy-inverse outputs, else identity.
+  double actor_input_u(int i, double a) const {
+    return s_.actor_output == ActorOutput::kIdentity ? a : task_.control_cost[i].derivative(a);
+  }
+  double actor_input_w(int j, double a) const {
+    return s_.actor_output == ActorOutput::kIdentity ? a : task_.disturbance_cost[j].derivative(a);
   }
 
   double actor_output_u(int i, double z) const {
