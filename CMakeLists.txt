@@ -25,12 +25,13 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(NLopt 2.6 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 
 if(RRL_BUILD_EXPERIMENTS)
   find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(experiments)
 endif()
 

@@ -180,7 +180,8 @@ def draw(adc, vg, exact, facts, png):
         ax.yaxis.set_major_locator(FixedLocator(ticks))
         ax.yaxis.set_major_formatter(ScalarFormatter())
         ax.yaxis.set_minor_formatter(NullFormatter())
-        finish(ax, title, "value-function parameter $p_{ij}$\n($V=-x^\\top Px+c$, symlog scale)", data)
+        finish(ax, title, "value-function parameter $p_{ij}$\n($V=-x^\\top Px+c$, symlog scale)", data,
+               loc="lower right")
 
     fig, axes = plt.subplots(2, 2, figsize=(12.5, 9.0))
     (ax_a, ax_b), (ax_c, ax_d) = axes
@@ -197,10 +198,11 @@ def draw(adc, vg, exact, facts, png):
     gains += [v for _, _, v in gain_specs]
     lo, hi = min(gains), max(gains)
     pad = 0.08 * (hi - lo if hi > lo else 1.0)
-    ax_b.set_ylim(lo - pad, hi + pad)
+    # Free band below the curves for the legend, whatever the learning curves do.
+    ax_b.set_ylim(lo - pad - 0.42 * (hi - lo), hi + pad)
     finish(ax_b, "(B) the actor ($u=K_u x$) and the disturber ($w=K_w x$)",
            "policy gain (actor $K_u$, disturber $K_w$)", adc,
-           loc="center right", bbox_to_anchor=(1.0, 0.275), ncol=2, fontsize=8)
+           loc="lower center", ncol=2, fontsize=8)
 
     p_panel(ax_c, vg, "(C) estimated value function, value-gradient robust policy")
 

@@ -5,3 +5,5 @@ function(rrl_add_experiment name)
 endfunction()
 
 rrl_add_experiment(linear_hinf)
+rrl_add_experiment(pendulum_swingup)
+rrl_add_experiment(evaluate)

@@ -18,3 +18,4 @@ rrl_add_test(hinf_test)
 add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/install_consumer)
+rrl_add_test(learner_test)

@@ -261,6 +261,7 @@ class Learner {
     TrialResult result;
     double sum_abs_td = 0.0;
     int learn_steps = 0;
+    int up_steps = 0;
     for (int k = 0; k < steps; ++k) {
       Control u;
       Disturbance w;
@@ -309,7 +310,8 @@ class Learner {
       x = next;
       v = critic_.value(phi_);
       result.duration = (k + 1) * dt;
-      if (task_.up(x)) result.t_up += dt;
+      if (task_.up(x)) ++up_steps;
+      result.t_up = up_steps * dt;
       if (task_.failed(x)) {
         result.failed = true;
         if (learn) {

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "rrl/approx/ngnet.h"
+#include "rrl/learn/learner.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/reward/costs.h"
 #include "rrl/task/task.h"
@@ -32,6 +34,8 @@ struct PendulumSwingUp {
   double up_angle = kPi / 4;
   double terminal_reward = -2.0;
   double terminal_duration = 0.5;
+  double success_time = 5.0;  ///< a test trial succeeds when t_up > success_time (4.2.3)
+  double test_angle = 5 * kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
 
   double gamma() const { return std::sqrt(disturbance_cost[0].weight); }
   void set_gamma(double g) { disturbance_cost[0].weight = g * g; }
@@ -44,6 +48,37 @@ struct PendulumSwingUp {
     std::uniform_real_distribution<double> u(-kPi, kPi);
     return Eigen::Vector2d(u(rng), 0.0);
   }
+  /// The state at rest at angle theta0 (Fig. 7 and Table 1 start from 5π/6).
+  Eigen::Vector2d start_at(double theta0) const { return Eigen::Vector2d(theta0, 0.0); }
+
+  /// 21×21 bases over (θ, θ̇) (4.2): θ periodic, 21 centres over [-π, π); θ̇ over [-2π, 2π].
+  /// (The paper gives the counts only; the θ̇ range covers the speeds of a swing-up, ~ 2√(g/l).)
+  static std::vector<Axis> value_grid() {
+    return {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
+  }
+  /// 4×4×2 bases over (θ, θ̇, u) for the dynamics model (4.2): θ periodic, θ̇ over [-2π, 2π], u
+  /// over [-10, 10] N·m. With two centres on u the model is a sigmoid in u, near-linear over
+  /// |u| < 10 (slope set by the spacing): the range covers the torques the learners use.
+  static std::vector<Axis> model_grid() {
+    return {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10.0, 10.0, 2, false}};
+  }
+  /// The learning settings of 4.2.1 for a scheme (LearnerSettings' defaults are these), with
+  /// the noise on the action (learner.h, NoisePlacement).
+  static LearnerSettings paper_settings(Scheme scheme) {
+    LearnerSettings s;
+    s.scheme = scheme;
+    return s;
+  }
+  /// γ of 4.2.1: 0.45 for the actor-disturber-critic, 0.25 for the value-gradient policy, ∞ for
+  /// the standard schemes.
+  static double paper_gamma(Scheme scheme) {
+    switch (scheme) {
+      case Scheme::kActorDisturberCritic: return 0.45;
+      case Scheme::kValueGradientRobust: return 0.25;
+      default: return std::numeric_limits<double>::infinity();
+    }
+  }
+
   void validate() const {
     validate_parameters(plant);
     control_cost[0].validate();

@@ -1,0 +1,87 @@
+// evaluate: runs a saved controller greedily (no exploration noise, no disturber, no learning)
+// on its plant with parameters changed by --set, from rest at --theta0, and prints one JSON
+// object: t_up, success (t_up > the task's success time), and what was run.
+//
+//   evaluate --controller FILE [--set NAME=VALUE]... [--theta0 RAD] [--duration S] [--trace F.csv]
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "cli.h"
+#include "rrl/io/controller.h"
+#include "rrl/task/pendulum_swing_up.h"
+#include "swing_up_main.h"
+
+namespace {
+
+struct EvaluateOptions {
+  std::string controller;
+  std::vector<std::string> set;
+  double theta0 = std::nan("");
+  double duration = 0.0;
+  std::string trace;
+};
+
+template <class Task>
+int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
+  auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
+  Task& task = learner.task();
+  rrl::cli::apply_sets(task.plant, o.set);
+  if (o.duration > 0) task.trial_duration = o.duration;
+  const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
+  std::string csv;
+  typename rrl::NGnetLearner<Task>::Observer observer;
+  if (!o.trace.empty()) {
+    csv = "t";
+    for (const char* name : Task::Plant::state_names()) csv += std::string(",") + name;
+    for (int i = 0; i < Task::Plant::kControls; ++i) csv += ",u" + std::to_string(i);
+    csv += "\n";
+    auto x0 = task.start_at(theta0);
+    csv += "0";
+    for (int i = 0; i < x0.size(); ++i) csv += "," + rrl::cli::format_double(x0[i]);
+    for (int i = 0; i < Task::Plant::kControls; ++i) csv += ",";
+    csv += "\n";
+    observer = [&](double t, const auto& x, const auto& u, const auto&) {
+      csv += rrl::cli::format_double(t);
+      for (int i = 0; i < x.size(); ++i) csv += "," + rrl::cli::format_double(x[i]);
+      for (int i = 0; i < u.size(); ++i) csv += "," + rrl::cli::format_double(u[i]);
+      csv += "\n";
+    };
+  }
+  const rrl::TrialResult r = learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
+  if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
+  nlohmann::json out = {{"controller", o.controller},
+                        {"task", Task::kName},
+                        {"scheme", rrl::scheme_name(learner.settings().scheme)},
+                        {"parameters", rrl::io::parameters_to_json(task.plant)},
+                        {"theta0", theta0},
+                        {"duration", task.trial_duration},
+                        {"t_up", r.t_up},
+                        {"failed", r.failed},
+                        {"success", r.t_up > task.success_time}};
+  std::printf("%s\n", out.dump().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run a saved controller greedily and report t_up", "evaluate"};
+  EvaluateOptions o;
+  app.add_option("--controller", o.controller, "controller file (controller-<k>.json)")->required();
+  app.add_option("--set", o.set, "plant parameter NAME=VALUE (repeatable)");
+  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
+      ->check(CLI::Range(-1e3, 1e3));
+  app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
+      ->check(rrl::cli::positive_number());
+  app.add_option("--trace", o.trace, "write t, the state and u of every step to this CSV");
+  return rrl::cli::run(app, argc, argv, [&] {
+    const nlohmann::json file =
+        rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
+    const std::string task = rrl::io::controller_task(file, o.controller);
+    if (task == rrl::PendulumSwingUp::kName) return evaluate<rrl::PendulumSwingUp>(file, o);
+    throw std::invalid_argument(o.controller + ": unknown task " + task);
+  });
+}

@@ -1,0 +1,38 @@
+// pendulum_swingup: section 4.2 (Figs. 4-6). Learns K independent swing-up controllers of one
+// scheme on the pendulum, writes their learning curves, summary.json, controller-<k>.json, and
+// the value function, actor and disturber of controller 0 sampled on a grid (surface.csv).
+
+#include "rrl/task/pendulum_swing_up.h"
+#include "swing_up_main.h"
+
+namespace {
+
+// V, the greedy control and the scheme's disturbance on a 61×61 grid over (θ, θ̇) (Figs. 5, 6).
+void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp>>& controllers,
+                   const std::string& out) {
+  auto learner = *controllers[0].learner;  // a copy: sampling moves its feature buffers
+  std::string csv = "theta,theta_dot,V,u,w\n";
+  constexpr int kPoints = 61;
+  for (int i = 0; i < kPoints; ++i)
+    for (int j = 0; j < kPoints; ++j) {
+      const double theta = -rrl::kPi + 2 * rrl::kPi * i / (kPoints - 1);
+      const double rate = -2 * rrl::kPi + 4 * rrl::kPi * j / (kPoints - 1);
+      const Eigen::Vector2d x(theta, rate);
+      const auto [u, w] = learner.greedy_action(x);
+      csv += rrl::cli::format_double(theta) + "," + rrl::cli::format_double(rate) + "," +
+             rrl::cli::format_double(learner.value(x)) + "," + rrl::cli::format_double(u[0]) + "," +
+             rrl::cli::format_double(w[0]) + "\n";
+    }
+  rrl::write_file_atomically(out + "/surface.csv", csv);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Pendulum swing-up (section 4.2): learn controllers", "pendulum_swingup"};
+  rrl::cli::SwingUpOptions o;
+  rrl::cli::add_swing_up_options(app, o);
+  return rrl::cli::run(app, argc, argv, [&] {
+    return rrl::cli::run_swing_up<rrl::PendulumSwingUp>("pendulum_swingup", o, write_surface);
+  });
+}

@@ -1,0 +1,185 @@
+#pragma once
+// The program shared by pendulum_swingup and cartpole_swingup: learn K controllers of one scheme
+// on a swing-up task, write the learning curves, a summary and every controller.
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "cli.h"
+#include "rrl/io/controller.h"
+#include "rrl/io/files.h"
+#include "rrl/learn/swing_up.h"
+
+namespace rrl::cli {
+
+/// Prints "name: done/total trials, elapsed, ~left" to stderr at most every two seconds.
+class Progress {
+ public:
+  Progress(std::string name, long total, bool quiet)
+      : name_(std::move(name)), total_(total), quiet_(quiet), start_(Clock::now()), last_(start_) {}
+  void tick() {
+    const long done = ++done_;
+    if (quiet_) return;
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done != total_ && now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double left = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+    std::fprintf(stderr, "%s: %ld/%ld trials, %.0f s elapsed, ~%.0f s left\n", name_.c_str(), done,
+                 total_, elapsed, left);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string name_;
+  long total_;
+  bool quiet_;
+  std::atomic<long> done_{0};
+  Clock::time_point start_, last_;
+  std::mutex mutex_;
+};
+
+inline double mean_of_last(const std::vector<double>& v, int count) {
+  const int n = std::min<int>(count, static_cast<int>(v.size()));
+  double s = 0.0;
+  for (int i = static_cast<int>(v.size()) - n; i < static_cast<int>(v.size()); ++i) s += v[i];
+  return n ? s / n : 0.0;
+}
+
+inline std::string format_double(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+/// Options of a swing-up learning program.
+struct SwingUpOptions {
+  std::string scheme = "vg-robust";
+  double gamma = 0.0;  // 0: the paper's γ for the scheme
+  int trials = 1000;
+  int controllers = 10;
+  std::uint64_t seed = 1;
+  int threads = 0;  // 0: all cores
+  std::string input_gain = "model";
+  std::string out;
+  bool quiet = false;
+  std::vector<std::string> set;
+};
+
+inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
+  app.add_option("--scheme", o.scheme, "adc, ac, vg-robust or vg-standard")
+      ->check(CLI::IsMember({"adc", "ac", "vg-robust", "vg-standard"}));
+  app.add_option("--gamma", o.gamma, "robustness parameter γ (default: the paper's for the scheme)")
+      ->check(positive_number());
+  app.add_option("--trials", o.trials, "learning trials per controller")->check(CLI::PositiveNumber);
+  app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "seed of the first controller");
+  app.add_option("--threads", o.threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--input-gain", o.input_gain, "value-gradient input gain: model (D.9) or exact")
+      ->check(CLI::IsMember({"model", "exact"}));
+  app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
+  app.add_option("--out", o.out, "results folder")->required();
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+}
+
+/// Applies NAME=VALUE assignments to a plant (std::invalid_argument on a bad one).
+template <class Plant>
+void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--set expects NAME=VALUE, got '" + s + "'");
+    const std::string name = s.substr(0, eq), text = s.substr(eq + 1);
+    double value = 0.0;
+    size_t used = 0;
+    try {
+      value = std::stod(text, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value))
+      throw std::invalid_argument("--set " + name + ": '" + text + "' is not a finite number");
+    set_parameter(plant, name, value);
+  }
+}
+
+/// Learns and writes everything; `extra(controllers, out)` may add task-specific files.
+template <class Task, class Extra>
+int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
+  const Scheme scheme = parse_scheme(o.scheme);
+  Task task;
+  apply_sets(task.plant, o.set);
+  const double gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
+  if (is_robust(scheme) && std::isinf(gamma))
+    throw std::invalid_argument("--gamma must be finite for a robust scheme");
+  task.set_gamma(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+  task.validate();
+  LearnerSettings settings = Task::paper_settings(scheme);
+  settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  make_directories(o.out);
+
+  Progress progress(program + " " + o.scheme, static_cast<long>(o.trials) * o.controllers, o.quiet);
+  const auto controllers = learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads,
+                                             [&](int, int) { progress.tick(); });
+
+  nlohmann::json summary;
+  summary["program"] = program;
+  summary["task"] = Task::kName;
+  summary["scheme"] = o.scheme;
+  summary["gamma"] = io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+  summary["input_gain"] = is_value_gradient(scheme) ? o.input_gain : "none";
+  summary["trials"] = o.trials;
+  summary["controllers"] = o.controllers;
+  summary["seed"] = o.seed;
+  summary["parameters"] = io::parameters_to_json(task.plant);
+  summary["settings"] = io::to_json(settings);
+  nlohmann::json per = nlohmann::json::array();
+  double sum_last = 0.0;
+  std::string csv = "trial";
+  for (int k = 0; k < o.controllers; ++k) csv += ",c" + std::to_string(k);
+  csv += ",mean\n";
+  for (int t = 0; t < o.trials; ++t) {
+    csv += std::to_string(t + 1);
+    double s = 0.0;
+    for (const auto& c : controllers) {
+      csv += "," + format_double(c.t_up[t]);
+      s += c.t_up[t];
+    }
+    csv += "," + format_double(s / o.controllers) + "\n";
+  }
+  for (int k = 0; k < o.controllers; ++k) {
+    const auto& c = controllers[k];
+    const double last = mean_of_last(c.t_up, 100);
+    sum_last += last;
+    int failures = 0;
+    for (bool f : c.failed) failures += f;
+    per.push_back({{"index", k}, {"seed", c.seed}, {"mean_t_up_last_100", last}, {"failures", failures},
+                   {"t_up", c.t_up}});
+  }
+  summary["mean_t_up_last_100"] = sum_last / o.controllers;
+  summary["per_controller"] = per;
+  // Everything is computed before anything is written; each file is written atomically.
+  for (int k = 0; k < o.controllers; ++k)
+    write_file_atomically(o.out + "/controller-" + std::to_string(k) + ".json",
+                          io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+  write_file_atomically(o.out + "/learning_curves.csv", csv);
+  extra(controllers, o.out);
+  write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+  std::printf("%s %s: mean t_up over the last 100 trials %.2f s (%d controllers, %d trials)\n",
+              program.c_str(), o.scheme.c_str(), sum_last / o.controllers, o.controllers, o.trials);
+  return 0;
+}
+
+}  // namespace rrl::cli

@@ -1,0 +1,106 @@
+#pragma once
+/// \file
+/// Controller files: everything needed to run a learned controller again (task and plant with
+/// their parameters, costs, scheme and settings, every network's grid and weights), as JSON.
+/// The reader checks every field and rejects a file for another task, or a truncated or corrupt
+/// one, with a one-line std::invalid_argument.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "rrl/io/files.h"
+#include "rrl/io/json.h"
+#include "rrl/learn/swing_up.h"
+
+namespace rrl::io {
+
+inline constexpr const char* kControllerFormat = "rrl-controller";
+inline constexpr int kControllerVersion = 1;
+
+template <class Task>
+json controller_to_json(const NGnetLearner<Task>& learner, std::uint64_t seed) {
+  const Task& task = learner.task();
+  json j;
+  j["format"] = kControllerFormat;
+  j["version"] = kControllerVersion;
+  j["task"] = Task::kName;
+  j["plant"] = Task::Plant::kName;
+  j["parameters"] = parameters_to_json(task.plant);
+  json cc = json::array(), dc = json::array();
+  for (const auto& c : task.control_cost) cc.push_back(to_json(c));
+  for (const auto& c : task.disturbance_cost) dc.push_back(to_json(c));
+  j["control_cost"] = cc;
+  j["disturbance_cost"] = dc;
+  j["settings"] = to_json(learner.settings());
+  j["seed"] = seed;
+  j["critic"] = to_json(learner.critic());
+  j["actor"] = learner.actor() ? to_json(*learner.actor()) : json(nullptr);
+  j["disturber"] = learner.disturber() ? to_json(*learner.disturber()) : json(nullptr);
+  j["model"] = learner.model() ? to_json(*learner.model()) : json(nullptr);
+  return j;
+}
+
+/// The task name a controller file is for (checks the format first).
+inline std::string controller_task(const json& j, const std::string& where) {
+  if (!j.is_object()) bad(where, "not a controller file (expected a JSON object)");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"] != kControllerFormat)
+    bad(where, "not a controller file (no \"format\": \"rrl-controller\")");
+  if (integer(j, "version", where) != kControllerVersion)
+    bad(where, "unsupported controller version");
+  return string(j, "task", where);
+}
+
+/// Parses a controller file's text (throws std::invalid_argument naming `where` on any error).
+inline json parse_controller_text(const std::string& text, const std::string& where) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error&) {
+    bad(where, "not valid JSON (truncated or corrupt file?)");
+  }
+}
+
+/// Rebuilds the learner of a controller file for task type Task.
+template <class Task>
+NGnetLearner<Task> controller_from_json(const json& j, const std::string& where) {
+  using Plant = typename Task::Plant;
+  const std::string task_name = controller_task(j, where);
+  if (task_name != Task::kName)
+    bad(where, "controller is for task " + task_name + ", not " + Task::kName);
+  if (string(j, "plant", where) != Plant::kName) bad(where, "controller is for another plant");
+  Task task;
+  parameters_from_json(member(j, "parameters", where), &task.plant, where + ".parameters");
+  const json& cc = member(j, "control_cost", where);
+  const json& dc = member(j, "disturbance_cost", where);
+  if (!cc.is_array() || cc.size() != task.control_cost.size()) bad(where, "bad \"control_cost\"");
+  if (!dc.is_array() || dc.size() != task.disturbance_cost.size()) bad(where, "bad \"disturbance_cost\"");
+  for (size_t i = 0; i < cc.size(); ++i) from_json_checked(cc[i], &task.control_cost[i], where + ".control_cost");
+  for (size_t i = 0; i < dc.size(); ++i)
+    from_json_checked(dc[i], &task.disturbance_cost[i], where + ".disturbance_cost");
+  const LearnerSettings settings = settings_from_json(member(j, "settings", where), where + ".settings");
+  const json& seed_json = member(j, "seed", where);
+  if (!seed_json.is_number_unsigned() && !seed_json.is_number_integer()) bad(where, "bad \"seed\"");
+  auto optional_net = [&](const char* key) -> std::optional<NGnet> {
+    const json& v = member(j, key, where);
+    if (v.is_null()) return std::nullopt;
+    return ngnet_from_json(v, where + "." + key);
+  };
+  NGnet critic = ngnet_from_json(member(j, "critic", where), where + ".critic");
+  auto actor = optional_net("actor");
+  auto disturber = optional_net("disturber");
+  auto model = optional_net("model");
+  // Learner's constructor checks the shapes against the plant and the scheme.
+  try {
+    return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor), std::move(disturber),
+                              std::move(model), seed_json.get<std::uint64_t>());
+  } catch (const std::invalid_argument& e) {
+    bad(where, e.what());
+  }
+}
+
+template <class Task>
+NGnetLearner<Task> load_controller(const std::string& path) {
+  return controller_from_json<Task>(parse_controller_text(read_file(path), path), path);
+}
+
+}  // namespace rrl::io

@@ -1,0 +1,198 @@
+#pragma once
+/// \file
+/// JSON forms of rrl's objects (NGnet, costs, learner settings, plant parameters), with readers
+/// that check everything they read and say what is wrong in one line (std::invalid_argument).
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "rrl/approx/ngnet.h"
+#include "rrl/learn/learner.h"
+#include "rrl/plant/parameters.h"
+#include "rrl/reward/costs.h"
+
+namespace rrl::io {
+
+using nlohmann::json;
+
+/// Throws std::invalid_argument("<where>: <what>").
+[[noreturn]] inline void bad(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+/// The member `key` of object `j`, which must exist.
+inline const json& member(const json& j, const char* key, const std::string& where) {
+  if (!j.is_object()) bad(where, "expected an object");
+  const auto it = j.find(key);
+  if (it == j.end()) bad(where, std::string("missing \"") + key + "\"");
+  return *it;
+}
+/// A finite number.
+inline double number(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_number()) bad(where, std::string("\"") + key + "\" must be a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) bad(where, std::string("\"") + key + "\" must be finite");
+  return d;
+}
+/// A number that may be +infinity, written as the string "inf".
+inline double number_or_inf(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
+  return number(j, key, where);
+}
+inline json inf_or_number(double v) { return std::isinf(v) ? json("inf") : json(v); }
+inline int integer(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_number_integer()) bad(where, std::string("\"") + key + "\" must be an integer");
+  return v.get<int>();
+}
+inline std::string string(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_string()) bad(where, std::string("\"") + key + "\" must be a string");
+  return v.get<std::string>();
+}
+inline bool boolean(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_boolean()) bad(where, std::string("\"") + key + "\" must be true or false");
+  return v.get<bool>();
+}
+
+// ---- NGnet ----
+inline json to_json(const NGnet& net) {
+  json axes = json::array();
+  for (const Axis& a : net.axes())
+    axes.push_back({{"lo", a.lo}, {"hi", a.hi}, {"count", a.count}, {"periodic", a.periodic}});
+  json weights = json::array();
+  for (int o = 0; o < net.outputs(); ++o) {
+    json row = json::array();
+    for (int k = 0; k < net.size(); ++k) row.push_back(net.weights()(o, k));
+    weights.push_back(std::move(row));
+  }
+  return {{"axes", axes}, {"window_radius", net.window_radius()}, {"weights", weights}};
+}
+
+inline NGnet ngnet_from_json(const json& j, const std::string& where) {
+  const json& axes_json = member(j, "axes", where);
+  if (!axes_json.is_array() || axes_json.empty()) bad(where, "\"axes\" must be a non-empty array");
+  std::vector<Axis> axes;
+  for (size_t d = 0; d < axes_json.size(); ++d) {
+    const std::string w = where + ".axes[" + std::to_string(d) + "]";
+    Axis a{number(axes_json[d], "lo", w), number(axes_json[d], "hi", w),
+           integer(axes_json[d], "count", w), boolean(axes_json[d], "periodic", w)};
+    if (a.count < 1) bad(w, "grid size must be >= 1");
+    if (!(a.hi > a.lo)) bad(w, "needs lo < hi");
+    axes.push_back(a);
+  }
+  if (axes.size() > static_cast<size_t>(NGnet::kMaxDims)) bad(where, "too many axes");
+  double bases = 1;
+  for (const Axis& a : axes) bases *= a.count;
+  if (bases > 5e7) bad(where, "grid too large");
+  const int radius = integer(j, "window_radius", where);
+  if (radius < 0) bad(where, "\"window_radius\" must be >= 0");
+  const json& w = member(j, "weights", where);
+  if (!w.is_array() || w.empty()) bad(where, "\"weights\" must be a non-empty array of rows");
+  NGnet net(axes, static_cast<int>(w.size()), radius);
+  for (size_t o = 0; o < w.size(); ++o) {
+    if (!w[o].is_array() || static_cast<int>(w[o].size()) != net.size())
+      bad(where, "weight row " + std::to_string(o) + " must hold " + std::to_string(net.size()) +
+                     " numbers");
+    for (int k = 0; k < net.size(); ++k) {
+      if (!w[o][k].is_number()) bad(where, "weights must be numbers");
+      const double v = w[o][k].get<double>();
+      if (!std::isfinite(v)) bad(where, "weights must be finite");
+      net.weights()(o, k) = v;
+    }
+  }
+  return net;
+}
+
+// ---- costs ----
+inline json to_json(const QuadraticCost& c) { return {{"type", "quadratic"}, {"weight", inf_or_number(c.weight)}}; }
+inline json to_json(const SaturatingCost& c) {
+  return {{"type", "saturating"}, {"scale", c.scale}, {"maximum", c.maximum}};
+}
+inline void from_json_checked(const json& j, QuadraticCost* c, const std::string& where) {
+  if (string(j, "type", where) != "quadratic") bad(where, "expected a quadratic cost");
+  c->weight = number_or_inf(j, "weight", where);
+  if (!(c->weight > 0)) bad(where, "cost weight must be > 0");
+}
+inline void from_json_checked(const json& j, SaturatingCost* c, const std::string& where) {
+  if (string(j, "type", where) != "saturating") bad(where, "expected a saturating cost");
+  c->scale = number(j, "scale", where);
+  c->maximum = number(j, "maximum", where);
+  if (!(c->scale > 0 && c->maximum > 0)) bad(where, "cost scale and maximum must be > 0");
+}
+
+// ---- plant parameters, by name ----
+template <class Plant>
+json parameters_to_json(const Plant& plant) {
+  json j = json::object();
+  for (const auto& p : Plant::parameters()) j[p.name] = plant.*(p.field);
+  return j;
+}
+template <class Plant>
+void parameters_from_json(const json& j, Plant* plant, const std::string& where) {
+  if (!j.is_object()) bad(where, "expected an object of parameters");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!it->is_number()) bad(where, "parameter " + it.key() + " must be a number");
+    try {
+      set_parameter(*plant, it.key(), it->get<double>());
+    } catch (const std::invalid_argument& e) {
+      bad(where, e.what());
+    }
+  }
+}
+
+// ---- learner settings ----
+inline json to_json(const LearnerSettings& s) {
+  return {{"scheme", scheme_name(s.scheme)},
+          {"input_gain", s.input_gain == InputGain::kExact ? "exact" : "model"},
+          {"actor_output", s.actor_output == ActorOutput::kIdentity ? "identity" : "greedy_inverse"},
+          {"noise", s.noise == NoisePlacement::kOnAction ? "on_action" : "inside_output"},
+          {"dt", s.dt}, {"tau", s.tau}, {"kappa", s.kappa}, {"eta", s.eta}, {"eta_u", s.eta_u},
+          {"eta_w", s.eta_w}, {"eta_model", s.eta_model}, {"tau_n", s.tau_n},
+          {"sigma_u", s.sigma_u}, {"sigma_w", s.sigma_w}, {"modulate_noise", s.modulate_noise},
+          {"v0", s.v0}, {"v1", s.v1}};
+}
+inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
+  LearnerSettings s;
+  try {
+    s.scheme = parse_scheme(string(j, "scheme", where));
+  } catch (const std::invalid_argument& e) {
+    bad(where, e.what());
+  }
+  const std::string gain = string(j, "input_gain", where);
+  if (gain != "exact" && gain != "model") bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
+  s.input_gain = gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
+  const std::string out = string(j, "actor_output", where);
+  if (out != "identity" && out != "greedy_inverse") bad(where, "bad \"actor_output\"");
+  s.actor_output = out == "identity" ? ActorOutput::kIdentity : ActorOutput::kGreedyInverse;
+  const std::string noise = string(j, "noise", where);
+  if (noise != "on_action" && noise != "inside_output") bad(where, "bad \"noise\"");
+  s.noise = noise == "on_action" ? NoisePlacement::kOnAction : NoisePlacement::kInsideOutput;
+  s.dt = number(j, "dt", where);
+  s.tau = number(j, "tau", where);
+  s.kappa = number(j, "kappa", where);
+  s.eta = number(j, "eta", where);
+  s.eta_u = number(j, "eta_u", where);
+  s.eta_w = number(j, "eta_w", where);
+  s.eta_model = number(j, "eta_model", where);
+  s.tau_n = number(j, "tau_n", where);
+  s.sigma_u = number(j, "sigma_u", where);
+  s.sigma_w = number(j, "sigma_w", where);
+  s.modulate_noise = boolean(j, "modulate_noise", where);
+  s.v0 = number(j, "v0", where);
+  s.v1 = number(j, "v1", where);
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    bad(where, e.what());
+  }
+  return s;
+}
+
+}  // namespace rrl::io

@@ -1,0 +1,121 @@
+#pragma once
+/// \file
+/// Learners on normalized Gaussian networks for any task that names its grids (the nonlinear
+/// experiments of sections 4.2 and 4.3, and a user's own plant), and a runner that learns many
+/// independent controllers over threads with results that do not depend on the thread count.
+///
+/// A task used here provides, besides the task concept (task/task.h),
+///   `static std::vector<Axis> value_grid();`  the state grid of critic, actor and disturber
+///   `static std::vector<Axis> model_grid();`  the (x, u) grid of the dynamics model (D.7)
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "rrl/approx/ngnet.h"
+#include "rrl/learn/learner.h"
+
+namespace rrl {
+
+template <class Task>
+using NGnetLearner = Learner<Task, NGnet, NGnet, NGnet>;
+
+/// Truncation window of the state networks: 4 grid cells on each side (per-axis neglected mass
+/// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/ngnet_test.cc).
+inline constexpr int kDefaultWindowRadius = 4;
+
+/// A fresh learner with zero weights (4.2.1: v = 0, v^u = 0, v^w = 0, v^M = 0).
+template <class Task>
+NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& settings,
+                                      std::uint64_t seed, int window_radius = kDefaultWindowRadius) {
+  using Plant = typename Task::Plant;
+  task.validate();
+  NGnet critic(Task::value_grid(), 1, window_radius);
+  std::optional<NGnet> actor, disturber, model;
+  if (!is_value_gradient(settings.scheme)) {
+    actor = NGnet(Task::value_grid(), Plant::kControls, window_radius);
+    if (settings.scheme == Scheme::kActorDisturberCritic)
+      disturber = NGnet(Task::value_grid(), Plant::kDisturbances, window_radius);
+  } else if (settings.input_gain == InputGain::kLearnedModel) {
+    model = NGnet(Task::model_grid(), Plant::kStates, NGnet::kDense);
+  }
+  return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor), std::move(disturber),
+                            std::move(model), seed);
+}
+
+/// One learned controller and its learning curve.
+template <class Task>
+struct LearnedController {
+  std::uint64_t seed = 0;
+  std::vector<double> t_up;  ///< t_up of every learning trial [s]
+  std::vector<bool> failed;  ///< whether each trial ended by failure
+  std::optional<NGnetLearner<Task>> learner;
+};
+
+/// Runs `trials` learning trials from the task's initial-state distribution.
+/// `on_trial(trial)` is called after each one (from the learning thread).
+template <class Task>
+void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Task>* out,
+                  const std::function<void(int)>& on_trial = {}) {
+  for (int t = 0; t < trials; ++t) {
+    const auto x0 = learner.task().initial_state(learner.rng());
+    const TrialResult r = learner.run_trial(x0, Mode::kLearn, t);
+    out->t_up.push_back(r.t_up);
+    out->failed.push_back(r.failed);
+    if (on_trial) on_trial(t);
+  }
+}
+
+/// Runs `count` jobs over `threads` threads; job i gets index i. Exceptions are rethrown (the
+/// first one by index) after all threads finish.
+inline void parallel_for(int count, int threads, const std::function<void(int)>& job) {
+  threads = std::max(1, std::min(threads, count));
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(count);
+  auto worker = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        job(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+/// Learns `count` independent controllers with seeds seed, seed + 1, ... over `threads` threads.
+/// Each controller depends on its seed only, so the results are identical for any thread count.
+/// `on_trial(controller, trial)` may be called from several threads at once.
+template <class Task>
+std::vector<LearnedController<Task>> learn_controllers(
+    const Task& task, const LearnerSettings& settings, int trials, int count, std::uint64_t seed,
+    int threads, const std::function<void(int, int)>& on_trial = {},
+    int window_radius = kDefaultWindowRadius) {
+  if (trials < 1) throw std::invalid_argument("trials must be >= 1");
+  if (count < 1) throw std::invalid_argument("controllers must be >= 1");
+  std::vector<LearnedController<Task>> out(count);
+  parallel_for(count, threads, [&](int k) {
+    auto& c = out[k];
+    c.seed = seed + static_cast<std::uint64_t>(k);
+    c.learner.emplace(make_ngnet_learner(task, settings, c.seed, window_radius));
+    c.t_up.reserve(trials);
+    learn_trials(*c.learner, trials, &c, [&](int t) {
+      if (on_trial) on_trial(k, t);
+    });
+  });
+  return out;
+}
+
+}  // namespace rrl

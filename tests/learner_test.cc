@@ -1,0 +1,147 @@
+// Learners: short runs that check real properties of the TD critic, the policies and the model.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rrl/io/controller.h"
+#include "rrl/learn/linear_case.h"
+#include "rrl/learn/swing_up.h"
+#include "rrl/task/pendulum_swing_up.h"
+
+namespace rrl {
+namespace {
+
+double MeanAbsTd(LinearLearner& learner, const LinearBalance& task, int trials) {
+  double s = 0.0;
+  for (int t = 0; t < trials; ++t) s += learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t).mean_abs_td;
+  return s / trials;
+}
+
+TEST(TdCritic, ErrorShrinksOnAFixedPolicy) {
+  // The analytic H∞ actor and disturber held fixed (η_u = η_w = 0) with the paper's exploration
+  // noise: only the critic learns (3.9, 3.10). Its mean |δ| must fall (the noise keeps a floor
+  // under it) and its P must reach the analytic P, the value of that policy, to 3%.
+  LinearBalance task;
+  LinearCaseOptions options;
+  LinearLearner learner = make_linear_adc(task, options, 7);
+  const auto exact = hinf::solve_game_riccati(linear_game(task, 1.0));
+  LearnerSettings s = learner.settings();
+  s.eta_u = s.eta_w = 0.0;
+  LinearMap actor(2, 1), disturber(2, 1);
+  actor.weights() = exact.K_u;
+  disturber.weights() = exact.K_w;
+  LinearLearner fixed(task, s, learner.critic(), actor, disturber, std::nullopt, 7);
+  const double first = MeanAbsTd(fixed, task, 20);
+  MeanAbsTd(fixed, task, 5000);
+  const double later = MeanAbsTd(fixed, task, 500);
+  EXPECT_LT(later, 0.7 * first) << "first " << first << " later " << later;
+  const Eigen::MatrixXd P = fixed.critic().P();
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(P(i, j), exact.P(i, j), 0.03 * exact.P(i, j)) << i << j;
+}
+
+TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
+  // u = (1/2R) ∂f/∂u' ∂V/∂x' (4.8) with ∂f/∂u = (0, 1/ml²): u has the sign of ∂V/∂θ̇, and w
+  // (4.9) the opposite sign, on a critic with random weights.
+  PendulumSwingUp task;
+  task.set_gamma(0.25);
+  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust);
+  settings.input_gain = InputGain::kExact;
+  auto learner = make_ngnet_learner(task, settings, 3);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
+  auto f = learner.critic().make_features();
+  int checked = 0;
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector2d x(3 * n(rng), 2 * n(rng));
+    learner.critic().features(x.data(), &f);
+    double grad[2];
+    learner.critic().gradient(f, grad);
+    const auto [u, w] = learner.greedy_action(x);
+    if (std::abs(grad[1]) < 1e-6) continue;
+    EXPECT_GT(u[0] * grad[1], 0.0);
+    EXPECT_LT(w[0] * grad[1], 0.0);
+    EXPECT_NEAR(u[0], grad[1] / (2 * 0.05), 1e-9);          // (4.8) with m = l = 1
+    EXPECT_NEAR(w[0], -grad[1] / (2 * 0.25 * 0.25), 1e-9);  // (4.9)
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
+  // A 4×4×2 model learned online (D.8) during 400 trials of the standard value-gradient learner
+  // on a pendulum with m = 1.5, l = 1: ∂f̂/∂u at u = 0 (D.9, through Jets) must approach
+  // (0, 1/(m l²)) = (0, 0.667) over the visited states: within 15% at the bottom, the top and
+  // on the way. (With two centres on u the model is a sigmoid in u: fitted to a linear gain
+  // over the torques used, its slope at u = 0 comes out somewhat steeper than the true gain.)
+  PendulumSwingUp task;
+  task.plant.m = 1.5;
+  task.set_gamma(std::numeric_limits<double>::infinity());
+  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 5);
+  LearnedController<PendulumSwingUp> record;
+  learn_trials(learner, 400, &record);
+  for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(1.0, 2.0)}) {
+    const auto gain = learner.model_input_gain(x);
+    EXPECT_NEAR(gain(1, 0), 1 / 1.5, 0.15 / 1.5) << "at " << x.transpose();
+    EXPECT_NEAR(gain(0, 0), 0.0, 0.05) << "at " << x.transpose();
+  }
+}
+
+TEST(ControllerFile, ReloadsToTheSameActions) {
+  PendulumSwingUp task;
+  task.set_gamma(0.45);
+  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorDisturberCritic), 11);
+  LearnedController<PendulumSwingUp> record;
+  learn_trials(learner, 5, &record);
+  const auto text = io::controller_to_json(learner, 11).dump();
+  auto loaded = io::controller_from_json<PendulumSwingUp>(io::parse_controller_text(text, "mem"), "mem");
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-6, 6);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector2d x(u(rng), u(rng));
+    const auto a = learner.greedy_action(x);
+    const auto b = loaded.greedy_action(x);
+    EXPECT_EQ(a.first[0], b.first[0]);
+    EXPECT_EQ(a.second[0], b.second[0]);
+    EXPECT_EQ(learner.value(x), loaded.value(x));
+  }
+  EXPECT_EQ(io::controller_to_json(loaded, 11).dump(), text);
+}
+
+TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
+  PendulumSwingUp task;
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kActorCritic);
+  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
+                                             std::nullopt, std::nullopt, 1),
+               std::invalid_argument);  // actor-critic without an actor
+  s.kappa = 0.0;
+  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
+  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust);
+  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
+                                             std::nullopt, NGnet(PendulumSwingUp::value_grid(), 2), 1),
+               std::invalid_argument);  // a model over (x) instead of (x, u)
+}
+
+TEST(Learner, DivergenceStopsWithTrialAndStep) {
+  // An absurd critic learning rate makes V explode: the learner must stop with an error naming
+  // the trial and the step, not carry NaN on.
+  PendulumSwingUp task;
+  task.set_gamma(std::numeric_limits<double>::infinity());
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.eta = 1e9;
+  s.input_gain = InputGain::kExact;
+  auto learner = make_ngnet_learner(task, s, 1);
+  try {
+    for (int t = 0; t < 20; ++t) learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
+    FAIL() << "no divergence detected";
+  } catch (const DivergenceError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("trial "), std::string::npos) << what;
+    EXPECT_NE(what.find("step "), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace rrl
