@@ -1,0 +1,230 @@
+// The normalized Gaussian network (appendix D): partition of unity, exact gradient, double/Jet
+// agreement, periodic seam, truncated windows against the dense network.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rrl/approx/ngnet.h"
+#include "rrl/autodiff.h"
+#include "rrl/reward/costs.h"
+
+namespace rrl {
+namespace {
+
+// The paper's grids.
+std::vector<Axis> PendulumValueGrid() {  // 21×21 over (θ, θ̇)
+  return {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
+}
+std::vector<Axis> PendulumModelGrid() {  // 4×4×2 over (θ, θ̇, u)
+  return {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10, 10, 2, false}};
+}
+std::vector<Axis> CartPoleValueGrid() {  // 7×7×21×21 = 21,609
+  return {{-3.6, 3.6, 7, false}, {-3, 3, 7, false}, {-kPi, kPi, 21, true}, {-3 * kPi, 3 * kPi, 21, false}};
+}
+std::vector<Axis> CartPoleModelGrid() {  // 2×2×4×2×4 over (x, v, θ, θ̇, u)
+  return {{-3.6, 3.6, 2, false}, {-3, 3, 2, false}, {-kPi, kPi, 4, true}, {-3 * kPi, 3 * kPi, 2, false},
+          {-20, 20, 4, false}};
+}
+
+Eigen::VectorXd RandomPoint(const std::vector<Axis>& axes, std::mt19937& rng, double overshoot) {
+  Eigen::VectorXd x(axes.size());
+  for (size_t d = 0; d < axes.size(); ++d) {
+    const double span = axes[d].hi - axes[d].lo;
+    std::uniform_real_distribution<double> u(axes[d].lo - overshoot * span, axes[d].hi + overshoot * span);
+    x[d] = u(rng);
+  }
+  return x;
+}
+
+void Randomize(NGnet* net, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int o = 0; o < net->outputs(); ++o)
+    for (int k = 0; k < net->size(); ++k) net->weights()(o, k) = n(rng);
+}
+
+struct Case {
+  const char* name;
+  std::vector<Axis> axes;
+  int size;
+};
+std::vector<Case> PaperGrids() {
+  return {{"21x21", PendulumValueGrid(), 441},
+          {"4x4x2", PendulumModelGrid(), 32},
+          {"7x7x21x21", CartPoleValueGrid(), 21609},
+          {"2x2x4x2x4", CartPoleModelGrid(), 128}};
+}
+
+TEST(NGnet, ServesThePapersGridsAndSumsToOne) {
+  // Σ_k b_k(x) = 1 (D.2) everywhere, inside the box and beyond it; rounding over 21,609 terms
+  // stays below 1e-12.
+  constexpr double kPartitionTolerance = 1e-12;
+  std::mt19937 rng(1);
+  for (const Case& c : PaperGrids()) {
+    NGnet net(c.axes);
+    EXPECT_EQ(net.size(), c.size) << c.name;
+    auto f = net.make_features();
+    for (int t = 0; t < 20; ++t) {
+      const Eigen::VectorXd x = RandomPoint(c.axes, rng, 0.2);
+      net.features(x.data(), &f);
+      EXPECT_EQ(f.active, c.size) << c.name;  // dense: every basis
+      double sum = 0.0;
+      for (int j = 0; j < f.active; ++j) sum += f.b[j];
+      EXPECT_NEAR(sum, 1.0, kPartitionTolerance) << c.name;
+      // and the gradient of the partition of unity is zero
+      for (int d = 0; d < net.dims(); ++d) {
+        double g = 0.0;
+        for (int j = 0; j < f.active; ++j) g += f.db[j * net.dims() + d];
+        EXPECT_NEAR(g, 0.0, 1e-9) << c.name << " dim " << d;
+      }
+    }
+  }
+}
+
+TEST(NGnet, FastPathAgreesWithJetsExactlyInValueAndToRoundingInGradient) {
+  // The value parts are the same operations in the same order: equal bit for bit. The gradient
+  // of the fast path is the analytic chain rule, the Jet one forward-mode: they agree to
+  // rounding, 1e-12 relative to the largest weight times the number of terms.
+  constexpr double kGradientAgreement = 1e-11;
+  std::mt19937 rng(2);
+  for (const Case& c : PaperGrids()) {
+    for (int radius : {NGnet::kDense, 3}) {
+      NGnet net(c.axes, 1, radius);
+      Randomize(&net, rng);
+      auto f = net.make_features();
+      for (int t = 0; t < 10; ++t) {
+        const Eigen::VectorXd x = RandomPoint(c.axes, rng, 0.1);
+        net.features(x.data(), &f);
+        const double v_fast = net.value(f);
+        double v_double;
+        net.evaluate(x.data(), &v_double);
+        EXPECT_EQ(v_fast, v_double) << c.name;
+        std::vector<double> g_fast(net.dims());
+        net.gradient(f, g_fast.data());
+        const int D = net.dims();
+        // Jets of the runtime dimension through a dynamic-size helper
+        using J = ceres::Jet<double, 5>;
+        std::vector<J> xj(D);
+        for (int d = 0; d < D; ++d) xj[d] = J(x[d], d);
+        J out;
+        net.evaluate(xj.data(), &out);
+        EXPECT_EQ(out.a, v_fast) << c.name;
+        for (int d = 0; d < D; ++d)
+          EXPECT_NEAR(out.v[d], g_fast[d], kGradientAgreement * std::max(1.0, std::abs(g_fast[d])))
+              << c.name << " dim " << d;
+      }
+    }
+  }
+}
+
+TEST(NGnet, GradientMatchesCentralDifferences) {
+  // h = 1e-6 against bases of width ≥ 0.3: truncation ~h²/σ³ ≈ 1e-11, rounding ~ε/h ≈ 1e-10.
+  constexpr double kStep = 1e-6;
+  constexpr double kTolerance = 1e-6;
+  std::mt19937 rng(3);
+  for (const Case& c : PaperGrids()) {
+    NGnet net(c.axes, 1, 4);
+    Randomize(&net, rng);
+    auto f = net.make_features();
+    for (int t = 0; t < 10; ++t) {
+      Eigen::VectorXd x = RandomPoint(c.axes, rng, 0.0);
+      net.features(x.data(), &f);
+      std::vector<double> g(net.dims());
+      net.gradient(f, g.data());
+      for (int d = 0; d < net.dims(); ++d) {
+        Eigen::VectorXd xp = x, xm = x;
+        xp[d] += kStep;
+        xm[d] -= kStep;
+        const double fd = (net(xp.data()) - net(xm.data())) / (2 * kStep);
+        EXPECT_NEAR(g[d], fd, kTolerance * std::max(1.0, std::abs(fd))) << c.name << " dim " << d;
+      }
+    }
+  }
+}
+
+TEST(NGnet, PeriodicAxisIsContinuousAcrossTheSeam) {
+  // θ = π - ε and θ = -π + ε are 2ε apart on the circle: V and ∂V/∂x differ by O(ε·max|∂²V|).
+  constexpr double kEpsilon = 1e-9;
+  constexpr double kSeamTolerance = 1e-6;
+  std::mt19937 rng(4);
+  NGnet net(PendulumValueGrid());
+  Randomize(&net, rng);
+  auto fa = net.make_features(), fb = net.make_features();
+  for (double rate : {-5.0, 0.0, 2.0}) {
+    const double a[2] = {kPi - kEpsilon, rate};
+    const double b[2] = {-kPi + kEpsilon, rate};
+    net.features(a, &fa);
+    net.features(b, &fb);
+    EXPECT_NEAR(net.value(fa), net.value(fb), kSeamTolerance);
+    double ga[2], gb[2];
+    net.gradient(fa, ga);
+    net.gradient(fb, gb);
+    EXPECT_NEAR(ga[0], gb[0], kSeamTolerance);
+    EXPECT_NEAR(ga[1], gb[1], kSeamTolerance);
+    // and a whole turn later, the same value (θ is not wrapped by the caller)
+    const double c[2] = {kPi - kEpsilon + 4 * kPi, rate};
+    EXPECT_NEAR(net(c), net.value(fa), 1e-12);
+  }
+}
+
+TEST(NGnet, TruncatedWindowsMatchTheDenseNetwork) {
+  // Neglected per-axis factors are below exp(-(r + 1/2)²) of the nearest: r = 4 gives 1.6e-9 per
+  // axis; with |W| ~ 1 (normal weights) the value and gradient errors stay below 1e-7.
+  constexpr double kWindowTolerance = 1e-7;
+  std::mt19937 rng(5);
+  for (const Case& c : PaperGrids()) {
+    NGnet dense(c.axes, 1, NGnet::kDense);
+    Randomize(&dense, rng);
+    NGnet windowed(c.axes, 1, 4);
+    windowed.weights() = dense.weights();
+    auto fd = dense.make_features(), fw = windowed.make_features();
+    for (int t = 0; t < 20; ++t) {
+      const Eigen::VectorXd x = RandomPoint(c.axes, rng, 0.1);
+      dense.features(x.data(), &fd);
+      windowed.features(x.data(), &fw);
+      EXPECT_NEAR(dense.value(fd), windowed.value(fw), kWindowTolerance) << c.name;
+      std::vector<double> gd(c.axes.size()), gw(c.axes.size());
+      dense.gradient(fd, gd.data());
+      windowed.gradient(fw, gw.data());
+      for (size_t d = 0; d < gd.size(); ++d) EXPECT_NEAR(gd[d], gw[d], kWindowTolerance) << c.name;
+    }
+  }
+  NGnet w(CartPoleValueGrid(), 1, 4);
+  auto f = w.make_features();
+  const double x[4] = {0.1, 0.2, 0.3, 0.4};
+  w.features(x, &f);
+  EXPECT_EQ(f.active, 7 * 7 * 9 * 9);  // 3,969 of 21,609 bases
+}
+
+TEST(NGnet, StaysFiniteFarOutsideTheBox) {
+  // exp(-z²) underflows to 0 beyond z ≈ 27 grid spacings; the activations are scaled by the
+  // nearest basis, so the network stays a partition of unity (it extends like a sigmoid, D.2)
+  // and its gradient vanishes, for any window.
+  for (int radius : {NGnet::kDense, 4}) {
+    NGnet net(PendulumValueGrid(), 1, radius);
+    for (int k = 0; k < net.size(); ++k) net.weights()(0, k) = k % 7;
+    auto f = net.make_features();
+    for (double rate : {-1e3, -60.0, 45.0, 1e6}) {
+      const double x[2] = {0.3, rate};
+      net.features(x, &f);
+      double sum = 0.0;
+      for (int j = 0; j < f.active; ++j) sum += f.b[j];
+      EXPECT_NEAR(sum, 1.0, 1e-12) << rate;
+      double g[2];
+      net.gradient(f, g);
+      EXPECT_TRUE(std::isfinite(net.value(f)) && std::isfinite(g[0]) && std::isfinite(g[1])) << rate;
+      EXPECT_NEAR(g[1], 0.0, 1e-9) << rate;
+    }
+  }
+}
+
+TEST(NGnet, RejectsBadGrids) {
+  EXPECT_THROW(NGnet({{0.0, 1.0, 0, false}}), std::invalid_argument);
+  EXPECT_THROW(NGnet({{1.0, 1.0, 3, false}}), std::invalid_argument);
+  EXPECT_THROW(NGnet(std::vector<Axis>{}), std::invalid_argument);
+  EXPECT_THROW(NGnet({{0.0, 1.0, 3, false}}, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rrl

@@ -28,8 +28,9 @@ struct Features {
   std::vector<int> index;   ///< feature index k of each active feature
   std::vector<double> b;    ///< φ_k(x) of each active feature
   std::vector<double> db;   ///< ∂φ_k/∂x_d, active-major: db[j * dims + d]
-  // Per-axis scratch of grid approximators: window start, length, β and dβ/dx per axis.
-  std::vector<int> first, length;
+  // Per-axis scratch of grid approximators: window start, length, flat-index offsets, β and
+  // dβ/dx per axis.
+  std::vector<int> first, length, offset;
   std::vector<double> beta, dbeta;
 };
 

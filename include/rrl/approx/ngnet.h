@@ -118,6 +118,7 @@ class NGnet {
     f.first.resize(dims());
     f.length.resize(dims());
     f.beta.resize(static_cast<size_t>(dims()) * max_window_);
+    f.offset.resize(static_cast<size_t>(dims()) * max_window_);
     f.dbeta.resize(static_cast<size_t>(dims()) * max_window_);
     return f;
   }
@@ -133,30 +134,39 @@ class NGnet {
       f->length[d] = len;
       // β' = (α' - β Σα') / Σα, with beta holding β and dbeta holding α'/Σα on return.
       for (int j = 0; j < len; ++j) dbeta[j] -= beta[j] * dsum;
+      int* offset = &f->offset[static_cast<size_t>(d) * max_window_];
+      for (int j = 0; j < len; ++j) offset[j] = wrap_index(d, f->first[d] + j) * stride_[d];
     }
-    // Odometer over the per-axis windows, the first axis slowest (same order as evaluate()).
+    // Odometer over the windows of the outer axes (the first slowest, as in evaluate()), with
+    // the products of their β (and of β with one β' in place, for the gradient) carried along;
+    // the innermost axis runs in a tight loop. b_k = (((β_0 β_1) β_2) ...) β_last.
+    const int last = D - 1;
+    const int inner = f->length[last];
+    const double* beta_last = &f->beta[static_cast<size_t>(last) * max_window_];
+    const double* dbeta_last = &f->dbeta[static_cast<size_t>(last) * max_window_];
+    const int* offset_last = &f->offset[static_cast<size_t>(last) * max_window_];
     int counter[kMaxDims] = {0};
+    double partial[kMaxDims];
     int active = 0;
     while (true) {
-      int flat = 0;
-      double b = 1.0;
-      for (int d = 0; d < D; ++d) {
-        flat += wrap_index(d, f->first[d] + counter[d]) * stride_[d];
-        b = b * f->beta[static_cast<size_t>(d) * max_window_ + counter[d]];
+      double prefix = 1.0;
+      int base = 0;
+      for (int d = 0; d < last; ++d) {
+        const size_t at = static_cast<size_t>(d) * max_window_ + counter[d];
+        const double bd = f->beta[at];
+        for (int e = 0; e < d; ++e) partial[e] *= bd;
+        partial[d] = prefix * f->dbeta[at];
+        prefix = prefix * bd;
+        base += f->offset[at];
       }
-      f->index[active] = flat;
-      f->b[active] = b;
-      double* g = &f->db[static_cast<size_t>(active) * D];
-      for (int d = 0; d < D; ++d) {
-        double p = 1.0;
-        for (int e = 0; e < D; ++e) {
-          const size_t at = static_cast<size_t>(e) * max_window_ + counter[e];
-          p *= (e == d) ? f->dbeta[at] : f->beta[at];
-        }
-        g[d] = p;
+      for (int j = 0; j < inner; ++j, ++active) {
+        f->index[active] = base + offset_last[j];
+        f->b[active] = prefix * beta_last[j];
+        double* g = &f->db[static_cast<size_t>(active) * D];
+        for (int d = 0; d < last; ++d) g[d] = partial[d] * beta_last[j];
+        g[last] = prefix * dbeta_last[j];
       }
-      ++active;
-      int d = D - 1;
+      int d = last - 1;
       while (d >= 0 && ++counter[d] == f->length[d]) counter[d--] = 0;
       if (d < 0) break;
     }
@@ -199,16 +209,22 @@ class NGnet {
       length[d] = axis_activations(d, x[d], &beta[static_cast<size_t>(d) * max_window_],
                                    &first[d], static_cast<T*>(nullptr), static_cast<T*>(nullptr));
     for (int o = 0; o < outputs_; ++o) out[o] = T(0.0);
+    const int last = D - 1;
+    const T* beta_last = &beta[static_cast<size_t>(last) * max_window_];
     int counter[kMaxDims] = {0};
     while (true) {
-      int flat = 0;
-      T b(1.0);
-      for (int d = 0; d < D; ++d) {
-        flat += wrap_index(d, first[d] + counter[d]) * stride_[d];
-        b = b * beta[static_cast<size_t>(d) * max_window_ + counter[d]];
+      T prefix(1.0);
+      int base = 0;
+      for (int d = 0; d < last; ++d) {
+        prefix = prefix * beta[static_cast<size_t>(d) * max_window_ + counter[d]];
+        base += wrap_index(d, first[d] + counter[d]) * stride_[d];
       }
-      for (int o = 0; o < outputs_; ++o) out[o] += weights_(o, flat) * b;
-      int d = D - 1;
+      for (int j = 0; j < length[last]; ++j) {
+        const T b = prefix * beta_last[j];
+        const int flat = base + wrap_index(last, first[last] + j) * stride_[last];
+        for (int o = 0; o < outputs_; ++o) out[o] += weights_(o, flat) * b;
+      }
+      int d = last - 1;
       while (d >= 0 && ++counter[d] == length[d]) counter[d--] = 0;
       if (d < 0) break;
     }
