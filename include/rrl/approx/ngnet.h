@@ -124,7 +124,9 @@ class NGnet {
   }
 
   /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
-  void features(const double* x, Features* f) const {
+  /// `with_gradient = false` skips ∂b/∂x (f->db is left as it was): the model update needs
+  /// only the values.
+  void features(const double* x, Features* f, bool with_gradient = true) const {
     const int D = dims();
     for (int d = 0; d < D; ++d) {
       double dsum = 0.0;
@@ -159,13 +161,18 @@ class NGnet {
         prefix = prefix * bd;
         base += f->offset[at];
       }
-      for (int j = 0; j < inner; ++j, ++active) {
-        f->index[active] = base + offset_last[j];
-        f->b[active] = prefix * beta_last[j];
-        double* g = &f->db[static_cast<size_t>(active) * D];
-        for (int d = 0; d < last; ++d) g[d] = partial[d] * beta_last[j];
-        g[last] = prefix * dbeta_last[j];
+      for (int j = 0; j < inner; ++j) {
+        f->index[active + j] = base + offset_last[j];
+        f->b[active + j] = prefix * beta_last[j];
       }
+      if (with_gradient) {
+        for (int j = 0; j < inner; ++j) {
+          double* g = &f->db[static_cast<size_t>(active + j) * D];
+          for (int d = 0; d < last; ++d) g[d] = partial[d] * beta_last[j];
+          g[last] = prefix * dbeta_last[j];
+        }
+      }
+      active += inner;
       int d = last - 1;
       while (d >= 0 && ++counter[d] == f->length[d]) counter[d--] = 0;
       if (d < 0) break;

@@ -35,6 +35,7 @@
 #include "rrl/approx/features.h"
 #include "rrl/autodiff.h"
 #include "rrl/learn/noise.h"
+#include "rrl/learn/trace.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/rk4.h"
 
@@ -127,6 +128,7 @@ struct LearnerSettings {
     positive(dt, "dt");
     positive(tau, "tau");
     positive(kappa, "kappa");
+    if (!(kappa > dt)) throw std::invalid_argument("setting kappa must be > dt");
     nonnegative(eta, "eta");
     nonnegative(eta_u, "eta_u");
     nonnegative(eta_w, "eta_w");
@@ -184,7 +186,8 @@ class Learner {
         model_(std::move(model)),
         rng_(seed),
         noise_u_(settings.dt, settings.tau_n),
-        noise_w_(settings.dt, settings.tau_n) {
+        noise_w_(settings.dt, settings.tau_n),
+        trace_(critic_.size(), 1.0 - settings.dt / settings.kappa, settings.dt) {
     s_.validate();
     if (critic_.dims() != n || critic_.outputs() != 1)
       throw std::invalid_argument("critic must take the state and have one output");
@@ -197,7 +200,6 @@ class Learner {
     if (is_value_gradient(s_.scheme) && s_.input_gain == InputGain::kLearnedModel &&
         (!model_ || model_->dims() != n + m || model_->outputs() != n))
       throw std::invalid_argument("model must take (x, u) and predict every state derivative");
-    trace_ = Eigen::VectorXd::Zero(critic_.size());
     phi_ = critic_.make_features();
     phi_next_ = critic_.make_features();
     if (actor_) psi_u_ = actor_->make_features();
@@ -251,13 +253,12 @@ class Learner {
     const bool learn = mode == Mode::kLearn;
     const double dt = s_.dt;
     const int steps = static_cast<int>(std::lround(task_.trial_duration / dt));
-    const double decay = 1.0 - dt / s_.kappa;
-    trace_.setZero();
+    trace_.reset();
     noise_u_.reset();
     noise_w_.reset();
     State x = x0;
     critic_.features(x.data(), &phi_);
-    double v = critic_.value(phi_);
+    double v = critic_value(phi_);
     TrialResult result;
     double sum_abs_td = 0.0;
     int learn_steps = 0;
@@ -287,12 +288,12 @@ class Learner {
       if (learn) {
         if (model_ && is_value_gradient(s_.scheme)) learn_model(x, next, u, w);
         critic_.features(next.data(), &phi_next_);
-        const double v_next = critic_.value(phi_next_);
+        const double v_next = critic_value(phi_next_);
         const double td = q - v_next / s_.tau + (v_next - v) / dt;  // (3.7)
         if (!std::isfinite(td)) diverged(trial, k, "the TD error");
         sum_abs_td += std::abs(td);
         ++learn_steps;
-        update_critic(phi_, td, decay);
+        update_critic(phi_, td);
         if (!is_value_gradient(s_.scheme)) {
           // (3.13, 3.14) correlate δ with the perturbation of the actor's output A(x) before
           // s_u. With the noise on the action that is s_u⁻¹(u) - A(x), not the action noise.
@@ -308,7 +309,7 @@ class Learner {
         critic_.features(next.data(), &phi_);
       }
       x = next;
-      v = critic_.value(phi_);
+      v = critic_value(phi_);
       result.duration = (k + 1) * dt;
       if (task_.up(x)) ++up_steps;
       result.t_up = up_steps * dt;
@@ -318,14 +319,16 @@ class Learner {
           // Terminal phase: x frozen, q = terminal reward, V̇ = 0.
           const int terminal = static_cast<int>(std::lround(task_.terminal_duration / dt));
           for (int t = 0; t < terminal; ++t) {
-            const double td = task_.terminal_reward - critic_.value(phi_) / s_.tau;
-            update_critic(phi_, td, decay);
+            const double td = task_.terminal_reward - critic_value(phi_) / s_.tau;
+            update_critic(phi_, td);
           }
+          trace_.fold(critic_.weights());
           if (!critic_.weights().allFinite()) diverged(trial, k, "the critic weights");
         }
         break;
       }
     }
+    trace_.fold(critic_.weights());
     if (learn && !critic_.weights().allFinite()) diverged(trial, steps, "the critic weights");
     result.mean_abs_td = learn_steps ? sum_abs_td / learn_steps : 0.0;
     return result;
@@ -368,7 +371,7 @@ class Learner {
     if (is_value_gradient(s_.scheme)) {
       gains_ = plant_gains(x);
       double grad[n];
-      critic_.gradient(phi_, grad);
+      critic_gradient(phi_, grad);
       const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad);
       const Eigen::Matrix<double, n, m> gu =
           (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
@@ -413,10 +416,24 @@ class Learner {
     return s_.actor_output == ActorOutput::kIdentity ? z : task_.disturbance_cost[j].greedy(z);
   }
 
-  void update_critic(const Features& phi, double td, double decay) {
-    trace_ *= decay;  // (3.10)
-    for (int j = 0; j < phi.active; ++j) trace_[phi.index[j]] += s_.dt * phi.b[j];
-    critic_.weights().row(0) += (s_.dt * s_.eta * td) * trace_.transpose();  // (3.9)
+  // (3.9, 3.10) through the lazy trace: O(active features).
+  void update_critic(const Features& phi, double td) {
+    trace_.step(phi, s_.dt * s_.eta * td, critic_.weights());
+  }
+
+  // V and ∂V/∂x with the weights as updated so far in this trial.
+  double critic_value(const Features& f) const {
+    double v = 0.0;
+    for (int j = 0; j < f.active; ++j) v += trace_.weight(critic_.weights(), f.index[j]) * f.b[j];
+    return v;
+  }
+  void critic_gradient(const Features& f, double* grad) const {
+    for (int d = 0; d < n; ++d) grad[d] = 0.0;
+    for (int j = 0; j < f.active; ++j) {
+      const double wk = trace_.weight(critic_.weights(), f.index[j]);
+      const double* g = &f.db[static_cast<size_t>(j) * n];
+      for (int d = 0; d < n; ++d) grad[d] += wk * g[d];
+    }
   }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.
@@ -437,7 +454,7 @@ class Learner {
     double in[n + m];
     for (int i = 0; i < n; ++i) in[i] = x[i];
     for (int i = 0; i < m; ++i) in[n + i] = u[i];
-    model_->features(in, &chi_);
+    model_->features(in, &chi_, false);
     const State measured = (next - x) / s_.dt;
     const State target = measured - gains_.dfdw * w;  // ẋ - ∂f/∂w w   (4.3, D.7)
     // (D.8) integrated exactly over the step with the features held: along φ the error decays
@@ -464,7 +481,7 @@ class Learner {
   std::mt19937_64 rng_;
   FilteredNoise<m> noise_u_;
   FilteredNoise<l> noise_w_;
-  Eigen::VectorXd trace_;
+  LazyTdTrace trace_;
   Features phi_, phi_next_, psi_u_, psi_w_, chi_;
   PlantJacobians<Plant> gains_;  // the plant's gains at the current state (value gradient)
 };
