@@ -89,6 +89,10 @@ def read_trace(path):
     return data[:, header.index("t")], data[:, header.index("theta")]
 
 
+def pi_label(j):
+    return {0: "0", 1: "π", -1: "-π"}.get(j, f"{j}π")
+
+
 def draw(pairs, traces, counts, shown_k, facts, png):
     import matplotlib
     matplotlib.use("Agg")
@@ -109,12 +113,11 @@ def draw(pairs, traces, counts, shown_k, facts, png):
             for k in range(math.floor(lo / (2 * math.pi)), math.ceil(hi / (2 * math.pi)) + 1):
                 ax.axhline(2 * math.pi * k, color="0.3", ls="-.", lw=1.0, zorder=1)
             ax.axhline(THETA0, color="0.6", ls=":", lw=0.8, zorder=1)
-            ax.set_ylim(lo, hi)
+            ax.set_ylim(lo, hi + 0.24 * (hi - lo))  # headroom for the legend / the counts
             ax.set_xlim(0, DURATION)
             ticks = [j * math.pi for j in range(math.ceil(lo / math.pi), math.floor(hi / math.pi) + 1)]
             ax.set_yticks(ticks)
-            ax.set_yticklabels([("0" if j == 0 else f"{round(t / math.pi)}π") for j, t in
-                                zip(range(len(ticks)), ticks)])
+            ax.set_yticklabels([pi_label(round(t / math.pi)) for t in ticks])
             ax.grid(True, axis="x", alpha=0.3)
             ax.set_ylabel(r"$\theta$ [rad]")
         ax = axes[0, col]

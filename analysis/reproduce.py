@@ -14,16 +14,21 @@ Adding an experiment (Figs. 4-9, Table 1, gamma search) = appending an Experimen
   name      folder under OUT and the key for --only
   title     heading in the report
   commands  function(ctx, exp_dir) -> list of argv lists, binaries from build/bin/
-  plot      plot script in analysis/, run as `python3 analysis/<plot> EXP_DIR`
+  plot      plot script in analysis/, run as `python3 analysis/<plot> EXP_DIR [plot_args]`
+  plots     optional function(exp_dir) -> list of [script, arg, ...]: several plot scripts of
+            analysis/ with their own arguments (replaces plot/plot_args when given)
   images    PNG files (relative to EXP_DIR) that the plot script writes, shown in the report
   columns   header of the paper-vs-ours table
   rows      function(exp_dir) -> list of rows (one cell per column) of that table
   notes     optional function(exp_dir) -> list of markdown lines shown below the table
+The output of each command goes to EXP_DIR/<program>.log; a program that runs more than once in
+an experiment gets EXP_DIR/<program>-<basename of its --out>.log (or -<index>).
 """
 
 import argparse
 import datetime
 import json
+import math
 import os
 import shlex
 import subprocess
@@ -225,6 +230,7 @@ class Experiment:
     rows: Callable[[str], List[list]]
     notes: Optional[Callable[[str], List[str]]] = None
     plot_args: List[str] = field(default_factory=list)
+    plots: Optional[Callable[[str], List[List[str]]]] = None
 
 
 # --- Fig. 3: linear H-infinity control learned online (section 4.1) ---------------------------
@@ -343,6 +349,272 @@ def fig3_notes(exp_dir):
     return lines
 
 
+# --- Figs. 4-7: nonlinear pendulum swing-up (section 4.2) ------------------------------------
+
+PENDULUM_SCHEMES = ("adc", "ac", "vg-robust", "vg-standard")
+PENDULUM_NAMES = {"adc": "actor-disturber-critic", "ac": "actor-critic",
+                  "vg-robust": "value-gradient robust", "vg-standard": "value-gradient standard"}
+PENDULUM_PAPER_GAMMA = {"adc": "0.45", "ac": "∞", "vg-robust": "0.25", "vg-standard": "∞"}
+# pendulum_swingup's defaults; flags equal to them are left out of the command lines.
+PENDULUM_DEFAULTS = {"trials": 1000, "controllers": 10, "seed": 1}
+PENDULUM_QUICK = {"trials": 200, "controllers": 2, "seed": 1}
+
+# The paper's learning parameters of 4.2.1 (None: not given in the paper).
+PENDULUM_PAPER_SETTINGS = {
+    "eta": 10.0, "eta_u": 5.0, "eta_w": 5.0, "eta_model": None, "tau": 1.5, "kappa": 0.1,
+    "tau_n": 0.2, "sigma_u": 2.0, "sigma_w": 1.5, "v0": -2.0, "v1": 0.0, "dt": None,
+    "modulate_noise": True, "noise": "inside_output", "actor_output": "greedy_inverse"}
+PENDULUM_SETTING_NOTES = {
+    "noise": "paper: u = s_u(z + n) (3.11, D.5); ours: u = s_u(z) + n (learner.h, NoisePlacement)",
+    "tau_n": "printed as τ_u = 0.2 in 4.2.1 (NOTES.md)",
+    "dt": "not printed; Δt = 0.01 s as in Doya (2000)",
+    "eta_model": "not printed",
+}
+
+
+def pendulum_run_argv(scheme, exp_dir, trials, controllers, seed):
+    argv = [shown(os.path.join(BIN, "pendulum_swingup")), "--scheme", scheme]
+    for key, value in (("trials", trials), ("controllers", controllers), ("seed", seed)):
+        if value != PENDULUM_DEFAULTS[key]:
+            argv += [f"--{key}", str(value)]
+    return argv + ["--out", shown(os.path.join(exp_dir, scheme))]
+
+
+def pendulum_commands(ctx, exp_dir):
+    n = PENDULUM_QUICK if ctx.quick else PENDULUM_DEFAULTS
+    return [pendulum_run_argv(s, exp_dir, n["trials"], n["controllers"], n["seed"])
+            for s in PENDULUM_SCHEMES]
+
+
+def pendulum_plots(exp_dir):
+    d = {s: shown(os.path.join(exp_dir, s)) for s in PENDULUM_SCHEMES}
+
+    def png(name):
+        return ["--png", shown(os.path.join(exp_dir, name))]
+
+    return [["plot_fig4.py"] + [d[s] for s in PENDULUM_SCHEMES] + png("fig4.png"),
+            ["plot_fig5.py", d["vg-robust"], d["vg-standard"]] + png("fig5.png"),
+            ["plot_fig6.py", d["adc"]] + png("fig6.png"),
+            ["plot_fig7.py", d["vg-robust"], d["vg-standard"], "--evaluate",
+             shown(os.path.join(BIN, "evaluate"))] + png("fig7.png")]
+
+
+def pendulum_summary(exp_dir, scheme):
+    path = os.path.join(exp_dir, scheme, "summary.json")
+    return load_json(path), shown(path)
+
+
+def pendulum_regenerate(exp_dir, schemes, plot):
+    """The exact commands (as inline code) that regenerate a row: the runs, then the plot."""
+    cmds = []
+    for scheme in schemes:
+        s, where = pendulum_summary(exp_dir, scheme)
+        cmds.append(pendulum_run_argv(scheme, exp_dir, get(s, "trials", where=where),
+                                      get(s, "controllers", where=where),
+                                      get(s, "seed", where=where)))
+    for p in pendulum_plots(exp_dir):
+        if p[0] == plot:
+            cmds.append([sys.executable, shown(os.path.join(ANALYSIS, p[0]))] + p[1:])
+    return "; then ".join(f"`{command_text(c)}`" for c in cmds)
+
+
+def pendulum_seeds(exp_dir, scheme, only_first=False):
+    s, where = pendulum_summary(exp_dir, scheme)
+    seeds = [get(c, "seed", where=where) for c in get(s, "per_controller", where=where)]
+    if only_first:
+        return f"{scheme}: controller 0 (seed {seeds[0]})"
+    text = (f"seeds {seeds[0]}-{seeds[-1]}" if seeds == list(range(seeds[0], seeds[0] + len(seeds)))
+            else "seeds " + ", ".join(map(str, seeds)))
+    return f"{scheme}: {len(seeds)} controllers ({text}), {get(s, 'trials', where=where)} trials"
+
+
+def setting_text(x):
+    return fmt(x) if isinstance(x, (int, float)) else str(x)
+
+
+def trial_text(t, trials):
+    return f"never within {trials} trials" if t is None else f"trial {t}"
+
+
+def pendulum_rows(exp_dir):
+    rows = []
+    f4 = load_json(os.path.join(exp_dir, "fig4_stats.json"))
+    where4 = shown(os.path.join(exp_dir, "fig4_stats.json"))
+    st = {s: get(f4, "schemes", s, where=where4) for s in PENDULUM_SCHEMES}
+    window = f4.get("window")
+    paper_learns = {"adc": "learns the swing-up (Fig. 4A; no number printed)",
+                    "ac": "learns, faster than ADC (Fig. 4B; no number printed)",
+                    "vg-robust": "learns (Fig. 4C; no number printed)",
+                    "vg-standard": "learns, faster than VG robust (Fig. 4D; no number printed)"}
+    for s in PENDULUM_SCHEMES:
+        x = st[s]
+        per = x["per_controller_last_100"]
+        rows.append([
+            "4", f"{PENDULUM_NAMES[s]} (γ = {x['gamma']}): mean t_up over the last "
+                 f"{x['last_n']} trials; first trial at which the mean curve "
+                 f"({window}-trial moving average) exceeds 10 s",
+            paper_learns[s],
+            f"{x['mean_last_100']:.2f} s (controllers {min(per):.1f}-{max(per):.1f} s); "
+            f"{trial_text(x['first_above_smoothed'], x['trials'])} (unsmoothed mean: "
+            f"{trial_text(x['first_above_raw'], x['trials'])})",
+            pendulum_seeds(exp_dir, s), pendulum_regenerate(exp_dir, [s], "plot_fig4.py")])
+    for robust, standard in (("adc", "ac"), ("vg-robust", "vg-standard")):
+        a, b = st[robust]["first_above_smoothed"], st[standard]["first_above_smoothed"]
+        if a is None and b is None:
+            verdict = "undecided: neither mean curve exceeds 10 s"
+        elif b is None:
+            verdict = "no: only the robust one exceeds 10 s"
+        elif a is None or a > b:
+            verdict = "yes"
+        else:
+            verdict = "no"
+        rows.append([
+            "4", f"robust slower than standard: {robust} vs {standard} (first trial > 10 s)",
+            f"yes: {standard} learns faster than {robust}",
+            f"{verdict}: {trial_text(a, st[robust]['trials'])} vs "
+            f"{trial_text(b, st[standard]['trials'])}",
+            f"{pendulum_seeds(exp_dir, robust)}; {pendulum_seeds(exp_dir, standard)}",
+            pendulum_regenerate(exp_dir, [robust, standard], "plot_fig4.py")])
+
+    f5 = load_json(os.path.join(exp_dir, "fig5_stats.json"))
+    where5 = shown(os.path.join(exp_dir, "fig5_stats.json"))
+    r, n = get(f5, "vg-robust", where=where5), get(f5, "vg-standard", where=where5)
+    seeds5 = (f"{pendulum_seeds(exp_dir, 'vg-robust', True)}; "
+              f"{pendulum_seeds(exp_dir, 'vg-standard', True)} (surface.csv)")
+    regen5 = pendulum_regenerate(exp_dir, ["vg-robust", "vg-standard"], "plot_fig5.py")
+    rows.append(["5", "V(0, 0) (upright) and V(π, 0) (bottom), robust vs standard",
+                 "not printed (Fig. 5 shows the surfaces)",
+                 f"robust {r['V_upright']:.3f} and {r['V_bottom']:.3f}; standard "
+                 f"{n['V_upright']:.3f} and {n['V_bottom']:.3f}", seeds5, regen5])
+    rows.append(["5", "ridge around upright: mean |∂V/∂θ| near (0, 0) "
+                 "(|θ| ≤ π/4, |θ̇| ≤ π/2), robust vs standard",
+                 "robust has the sharper ridge around (0, 0)",
+                 f"robust {r['dVdtheta_upright']:.2f}, standard {n['dVdtheta_upright']:.2f}: "
+                 f"{'sharper' if r['dVdtheta_upright'] > n['dVdtheta_upright'] else 'not sharper'}",
+                 seeds5, regen5])
+    rows.append(["5", "slope around the bottom: mean |∂V/∂θ| near (π, 0) "
+                 "(|θ| ≥ 3π/4, |θ̇| ≤ π/2), robust vs standard",
+                 "robust has the smoother slope around (π, 0)",
+                 f"robust {r['dVdtheta_bottom']:.2f}, standard {n['dVdtheta_bottom']:.2f}: "
+                 f"{'smoother' if r['dVdtheta_bottom'] < n['dVdtheta_bottom'] else 'not smoother'}",
+                 seeds5, regen5])
+
+    f6 = load_json(os.path.join(exp_dir, "fig6_stats.json"))
+    share = f6.get("w_share_upright")
+    concentrated = f6["w_abs_upright"] > 2 * max(f6["w_abs_bottom"], f6["w_abs_all"])
+    rows.append(["6", "disturber: mean |w| near upright / near the bottom / over the whole grid",
+                 "mainly disturbs around (0, 0)",
+                 f"{f6['w_abs_upright']:.2f} / {f6['w_abs_bottom']:.2f} / {f6['w_abs_all']:.2f}"
+                 + (f"; {100 * share:.0f} % of Σ|w| in {100 * f6['area_share_upright']:.0f} % of "
+                    "the grid" if share is not None else "")
+                 + f": {'concentrated around upright' if concentrated else 'not concentrated'}",
+                 pendulum_seeds(exp_dir, "adc", True) + " (surface.csv)",
+                 pendulum_regenerate(exp_dir, ["adc"], "plot_fig6.py")])
+
+    f7 = load_json(os.path.join(exp_dir, "fig7_pairs.json"))
+    where7 = shown(os.path.join(exp_dir, "fig7_pairs.json"))
+    c = get(f7, "counts", where=where7)
+    p0 = get(f7, "pairs", get(f7, "shown_pair", where=where7), where=where7)
+    k0 = f7["shown_pair"]
+    pairs = c["pairs"]
+    seeds7 = (f"{pairs} pairs: controller-k of vg-robust with controller-k of vg-standard, "
+              f"k = 0..{pairs - 1} (seeds {', '.join(map(str, f7['seeds']['vg-robust']))})")
+    regen7 = pendulum_regenerate(exp_dir, ["vg-robust", "vg-standard"], "plot_fig7.py")
+
+    def tup(cond, scheme):
+        x = p0[cond][scheme]
+        return f"{x['t_up']:.2f} s"
+
+    rows.append(["7", "m = 1.0, μ = 0.01 (the training pendulum), θ(0) = 5π/6: pairs in which "
+                 "both swing up (t_up > 5 s)", "both swing up (Fig. 7A, one pair)",
+                 f"{c['A_both_succeed']} of {pairs} (robust {c['A_robust_success']}, standard "
+                 f"{c['A_standard_success']}); pair {k0}: t_up robust {tup('A', 'vg-robust')}, "
+                 f"standard {tup('A', 'vg-standard')}", seeds7, regen7])
+    target = max(1, math.ceil(0.8 * pairs))
+    rows.append(["7", "m = 3.0, μ = 0.5, θ(0) = 5π/6: pairs in which robust succeeds and "
+                 "standard fails", "robust succeeds, standard fails (Fig. 7B, one pair)",
+                 f"{c['B_robust_only']} of {pairs} (robust {c['B_robust_success']}, standard "
+                 f"{c['B_standard_success']} successes; target ≥ {target}: "
+                 f"{'met' if c['B_robust_only'] >= target else 'not met'}); pair {k0}: t_up "
+                 f"robust {tup('B', 'vg-robust')}, standard {tup('B', 'vg-standard')}",
+                 seeds7, regen7])
+    return rows
+
+
+def pendulum_notes(exp_dir):
+    s, _ = pendulum_summary(exp_dir, "vg-robust")
+    f4 = load_json(os.path.join(exp_dir, "fig4_stats.json"))["schemes"]
+    f5 = load_json(os.path.join(exp_dir, "fig5_stats.json"))
+    f7 = load_json(os.path.join(exp_dir, "fig7_pairs.json"))
+    lines = ["Figure 4: curves are trailing moving averages over "
+             f"{load_json(os.path.join(exp_dir, 'fig4_stats.json')).get('window')} trials; the "
+             "band is the 25th-75th percentile over the controllers. Figures 5 and 6 show "
+             "controller 0 of a run (surface.csv, a 61×61 grid); the statistics are over the "
+             "grid points of the regions named in the table (θ wrapped to [-π, π]). Figure 7: "
+             "greedy controllers (no noise, no disturber) run by `build/bin/evaluate`; traces "
+             "and per-pair results in `fig7_traces/`, `fig7_pairs.csv`, `fig7_pairs.json`. "
+             "ADC = actor-disturber-critic, AC = actor-critic, VG = value-gradient policy "
+             f"(input gain: {s.get('input_gain')}).", ""]
+    settings = s.get("settings") or {}
+    rows = []
+    for key, paper in PENDULUM_PAPER_SETTINGS.items():
+        if key not in settings:
+            continue
+        ours = settings[key]
+        differs = paper is not None and ours != paper
+        rows.append([key, "not given" if paper is None else setting_text(paper),
+                     setting_text(ours), ("**differs**; " if differs else "") + PENDULUM_SETTING_NOTES.get(key, "")])
+    if rows:
+        lines += ["Learning settings (the same for all four schemes):", "",
+                  md_table(["setting", "paper (4.2.1)", "ours", ""], rows), ""]
+
+    diffs = []
+    trials = f4["adc"]["trials"]
+    if trials < 1000:
+        diffs.append(f"This is a quick run ({trials} trials, {f4['adc']['controllers']} "
+                     "controllers per scheme), not the paper's 1000 trials: its numbers are not "
+                     "comparable with the paper.")
+    quick = trials < 1000
+    weak = [] if quick else [x for x in PENDULUM_SCHEMES if f4[x]["mean_last_100"] < 15.0]
+    for x in weak:
+        per = f4[x]["per_controller_last_100"]
+        good = sum(1 for v in per if v >= 15.0)
+        diffs.append(f"{PENDULUM_NAMES[x]}: mean t_up over the last 100 trials is only "
+                     f"{f4[x]['mean_last_100']:.1f} s; {good} of {len(per)} controllers hold "
+                     f"the pendulum up ≥ 15 s of 20 s (range {min(per):.1f}-{max(per):.1f} s). "
+                     "The paper shows the curves only, so how far below its level this is "
+                     "cannot be said exactly.")
+    c = f7["counts"]
+    if c["B_robust_only"] < c["pairs"] and not quick:
+        fails = [p["pair"] for p in f7["pairs"]
+                 if not p["B"]["vg-robust"]["success"] or p["B"]["vg-standard"]["success"]]
+        diffs.append(f"Fig. 7B: the robust controller succeeds and the standard one fails in "
+                     f"{c['B_robust_only']} of {c['pairs']} pairs, not in all; the pairs that "
+                     f"do not reproduce the paper's result: {', '.join(map(str, fails))}"
+                     + (f" (including pair {f7['shown_pair']}, the one drawn in the top row)"
+                        if f7["shown_pair"] in fails else "") + ".")
+    r = f5["vg-robust"]
+    gamma, sigma_w, tau = s.get("gamma"), settings.get("sigma_w"), settings.get("tau")
+    if r["V_max"] > 0 and all(isinstance(x, (int, float)) for x in (gamma, sigma_w, tau)):
+        rate = gamma ** 2 * sigma_w ** 2
+        diffs.append(f"The robust value function is positive near upright (V(0, 0) = "
+                     f"{r['V_upright']:.3f}, maximum {r['V_max']:.3f}), although the min-max "
+                     "value of the reward (cos θ - 1) - R u² + γ² w² cannot exceed 0 (w = 0 is "
+                     "open to the disturber). The likely cause: the critic is trained with the "
+                     "exploration noise on w, largest where V ≥ V1 (σ_w = "
+                     f"{fmt(sigma_w)}, stationary standard deviation), and the reward pays "
+                     f"γ² w²: γ² σ_w² = {fmt(gamma)}² · {fmt(sigma_w)}² = {rate:.3f} per "
+                     f"second, i.e. τ γ² σ_w² = {tau * rate:.3f} in V. The standard learner has "
+                     "no such term and its V(0, 0) is ≈ 0.")
+    lines += ["**Where ours differs from the paper.** Everything not listed here agrees "
+              "qualitatively with the paper's text (the paper prints no numbers for Figs. 4-7). "
+              "The exploration noise is added to the action, not inside the output function "
+              "(table above); the NGnet ranges (θ̇ ∈ [-2π, 2π], u ∈ [-10, 10] for the model) "
+              "are ours, the paper gives only the numbers of bases."]
+    lines += [""] + [f"- {d}" for d in diffs] if diffs else []
+    return lines
+
+
 EXPERIMENTS = [
     Experiment(
         name="fig3",
@@ -355,6 +627,19 @@ EXPERIMENTS = [
         rows=fig3_rows,
         notes=fig3_notes,
     ),
+    Experiment(
+        name="pendulum",
+        title="Figs. 4-7 — nonlinear pendulum swing-up: learning curves, value functions, "
+              "actor and disturber, robustness to a changed pendulum (section 4.2)",
+        commands=pendulum_commands,
+        plot="plot_fig4.py",
+        plots=pendulum_plots,
+        images=["fig4.png", "fig5.png", "fig6.png", "fig7.png"],
+        columns=["fig.", "quantity", "paper", "ours", "controllers (seeds)",
+                 "regenerate (from the repository root)"],
+        rows=pendulum_rows,
+        notes=pendulum_notes,
+    ),
 ]
 
 
@@ -363,10 +648,33 @@ EXPERIMENTS = [
 
 
 def experiment_commands(exp, ctx):
+    """(exp_dir, run command lines, plot command lines) of an experiment."""
     exp_dir = os.path.join(ctx.out, exp.name)
     runs = exp.commands(ctx, exp_dir)
-    plot = [sys.executable, shown(os.path.join(ANALYSIS, exp.plot)), shown(exp_dir)] + exp.plot_args
-    return exp_dir, runs, plot
+    if exp.plots:
+        plots = [[sys.executable, shown(os.path.join(ANALYSIS, p[0]))] + list(p[1:])
+                 for p in exp.plots(exp_dir)]
+    else:
+        plots = [[sys.executable, shown(os.path.join(ANALYSIS, exp.plot)), shown(exp_dir)]
+                 + exp.plot_args]
+    return exp_dir, runs, plots
+
+
+def log_names(argvs, script=False):
+    """Log file name per command: <program>.log, made unique by the --out value or an index."""
+    def base(argv):
+        return os.path.splitext(os.path.basename(argv[1 if script else 0]))[0]
+
+    names = [base(a) for a in argvs]
+    out = []
+    for i, (argv, name) in enumerate(zip(argvs, names)):
+        if names.count(name) > 1:
+            tag = str(i)
+            if "--out" in argv[:-1]:
+                tag = os.path.basename(os.path.normpath(argv[argv.index("--out") + 1]))
+            name = f"{name}-{tag}"
+        out.append(name + ".log")
+    return out
 
 
 def write_report(ctx, selected, durations, invocation, started):
@@ -376,17 +684,17 @@ def write_report(ctx, selected, durations, invocation, started):
              f"- mode: {'quick (smoke version, fewer trials)' if ctx.quick else 'full'}",
              f"- regenerate everything: `cd {REPO} && {invocation}`", ""]
     for exp in selected:
-        exp_dir, runs, plot = experiment_commands(exp, ctx)
+        exp_dir, runs, plots = experiment_commands(exp, ctx)
         lines += [f"## {exp.title}", ""]
         for image in exp.images:
             rel_path = os.path.relpath(os.path.join(exp_dir, image), ctx.out)
-            lines += [f"![{exp.name}]({rel_path.replace(os.sep, '/')})", ""]
+            lines += [f"![{exp.name}: {image}]({rel_path.replace(os.sep, '/')})", ""]
         lines += [md_table(exp.columns, exp.rows(exp_dir)), ""]
         if exp.notes:
             lines += exp.notes(exp_dir) + [""]
         lines += [f"Run time {format_seconds(durations[exp.name])}. Regenerate this experiment "
                   "alone (from the repository root):", "", "```sh"]
-        lines += [command_text(argv) for argv in runs + [plot]]
+        lines += [command_text(argv) for argv in runs + plots]
         lines += ["```", ""]
     write_atomically(os.path.join(ctx.out, "report.md"), "\n".join(lines))
 
@@ -438,11 +746,11 @@ def main(argv=None):
         for k, exp in enumerate(selected, start=1):
             t0 = time.monotonic()
             log(f"[{k}/{len(selected)}] {exp.name}: {exp.title}")
-            exp_dir, runs, plot = experiment_commands(exp, ctx)
-            for argv in runs:
-                name = os.path.basename(argv[0])
-                run_command(argv, os.path.join(exp_dir, f"{name}.log"), log)
-            run_command(plot, os.path.join(exp_dir, f"{os.path.splitext(exp.plot)[0]}.log"), log)
+            exp_dir, runs, plots = experiment_commands(exp, ctx)
+            for argv, name in zip(runs, log_names(runs)):
+                run_command(argv, os.path.join(exp_dir, name), log)
+            for argv, name in zip(plots, log_names(plots, script=True)):
+                run_command(argv, os.path.join(exp_dir, name), log)
             durations[exp.name] = time.monotonic() - t0
             log(f"[{k}/{len(selected)}] {exp.name} done in {format_seconds(durations[exp.name])}")
         write_report(ctx, selected, durations, invocation, started)

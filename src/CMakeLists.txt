@@ -1,6 +1,7 @@
 add_library(rrl STATIC
   hinf/game_riccati.cc
   io/files.cc
+  search/boundary.cc
 )
 add_library(rrl::rrl ALIAS rrl)
 target_include_directories(rrl PUBLIC

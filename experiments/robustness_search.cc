@@ -1,0 +1,233 @@
+// robustness_search: the NLopt searches around the learners (sections 4.2.1 and 4.2.3).
+//
+//   robustness_search --search max-param --controller FILE --param NAME [--theta0 RAD]
+//       [--set NAME=VALUE]... [--lower L] [--upper U] [--xtol T] [--max-evaluations N]
+//       [--grid-step S]
+//     The largest value of NAME in [L, U] (default: the controller's value to 10 times it) at
+//     which the controller still succeeds (t_up > 5 s in a 20 s greedy trial) from θ(0); with
+//     --grid-step also a grid scan of the same controller for comparison.
+//   robustness_search --search min-gamma --scheme {adc,vg-robust} [--controllers K] [--trials N]
+//       [--required R] [--seed S] [--threads J] [--method nlopt|sweep|both]
+//     The smallest γ with which the scheme still acquires the swing-up: at least R of K
+//     learners (default 8 of 10) swing up from 5π/6 after N trials.
+//   robustness_search --search table1 [--controllers K] [--trials N] [--seed S] [--threads J]
+//       [--out DIR]
+//     Table 1: K value-gradient controllers for each γ ∈ {0.25, 0.5, 1.0, ∞}, and the heaviest
+//     pendulum each swings up from 5π/6 with μ = 0.01.
+// Prints one JSON object on stdout.
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "cli.h"
+#include "rrl/io/controller.h"
+#include "rrl/search/robustness.h"
+#include "rrl/task/pendulum_swing_up.h"
+#include "swing_up_main.h"
+
+namespace {
+
+using nlohmann::json;
+using rrl::search::BoundarySearchOptions;
+using rrl::search::BoundarySearchResult;
+
+struct Options {
+  std::string search;
+  std::string controller, param;
+  double theta0 = std::nan("");
+  std::vector<std::string> set;
+  double lower = std::nan(""), upper = std::nan(""), xtol = 0.01, grid_step = 0.0;
+  int max_evaluations = 60;
+  int global_evaluations = 20;
+  std::string scheme = "vg-robust", method = "nlopt";
+  int controllers = 10, trials = 1000, required = 8, threads = 0;
+  std::uint64_t seed = 1;
+  double gamma_lo = 0.05, gamma_hi = 1.0;
+  std::string out;
+  bool quiet = false;
+};
+
+json tried_json(const BoundarySearchResult& r) {
+  json t = json::array();
+  for (const auto& [x, passed] : r.tried) t.push_back({x, passed});
+  return t;
+}
+
+json result_json(const BoundarySearchResult& r) {
+  return {{"found", r.found}, {"value", r.found ? json(r.value) : json(nullptr)},
+          {"evaluations", r.evaluations}, {"tried", tried_json(r)}};
+}
+
+int threads_of(const Options& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+template <class Task>
+int max_param(const json& file, const Options& o) {
+  auto controller = rrl::io::controller_from_json<Task>(file, o.controller);
+  rrl::cli::apply_sets(controller.task().plant, o.set);
+  const double nominal = rrl::get_parameter(controller.task().plant, o.param);
+  const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
+  BoundarySearchOptions s;
+  s.lower = std::isnan(o.lower) ? nominal : o.lower;
+  s.upper = std::isnan(o.upper) ? 10 * nominal : o.upper;
+  s.xtol = o.xtol;
+  s.global_evaluations = o.global_evaluations;
+  s.max_evaluations = o.max_evaluations;
+  if (!(s.upper > s.lower)) throw std::invalid_argument("--upper must be > --lower");
+  rrl::set_parameter(controller.task().plant, o.param, s.lower);  // the range must be admissible
+  rrl::set_parameter(controller.task().plant, o.param, s.upper);
+  rrl::set_parameter(controller.task().plant, o.param, nominal);
+  const BoundarySearchResult r = rrl::search::max_parameter(controller, o.param, theta0, s);
+  json out = {{"param", o.param}, {"value", r.found ? json(r.value) : json(nullptr)}, {"found", r.found},
+              {"evaluations", r.evaluations}, {"method", "nlopt-direct-l"}, {"lower", s.lower},
+              {"upper", s.upper}, {"xtol", s.xtol}, {"theta0", theta0},
+              {"parameters", rrl::io::parameters_to_json(controller.task().plant)}};
+  if (o.grid_step > 0) {
+    const auto g = rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper, o.grid_step);
+    out["grid"] = {{"step", o.grid_step}, {"value", g.found ? json(g.value) : json(nullptr)},
+                   {"evaluations", g.evaluations}};
+  }
+  std::printf("%s\n", out.dump().c_str());
+  return 0;
+}
+
+int min_gamma(const Options& o) {
+  const rrl::Scheme scheme = rrl::parse_scheme(o.scheme);
+  if (!rrl::is_robust(scheme)) throw std::invalid_argument("--scheme must be adc or vg-robust for min-gamma");
+  if (o.required < 1 || o.required > o.controllers)
+    throw std::invalid_argument("--required must be between 1 and --controllers");
+  rrl::PendulumSwingUp task;
+  rrl::cli::apply_sets(task.plant, o.set);
+  rrl::search::AcquisitionTest a;
+  a.scheme = scheme;
+  a.settings = rrl::PendulumSwingUp::paper_settings(scheme);
+  a.trials = o.trials;
+  a.controllers = o.controllers;
+  a.required = o.required;
+  a.seed = o.seed;
+  a.threads = threads_of(o);
+  a.theta0 = task.test_angle;
+  json out = {{"search", "min-gamma"}, {"scheme", o.scheme}, {"trials", o.trials},
+              {"controllers", o.controllers}, {"required", o.required}, {"seed", o.seed},
+              {"theta0", a.theta0}};
+  if (o.method == "nlopt" || o.method == "both") {
+    int runs = 0;
+    const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol, o.global_evaluations,
+                                          o.max_evaluations, &runs);
+    out["nlopt"] = result_json(r);
+    out["nlopt"]["learner_runs"] = runs;
+    out["nlopt"]["bounds"] = {o.gamma_lo, o.gamma_hi};
+    out["nlopt"]["xtol"] = o.xtol;
+  }
+  if (o.method == "sweep" || o.method == "both") {
+    int runs = 0;
+    const auto r = rrl::search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs);
+    out["sweep"] = result_json(r);
+    out["sweep"]["learner_runs"] = runs;
+    out["sweep"]["start"] = 1.0;
+    out["sweep"]["step"] = 0.05;
+  }
+  const std::string text = out.dump(1) + "\n";
+  if (!o.out.empty()) {
+    rrl::make_directories(o.out);
+    rrl::write_file_atomically(o.out + "/min_gamma_" + o.scheme + ".json", text);
+  }
+  std::printf("%s", text.c_str());
+  return 0;
+}
+
+int table1(const Options& o) {
+  const double kInf = std::numeric_limits<double>::infinity();
+  json rows = json::array();
+  for (double gamma : {0.25, 0.5, 1.0, kInf}) {
+    const rrl::Scheme scheme = std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
+    rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
+    task.set_gamma(gamma);
+    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::paper_settings(scheme), o.trials,
+                                                o.controllers, o.seed, threads_of(o));
+    std::vector<double> masses(learned.size());
+    std::vector<int> evaluations(learned.size());
+    rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {
+      BoundarySearchOptions s;
+      s.lower = task.plant.m;
+      s.upper = 10 * task.plant.m;
+      s.xtol = o.xtol;
+      s.global_evaluations = o.global_evaluations;
+      s.max_evaluations = o.max_evaluations;
+      const auto r = rrl::search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
+      masses[k] = r.found ? r.value : 0.0;  // 0: not even the nominal pendulum
+      evaluations[k] = r.evaluations;
+    });
+    double mean = 0.0, var = 0.0;
+    for (double m : masses) mean += m / masses.size();
+    for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
+    json per = json::array();
+    for (size_t k = 0; k < masses.size(); ++k)
+      per.push_back({{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
+    rows.push_back({{"gamma", rrl::io::inf_or_number(gamma)}, {"scheme", rrl::scheme_name(scheme)},
+                    {"mean_max_m", mean}, {"std_max_m", std::sqrt(var)}, {"controllers", per}});
+    if (!o.quiet) std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
+  }
+  json out = {{"search", "table1"}, {"trials", o.trials}, {"controllers", o.controllers}, {"seed", o.seed},
+              {"theta0", rrl::PendulumSwingUp().test_angle}, {"mu", 0.01}, {"xtol", o.xtol},
+              {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}}, {"rows", rows}};
+  const std::string text = out.dump(1) + "\n";
+  if (!o.out.empty()) {
+    rrl::make_directories(o.out);
+    rrl::write_file_atomically(o.out + "/table1.json", text);
+  }
+  std::printf("%s", text.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"NLopt robustness searches around the learners", "robustness_search"};
+  Options o;
+  app.add_option("--search", o.search, "max-param, min-gamma or table1")
+      ->required()
+      ->check(CLI::IsMember({"max-param", "min-gamma", "table1"}));
+  app.add_option("--controller", o.controller, "controller file (max-param)");
+  app.add_option("--param", o.param, "plant parameter to search (max-param)");
+  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)");
+  app.add_option("--set", o.set, "plant parameter NAME=VALUE held during the search");
+  app.add_option("--lower", o.lower, "smallest value searched (default: the controller's)");
+  app.add_option("--upper", o.upper, "largest value searched (default: 10 times the controller's)");
+  app.add_option("--xtol", o.xtol, "resolution of the search")->check(rrl::cli::positive_number());
+  app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")->check(CLI::PositiveNumber);
+  app.add_option("--global-evaluations", o.global_evaluations, "budget of the DIRECT-L phase")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--grid-step", o.grid_step, "also scan a grid with this step (max-param)")
+      ->check(rrl::cli::positive_number());
+  app.add_option("--scheme", o.scheme, "adc or vg-robust (min-gamma)")->check(CLI::IsMember({"adc", "vg-robust"}));
+  app.add_option("--method", o.method, "nlopt, sweep or both (min-gamma)")
+      ->check(CLI::IsMember({"nlopt", "sweep", "both"}));
+  app.add_option("--controllers", o.controllers, "learners per setting")->check(CLI::PositiveNumber);
+  app.add_option("--trials", o.trials, "learning trials per learner")->check(CLI::PositiveNumber);
+  app.add_option("--required", o.required, "learners that must swing up (min-gamma)")->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "seed of the first learner");
+  app.add_option("--threads", o.threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")->check(rrl::cli::positive_number());
+  app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")->check(rrl::cli::positive_number());
+  app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)");
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+  return rrl::cli::run(app, argc, argv, [&] {
+    if (o.search == "max-param") {
+      if (o.controller.empty() || o.param.empty())
+        throw std::invalid_argument("max-param needs --controller and --param");
+      const json file = rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
+      const std::string task = rrl::io::controller_task(file, o.controller);
+      if (task == rrl::PendulumSwingUp::kName) return max_param<rrl::PendulumSwingUp>(file, o);
+      throw std::invalid_argument(o.controller + ": unknown task " + task);
+    }
+    if (o.search == "min-gamma") return min_gamma(o);
+    return table1(o);
+  });
+}

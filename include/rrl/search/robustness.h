@@ -1,0 +1,129 @@
+#pragma once
+/// \file
+/// The robustness searches around the learners (sections 4.2.1 and 4.2.3), for any task:
+///   - max_parameter: the largest value of a plant parameter at which a learned controller still
+///     succeeds (Table 1: the heaviest pendulum swung up from 5π/6);
+///   - min_gamma: the smallest γ with which a scheme still acquires the task (4.2.1: the paper
+///     lowered γ from 1.0 in steps of 0.05 by hand);
+/// both through the DIRECT-L boundary search of boundary.h, plus the grid scans they are checked
+/// against. A task used here provides `start_at(angle)`, `success_time` and `test_angle`.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rrl/learn/swing_up.h"
+#include "rrl/plant/parameters.h"
+#include "rrl/search/boundary.h"
+
+namespace rrl::search {
+
+/// A greedy test trial of `controller` from rest at theta0 with parameter `name` = value:
+/// passes when t_up > the task's success time; closeness is t_up / trial length.
+template <class Task>
+TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name, double value,
+                            double theta0) {
+  NGnetLearner<Task> learner = controller;
+  set_parameter(learner.task().plant, name, value);
+  const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
+  return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
+}
+
+/// The largest value of parameter `name` in [lower, upper] at which the controller succeeds
+/// from theta0 (boundary.h says exactly what is returned).
+template <class Task>
+BoundarySearchResult max_parameter(const NGnetLearner<Task>& controller, const std::string& name,
+                                   double theta0, const BoundarySearchOptions& options) {
+  get_parameter(controller.task().plant, name);  // unknown names fail here, with the list
+  return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); }, options);
+}
+
+/// The same by a scan of every `step` from lower to upper: the largest passing grid value.
+template <class Task>
+BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller, const std::string& name,
+                                        double theta0, double lower, double upper, double step) {
+  BoundarySearchResult r;
+  const int points = static_cast<int>(std::floor((upper - lower) / step + 1e-9)) + 1;
+  for (int i = 0; i < points; ++i) {
+    const double v = lower + i * step;
+    const bool passed = test_controller(controller, name, v, theta0).passed;
+    ++r.evaluations;
+    r.tried.emplace_back(v, passed);
+    if (passed) {
+      r.found = true;
+      r.value = v;
+    }
+  }
+  return r;
+}
+
+/// What "the scheme acquires the task with γ" means: of `controllers` learners (seeds seed,
+/// seed + 1, ...) trained for `trials` trials, at least `required` swing up greedily from
+/// theta0 on the nominal plant (t_up > success time).
+struct AcquisitionTest {
+  Scheme scheme = Scheme::kValueGradientRobust;
+  LearnerSettings settings;
+  int trials = 1000;
+  int controllers = 10;
+  int required = 8;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  double theta0 = 5 * 3.14159265358979323846 / 6;
+};
+
+/// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
+/// the learning runs made.
+template <class Task>
+TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma, int* learner_runs) {
+  Task task = nominal;
+  task.set_gamma(gamma);
+  const auto learned = learn_controllers(task, a.settings, a.trials, a.controllers, a.seed, a.threads);
+  *learner_runs += a.controllers;
+  int successes = 0;
+  for (const auto& c : learned) {
+    NGnetLearner<Task> learner = *c.learner;
+    const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
+    successes += r.t_up > task.success_time;
+  }
+  return {successes >= a.required, static_cast<double>(successes) / a.controllers};
+}
+
+/// The smallest γ in [gamma_lo, gamma_hi] with which the scheme acquires the task, by DIRECT-L
+/// over x = -γ (so "largest passing x" is "smallest passing γ"), to resolution xtol.
+template <class Task>
+BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, double gamma_lo, double gamma_hi,
+                               double xtol, int global_evaluations, int max_evaluations, int* learner_runs) {
+  BoundarySearchOptions o;
+  o.lower = -gamma_hi;
+  o.upper = -gamma_lo;
+  o.xtol = xtol;
+  o.global_evaluations = global_evaluations;
+  o.max_evaluations = max_evaluations;
+  BoundarySearchResult r =
+      largest_passing([&](double x) { return acquires(task, a, -x, learner_runs); }, o);
+  r.value = -r.value;
+  for (auto& t : r.tried) t.first = -t.first;
+  return r;
+}
+
+/// The paper's procedure: γ = start, start - step, ... while the scheme acquires the task; the
+/// answer is the last γ that did (found = false if even `start` did not).
+template <class Task>
+BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a, double start, double step,
+                                     double floor_gamma, int* learner_runs) {
+  BoundarySearchResult r;
+  for (int i = 0;; ++i) {
+    const double g = std::round((start - i * step) * 1e9) / 1e9;  // 1.0, 0.95, ... exactly
+    if (g < floor_gamma - 1e-12) break;
+    const bool passed = acquires(task, a, g, learner_runs).passed;
+    ++r.evaluations;
+    r.tried.emplace_back(g, passed);
+    if (!passed) break;
+    r.found = true;
+    r.value = g;
+  }
+  return r;
+}
+
+}  // namespace rrl::search

@@ -1,0 +1,76 @@
+#include "rrl/search/boundary.h"
+
+#include <nlopt.hpp>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace rrl::search {
+
+BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
+                                     const BoundarySearchOptions& o) {
+  if (!(std::isfinite(o.lower) && std::isfinite(o.upper) && o.upper > o.lower))
+    throw std::invalid_argument("search: needs finite lower < upper");
+  if (!(o.xtol > 0)) throw std::invalid_argument("search: xtol must be > 0");
+  if (o.max_evaluations < 1 || o.global_evaluations < 1)
+    throw std::invalid_argument("search: evaluation budgets must be >= 1");
+  BoundarySearchResult result;
+  std::map<double, TestOutcome> cache;  // DIRECT-L may revisit a point: a test is run once
+  auto score = [&](double x) {
+    auto it = cache.find(x);
+    if (it == cache.end()) {
+      it = cache.emplace(x, test(x)).first;
+      ++result.evaluations;
+      result.tried.emplace_back(x, it->second.passed);
+      if (it->second.passed && (!result.found || x > result.value)) {
+        result.found = true;
+        result.value = x;
+      }
+    }
+    const TestOutcome& t = it->second;
+    return t.passed ? x : o.lower - 1.0 + std::min(std::max(t.closeness, 0.0), 0.999);
+  };
+  nlopt::opt opt(nlopt::GN_DIRECT_L, 1);
+  opt.set_lower_bounds(std::vector<double>{o.lower});
+  opt.set_upper_bounds(std::vector<double>{o.upper});
+  opt.set_xtol_abs(o.xtol);
+  opt.set_maxeval(std::min(o.global_evaluations, o.max_evaluations));
+  opt.set_max_objective(
+      [](unsigned, const double* x, double*, void* data) {
+        return (*static_cast<decltype(score)*>(data))(x[0]);
+      },
+      &score);
+  std::vector<double> x{0.5 * (o.lower + o.upper)};
+  double best = 0.0;
+  try {
+    opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    // DIRECT-L cannot refine further: the best point so far stands.
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("search: NLopt failed: ") + e.what());
+  }
+  // Phase 2: bisect between the largest passing point and the smallest failing point above it.
+  if (!result.found) return result;
+  while (result.evaluations < o.max_evaluations) {
+    double fail_above = o.upper;
+    bool upper_failed = false;
+    for (const auto& [x, t] : cache)
+      if (x > result.value && !t.passed) {
+        fail_above = x;
+        upper_failed = true;
+        break;  // the map is ordered: the first failing point above is the smallest
+      }
+    if (!upper_failed) {
+      if (result.value >= o.upper) break;  // passes at the upper end
+      score(o.upper);                      // the upper end decides
+      continue;
+    }
+    if (fail_above - result.value <= o.xtol) break;
+    score(0.5 * (result.value + fail_above));
+  }
+  return result;
+}
+
+}  // namespace rrl::search
