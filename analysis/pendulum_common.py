@@ -326,6 +326,9 @@ def policy_stats(surface):
         out[f"{key}_abs_bottom"] = float(a[bottom].mean())
         out[f"{key}_abs_all"] = float(a.mean())
         out[f"{key}_abs_max"] = float(a.max())
+    for key in ("u", "w"):
+        i, j = np.unravel_index(int(np.argmax(np.abs(surface[key]))), surface[key].shape)
+        out[f"{key}_abs_max_at"] = [float(surface["theta"][j]), float(surface["theta_dot"][i])]
     # Where the disturbance is concentrated: share of Σ|w| in the upright region vs its share of
     # the grid area.
     a = np.abs(surface["w"])

@@ -58,8 +58,11 @@ def draw(runs, window, png):
         first = stats["first_above_smoothed"]
         if first is not None:
             ax.axvline(first, color="0.4", ls=":", lw=1)
+            right = first > trials[0] + 0.7 * (trials[-1] - trials[0])
             ax.annotate(f"> {pc.UP_THRESHOLD:g} s from trial {first}", (first, pc.UP_THRESHOLD),
-                        xytext=(6, -14), textcoords="offset points", fontsize=8.5, color="0.25")
+                        xytext=(-6 if right else 6, -14), textcoords="offset points",
+                        ha="right" if right else "left", fontsize=8.5, color="0.25", zorder=6,
+                        bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85))
         ax.set_title(f"{title}, γ = {stats['gamma']}", fontsize=10.5, loc="left")
         ax.text(0.98, 0.04,
                 f"mean t_up, last {stats['last_n']} trials: {stats['mean_last_100']:.2f} s\n"

@@ -16,7 +16,8 @@ fails (success: t_up > 5 s). Top row: θ(t) of pair K (default 0; the paper show
 
 Writes, next to the PNG (default: fig7.png in the folder above ROBUST_DIR):
   fig7_traces/<scheme>-<k>-<A|B>.csv   the traces (t, theta, theta_dot, u0), from evaluate
-  fig7_pairs.csv                       one row per pair and condition
+  fig7_pairs.csv                       one row per pair, condition and scheme (up_at_end:
+                                       |θ wrapped| < π/4 at the end of the trial)
   fig7_pairs.json                      the conditions, the evaluate results and the counts
 (the names follow the PNG's: <stem>_traces/, <stem>_pairs.*).
 
@@ -45,6 +46,7 @@ CONDITIONS = (("A", {"m": 1.0, "mu": 0.01}), ("B", {"m": 3.0, "mu": 0.5}))
 THETA0 = 5 * math.pi / 6
 DURATION = 20.0
 SUCCESS_T_UP = 5.0
+UP_ANGLE = math.pi / 4  # "up": |θ wrapped| < π/4, as for t_up
 
 
 class ToolError(Exception):
@@ -220,8 +222,12 @@ def main(argv=None):
                     r["trace"] = trace
                     pair[cond][scheme] = r
                     traces[(scheme, k, cond)] = read_trace(trace)
+                    th_end = traces[(scheme, k, cond)][1][-1]
+                    r["up_at_end"] = bool(abs(math.atan2(math.sin(th_end), math.cos(th_end)))
+                                          < UP_ANGLE)
                     rows.append([k, cond, scheme, r["seed"], params["m"], params["mu"],
-                                 r["t_up"], int(bool(r.get("failed"))), int(r["success"])])
+                                 r["t_up"], int(bool(r.get("failed"))), int(r["success"]),
+                                 int(r["up_at_end"])])
             pairs.append(pair)
 
         def count(cond, pred):
@@ -237,13 +243,20 @@ def main(argv=None):
             "B_robust_success": count("B", lambda r, s: r),
             "B_standard_success": count("B", lambda r, s: s),
             "B_standard_only": count("B", lambda r, s: s and not r),
+            # failures that are nevertheless up at t = 20 s (swung up too late for t_up > 5 s)
+            "B_robust_failed_but_up_at_end": sum(
+                1 for p in pairs if not p["B"]["vg-robust"]["success"]
+                and p["B"]["vg-robust"]["up_at_end"]),
+            "B_standard_failed_but_up_at_end": sum(
+                1 for p in pairs if not p["B"]["vg-standard"]["success"]
+                and p["B"]["vg-standard"]["up_at_end"]),
         }
         seeds = {s: [c["seed"] for c in summaries[s]["per_controller"][:n]] for s in summaries}
         facts = {"vg-robust": pc.gamma_text(summaries["vg-robust"]),
                  "trials": summaries["vg-robust"]["trials"]}
         draw(pairs, traces, counts, args.controller, facts, png)
 
-        csv_lines = ["pair,condition,scheme,seed,m,mu,t_up,over_rotated,success"]
+        csv_lines = ["pair,condition,scheme,seed,m,mu,t_up,over_rotated,success,up_at_end"]
         csv_lines += [",".join(str(x) for x in row) for row in rows]
         pc.write_text(stem + "_pairs.csv", "\n".join(csv_lines) + "\n")
         pc.write_json(stem + "_pairs.json", {

@@ -501,13 +501,16 @@ def pendulum_rows(exp_dir):
 
     f6 = load_json(os.path.join(exp_dir, "fig6_stats.json"))
     share = f6.get("w_share_upright")
-    concentrated = f6["w_abs_upright"] > 2 * max(f6["w_abs_bottom"], f6["w_abs_all"])
+    up, bot, avg = f6["w_abs_upright"], f6["w_abs_bottom"], f6["w_abs_all"]
+    ours6 = f"{up:.2f} / {bot:.2f} / {avg:.2f}"
+    if bot > 0 and avg > 0:
+        ours6 += f" (upright/bottom {up / bot:.1f}, upright/grid {up / avg:.1f})"
+    if share is not None:
+        ours6 += f"; {100 * share:.0f} % of Σ|w| in {100 * f6['area_share_upright']:.0f} % of the grid"
+    ours6 += (f"; max |w| {f6['w_abs_max']:.1f}: "
+              + ("largest near upright" if up > bot and up > avg else "not largest near upright"))
     rows.append(["6", "disturber: mean |w| near upright / near the bottom / over the whole grid",
-                 "mainly disturbs around (0, 0)",
-                 f"{f6['w_abs_upright']:.2f} / {f6['w_abs_bottom']:.2f} / {f6['w_abs_all']:.2f}"
-                 + (f"; {100 * share:.0f} % of Σ|w| in {100 * f6['area_share_upright']:.0f} % of "
-                    "the grid" if share is not None else "")
-                 + f": {'concentrated around upright' if concentrated else 'not concentrated'}",
+                 "mainly disturbs around (0, 0)", ours6,
                  pendulum_seeds(exp_dir, "adc", True) + " (surface.csv)",
                  pendulum_regenerate(exp_dir, ["adc"], "plot_fig6.py")])
 
@@ -539,6 +542,15 @@ def pendulum_rows(exp_dir):
                  f"robust {tup('B', 'vg-robust')}, standard {tup('B', 'vg-standard')}",
                  seeds7, regen7])
     return rows
+
+
+def robust_late_text(c):
+    n = c.get("B_robust_failed_but_up_at_end") or 0
+    failures = c["pairs"] - c["B_robust_success"]
+    if not n:
+        return ""
+    return (f" {n} of the {failures} robust failures {'is' if n == 1 else 'are'} up at the end "
+            "of the 20 s trial: swung up, but too late for t_up > 5 s.")
 
 
 def pendulum_notes(exp_dir):
@@ -592,7 +604,15 @@ def pendulum_notes(exp_dir):
                      f"{c['B_robust_only']} of {c['pairs']} pairs, not in all; the pairs that "
                      f"do not reproduce the paper's result: {', '.join(map(str, fails))}"
                      + (f" (including pair {f7['shown_pair']}, the one drawn in the top row)"
-                        if f7["shown_pair"] in fails else "") + ".")
+                        if f7["shown_pair"] in fails else "") + "."
+                     + robust_late_text(c))
+    f6 = load_json(os.path.join(exp_dir, "fig6_stats.json"))
+    at = f6.get("w_abs_max_at")
+    if at and abs(at[1]) >= 1.5 * math.pi:
+        diffs.append(f"Fig. 6: the largest |w| of the disturber ({f6['w_abs_max']:.1f}) lies at "
+                     f"(θ, θ̇) = ({at[0]:.2f}, {at[1]:.2f}), at the edge of the grid, faster than "
+                     "the swing-ups of Fig. 7 go, where the NGnet is probably hardly "
+                     "trained; such values inflate the mean |w| over the whole grid.")
     r = f5["vg-robust"]
     gamma, sigma_w, tau = s.get("gamma"), settings.get("sigma_w"), settings.get("tau")
     if r["V_max"] > 0 and all(isinstance(x, (int, float)) for x in (gamma, sigma_w, tau)):

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -16,6 +18,21 @@ namespace rrl::cli {
 
 inline constexpr int kBadInput = 2;
 inline constexpr int kDiverged = 3;
+inline constexpr int kInterrupted = 130;
+
+/// Set by SIGINT and SIGTERM once install_stop_handlers() ran: long runs poll it between trials,
+/// stop, keep what they finished and say so.
+inline std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+inline void install_stop_handlers() {
+  static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+  stop_requested();  // constructed before any signal can arrive
+  auto handler = [](int) { stop_requested().store(true); };
+  std::signal(SIGINT, handler);
+  std::signal(SIGTERM, handler);
+}
 
 /// Parses the command line and runs `body`, turning exceptions into one-line errors.
 inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {

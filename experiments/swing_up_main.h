@@ -120,25 +120,35 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   const Scheme scheme = parse_scheme(o.scheme);
   Task task;
   apply_sets(task.plant, o.set);
-  const double gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
-  if (is_robust(scheme) && std::isinf(gamma))
-    throw std::invalid_argument("--gamma must be finite for a robust scheme");
-  task.set_gamma(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+  double gamma = std::numeric_limits<double>::infinity();
+  if constexpr (Task::kHasGamma) {
+    gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
+    task.set_gamma(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+  } else if (o.gamma > 0) {
+    throw std::invalid_argument(std::string(Task::kName) + " has no gamma: its disturbance costs set the robustness");
+  }
   task.validate();
   LearnerSettings settings = Task::paper_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  make_directories(o.out);
-
   Progress progress(program + " " + o.scheme, static_cast<long>(o.trials) * o.controllers, o.quiet);
-  const auto controllers = learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads,
-                                             [&](int, int) { progress.tick(); });
+  make_directories(o.out);
+  install_stop_handlers();
+  auto controllers = learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads,
+                                       [&](int, int) { progress.tick(); }, kDefaultWindowRadius,
+                                       &stop_requested());
+  // Interrupted: keep the controllers that finished all their trials, and say so.
+  std::vector<int> finished;
+  for (int k = 0; k < o.controllers; ++k)
+    if (controllers[k].complete) finished.push_back(k);
+  const bool interrupted = static_cast<int>(finished.size()) < o.controllers;
 
   nlohmann::json summary;
   summary["program"] = program;
   summary["task"] = Task::kName;
   summary["scheme"] = o.scheme;
-  summary["gamma"] = io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+  summary["gamma"] = Task::kHasGamma ? io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity())
+                                     : nlohmann::json(nullptr);
   summary["input_gain"] = is_value_gradient(scheme) ? o.input_gain : "none";
   summary["trials"] = o.trials;
   summary["controllers"] = o.controllers;
@@ -148,18 +158,18 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   nlohmann::json per = nlohmann::json::array();
   double sum_last = 0.0;
   std::string csv = "trial";
-  for (int k = 0; k < o.controllers; ++k) csv += ",c" + std::to_string(k);
+  for (int k : finished) csv += ",c" + std::to_string(k);
   csv += ",mean\n";
-  for (int t = 0; t < o.trials; ++t) {
+  for (int t = 0; t < o.trials && !finished.empty(); ++t) {
     csv += std::to_string(t + 1);
     double s = 0.0;
-    for (const auto& c : controllers) {
-      csv += "," + format_double(c.t_up[t]);
-      s += c.t_up[t];
+    for (int k : finished) {
+      csv += "," + format_double(controllers[k].t_up[t]);
+      s += controllers[k].t_up[t];
     }
-    csv += "," + format_double(s / o.controllers) + "\n";
+    csv += "," + format_double(s / finished.size()) + "\n";
   }
-  for (int k = 0; k < o.controllers; ++k) {
+  for (int k : finished) {
     const auto& c = controllers[k];
     const double last = mean_of_last(c.t_up, 100);
     sum_last += last;
@@ -168,17 +178,26 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     per.push_back({{"index", k}, {"seed", c.seed}, {"mean_t_up_last_100", last}, {"failures", failures},
                    {"t_up", c.t_up}});
   }
-  summary["mean_t_up_last_100"] = sum_last / o.controllers;
+  const double mean_last = finished.empty() ? 0.0 : sum_last / finished.size();
+  summary["mean_t_up_last_100"] = mean_last;
   summary["per_controller"] = per;
+  summary["interrupted"] = interrupted;
   // Everything is computed before anything is written; each file is written atomically.
-  for (int k = 0; k < o.controllers; ++k)
+  for (int k : finished)
     write_file_atomically(o.out + "/controller-" + std::to_string(k) + ".json",
                           io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
-  write_file_atomically(o.out + "/learning_curves.csv", csv);
-  extra(controllers, o.out);
-  write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+  if (!finished.empty()) {
+    write_file_atomically(o.out + "/learning_curves.csv", csv);
+    if (!interrupted) extra(controllers, o.out);
+    write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+  }
+  if (interrupted) {
+    std::fprintf(stderr, "%s: interrupted: kept the %zu of %d controllers that finished, in %s\n",
+                 program.c_str(), finished.size(), o.controllers, o.out.c_str());
+    return kInterrupted;
+  }
   std::printf("%s %s: mean t_up over the last 100 trials %.2f s (%d controllers, %d trials)\n",
-              program.c_str(), o.scheme.c_str(), sum_last / o.controllers, o.controllers, o.trials);
+              program.c_str(), o.scheme.c_str(), mean_last, o.controllers, o.trials);
   return 0;
 }
 

@@ -376,21 +376,22 @@ class Learner {
       const Eigen::Matrix<double, n, m> gu =
           (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
       for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
-        (*u)[i] = with_noise(gu.col(i).dot(dv), nu[i],
-                             [&](double z) { return task_.control_cost[i].greedy(z); });
+        (*u)[i] = task_.control_cost[i].admissible(with_noise(
+            gu.col(i).dot(dv), nu[i], [&](double z) { return task_.control_cost[i].greedy(z); }));
       for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
-        (*w)[j] = robust ? with_noise(-gains_.dfdw.col(j).dot(dv), nw[j],
-                                      [&](double z) { return task_.disturbance_cost[j].greedy(z); })
+        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(with_noise(
+                               -gains_.dfdw.col(j).dot(dv), nw[j],
+                               [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
                          : 0.0;
     } else {
       actor_->features(x.data(), &psi_u_);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
-        (*u)[i] = with_noise(actor_->value(psi_u_, i), nu[i],
-                             [&](double z) { return actor_output_u(i, z); });
+        (*u)[i] = task_.control_cost[i].admissible(
+            with_noise(actor_->value(psi_u_, i), nu[i], [&](double z) { return actor_output_u(i, z); }));
       if (robust) disturber_->features(x.data(), &psi_w_);
       for (int j = 0; j < l; ++j)  // (3.12, D.4)
-        (*w)[j] = robust ? with_noise(disturber_->value(psi_w_, j), nw[j],
-                                      [&](double z) { return actor_output_w(j, z); })
+        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(with_noise(
+                               disturber_->value(psi_w_, j), nw[j], [&](double z) { return actor_output_w(j, z); }))
                          : 0.0;
     }
   }

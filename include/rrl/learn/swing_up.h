@@ -55,21 +55,26 @@ struct LearnedController {
   std::uint64_t seed = 0;
   std::vector<double> t_up;  ///< t_up of every learning trial [s]
   std::vector<bool> failed;  ///< whether each trial ended by failure
+  bool complete = false;     ///< all trials ran (false when stopped early)
   std::optional<NGnetLearner<Task>> learner;
 };
 
 /// Runs `trials` learning trials from the task's initial-state distribution.
 /// `on_trial(trial)` is called after each one (from the learning thread).
+/// Stops early, leaving out->complete false, when `*stop` becomes true.
 template <class Task>
 void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Task>* out,
-                  const std::function<void(int)>& on_trial = {}) {
+                  const std::function<void(int)>& on_trial = {}, const std::atomic<bool>* stop = nullptr) {
+  out->complete = false;
   for (int t = 0; t < trials; ++t) {
+    if (stop && stop->load()) return;
     const auto x0 = learner.task().initial_state(learner.rng());
     const TrialResult r = learner.run_trial(x0, Mode::kLearn, t);
     out->t_up.push_back(r.t_up);
     out->failed.push_back(r.failed);
     if (on_trial) on_trial(t);
   }
+  out->complete = true;
 }
 
 /// Runs `count` jobs over `threads` threads; job i gets index i. Exceptions are rethrown (the
@@ -97,12 +102,13 @@ inline void parallel_for(int count, int threads, const std::function<void(int)>&
 
 /// Learns `count` independent controllers with seeds seed, seed + 1, ... over `threads` threads.
 /// Each controller depends on its seed only, so the results are identical for any thread count.
-/// `on_trial(controller, trial)` may be called from several threads at once.
+/// `on_trial(controller, trial)` may be called from several threads at once. When `*stop` becomes
+/// true the controllers still learning stop (complete = false) and no new one starts.
 template <class Task>
 std::vector<LearnedController<Task>> learn_controllers(
     const Task& task, const LearnerSettings& settings, int trials, int count, std::uint64_t seed,
     int threads, const std::function<void(int, int)>& on_trial = {},
-    int window_radius = kDefaultWindowRadius) {
+    int window_radius = kDefaultWindowRadius, const std::atomic<bool>* stop = nullptr) {
   if (trials < 1) throw std::invalid_argument("trials must be >= 1");
   if (count < 1) throw std::invalid_argument("controllers must be >= 1");
   std::vector<LearnedController<Task>> out(count);
@@ -111,9 +117,11 @@ std::vector<LearnedController<Task>> learn_controllers(
     c.seed = seed + static_cast<std::uint64_t>(k);
     c.learner.emplace(make_ngnet_learner(task, settings, c.seed, window_radius));
     c.t_up.reserve(trials);
-    learn_trials(*c.learner, trials, &c, [&](int t) {
-      if (on_trial) on_trial(k, t);
-    });
+    learn_trials(
+        *c.learner, trials, &c, [&](int t) {
+          if (on_trial) on_trial(k, t);
+        },
+        stop);
   });
   return out;
 }

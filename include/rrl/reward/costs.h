@@ -6,6 +6,7 @@
 /// The same inverse is the output function s_u (s_w) of the actor-disturber-critic (3.11, 3.12,
 /// 4.6, 4.7).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -30,6 +31,8 @@ struct QuadraticCost {
   double derivative(double a) const { return 2.0 * weight * a; }
   /// S'⁻¹(z).
   double greedy(double z) const { return std::isinf(weight) ? 0.0 : z / (2.0 * weight); }
+  /// The nearest admissible action (all of them are).
+  double admissible(double a) const { return a; }
   void validate() const {
     if (!(weight > 0.0)) throw std::invalid_argument("quadratic cost: weight must be > 0");
   }
@@ -47,6 +50,12 @@ struct SaturatingCost {
   }
   double derivative(double a) const { return scale * sigmoid_inverse(a / maximum); }
   double greedy(double z) const { return maximum * sigmoid(z / scale); }
+  /// The nearest action of finite cost: |a| is kept below the maximum (exploration noise added
+  /// to a saturated action would otherwise leave the domain of S).
+  double admissible(double a) const {
+    const double edge = maximum * (1.0 - 1e-9);
+    return std::clamp(a, -edge, edge);
+  }
   void validate() const {
     if (!(scale > 0.0) || !(maximum > 0.0))
       throw std::invalid_argument("saturating cost: scale and maximum must be > 0");

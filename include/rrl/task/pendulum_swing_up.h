@@ -37,6 +37,7 @@ struct PendulumSwingUp {
   double success_time = 5.0;  ///< a test trial succeeds when t_up > success_time (4.2.3)
   double test_angle = 5 * kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
 
+  static constexpr bool kHasGamma = true;  ///< Ω(w) = γ² w² (3.4)
   double gamma() const { return std::sqrt(disturbance_cost[0].weight); }
   void set_gamma(double g) { disturbance_cost[0].weight = g * g; }
 

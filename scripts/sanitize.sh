@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The test suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer in ./build-sanitize
+# (RelWithDebInfo, so reports carry file:line). Any sanitizer report fails the test it occurs in.
+# Run scripts/setup.sh (or scripts/test.sh) first: it installs the Debian packages this needs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+start=$(date +%s)
+cmake -S . -B build-sanitize -DRRL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DRRL_BUILD_BENCHMARKS=OFF > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
+cmake --build build-sanitize -j"$(nproc)" >> build-sanitize.log 2>&1 || { tail -50 build-sanitize.log; exit 1; }
+built=$(date +%s)
+echo "rrl: sanitizer build done in $((built - start)) s (log in build-sanitize.log)"
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# InstallConsumer.* is excluded: it installs the (sanitized) library and builds a separate cmake
+# project against it without the sanitizer flags, which tests packaging, not memory safety, and
+# is already run by scripts/test.sh on the normal build.
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -E '^InstallConsumer\.'
+echo "rrl: sanitizer tests done in $(( $(date +%s) - built )) s"

@@ -1,0 +1,363 @@
+#!/usr/bin/env bash
+# Bad input to the experiment programs: every case must exit with code 2, print exactly one line
+# "<program>: error: ..." on stderr that names the problem, print nothing on stdout, and leave no
+# file behind (neither in a fresh --out folder nor in a fresh working folder). --help exits 0.
+#
+# usage: cli_errors_test.sh BUILD_DIR BIN_DIR [PROGRAM...]   (default: all five programs)
+# Needs python3 (to write the corrupt controller files).
+set -uo pipefail
+
+if [ $# -lt 2 ]; then
+  echo "usage: $0 BUILD_DIR BIN_DIR [PROGRAM...]" >&2
+  exit 64
+fi
+build=$(cd "$1" && pwd) || exit 64
+bin=$(cd "$2" && pwd) || exit 64
+shift 2
+programs=("$@")
+[ ${#programs[@]} -gt 0 ] || programs=(linear_hinf pendulum_swingup cartpole_swingup evaluate robustness_search)
+
+work=$(mktemp -d "$build/cli_errors.XXXXXX") || exit 1
+trap 'rm -rf "$work"' EXIT
+failures=0 cases=0 n=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# Prints a command line so that it can be pasted into a shell.
+show() {
+  local s="" a
+  for a in "$@"; do s+=" $(printf '%q' "$a")"; done
+  echo "${s# }"
+}
+
+# expect_error PATTERN PROGRAM ARG...
+# Runs bin/PROGRAM ARG... in a fresh empty working folder; an argument @OUT@ (or containing it)
+# is replaced by a fresh empty folder. PATTERN (extended regex, case-insensitive) must occur in
+# the error line: it is how the line names the problem.
+expect_error() {
+  local pattern=$1 prog=$2
+  shift 2
+  n=$((n + 1)) cases=$((cases + 1))
+  local dir="$work/case-$n"
+  mkdir -p "$dir/cwd" "$dir/out"
+  local args=() a
+  for a in "$@"; do args+=("${a//@OUT@/$dir/out}"); done
+  local shown
+  shown=$(show "$prog" "$@")
+  (cd "$dir/cwd" && exec timeout 60 "$bin/$prog" "${args[@]}") > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$?
+  local lines
+  lines=$(awk 'END { print NR }' "$dir/stderr")
+  local first
+  first=$(head -n 1 "$dir/stderr")
+  local problems=()
+  [ "$rc" -eq 2 ] || problems+=("exit code $rc, expected 2")
+  [ -s "$dir/stdout" ] && problems+=("wrote to stdout: $(head -c 200 "$dir/stdout" | tr '\n' ' ')")
+  if [ "$lines" -ne 1 ]; then
+    problems+=("$lines lines on stderr, expected 1")
+  else
+    [ "$(tail -c 1 "$dir/stderr" | od -An -c | tr -d ' ')" = '\n' ] || problems+=("stderr line not terminated")
+    case "$first" in
+      "$prog: error: "*) ;;
+      *) problems+=("stderr line does not start with '$prog: error: '") ;;
+    esac
+    grep -qiE -e "$pattern" "$dir/stderr" || problems+=("error line does not name the problem (/$pattern/)")
+  fi
+  local left
+  left=$(cd "$dir" && find cwd out -mindepth 1 | head -5 | tr '\n' ' ')
+  [ -z "$left" ] || problems+=("left files behind: $left")
+  if [ ${#problems[@]} -gt 0 ]; then
+    local p msg=""
+    for p in "${problems[@]}"; do msg+="; $p"; done
+    fail "$shown -> ${msg#; }"
+    sed -n '1,6s/^/    stderr: /p' "$dir/stderr"
+    [ "$lines" -gt 6 ] && echo "    stderr: ... ($lines lines)"
+  else
+    echo "ok: $shown -> $first"
+  fi
+  rm -rf "$dir"
+}
+
+# expect_help PROGRAM: --help exits 0 with the usage on stdout and nothing on stderr.
+expect_help() {
+  local prog=$1
+  cases=$((cases + 1))
+  local dir="$work/help-$prog"
+  mkdir -p "$dir/cwd"
+  (cd "$dir/cwd" && exec timeout 60 "$bin/$prog" --help) > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$?
+  if [ "$rc" -ne 0 ]; then
+    fail "$prog --help -> exit code $rc, expected 0"
+  elif ! grep -q -- "--" "$dir/stdout"; then
+    fail "$prog --help -> no usage on stdout"
+  elif [ -s "$dir/stderr" ]; then
+    fail "$prog --help -> wrote to stderr: $(head -n 1 "$dir/stderr")"
+  elif [ -n "$(ls -A "$dir/cwd")" ]; then
+    fail "$prog --help -> left files behind"
+  else
+    echo "ok: $prog --help -> exit 0"
+  fi
+  rm -rf "$dir"
+}
+
+# Number checks shared by every "finite number > 0" or "positive integer" option: FLAG PATTERN
+# PROGRAM PREFIX_ARGS... (the prefix must not contain FLAG).
+bad_numbers() {
+  local kind=$1 flag=$2 prog=$3
+  shift 3
+  local v values=(abc "" nan inf -inf 1e400 0 -1)
+  [ "$kind" = integer ] && values+=(1.5 99999999999)
+  for v in "${values[@]}"; do expect_error "$flag" "$prog" "$@" "$flag" "$v"; done
+}
+
+# --set checks: PROGRAM PREFIX_ARGS...
+bad_sets() {
+  local prog=$1
+  shift
+  expect_error "bogus" "$prog" "$@" --set bogus=1
+  expect_error "'abc'|abc" "$prog" "$@" --set m=abc
+  expect_error "nan" "$prog" "$@" --set m=nan
+  expect_error "inf" "$prog" "$@" --set m=inf
+  expect_error "NAME=VALUE|'m'" "$prog" "$@" --set m
+  expect_error "NAME=VALUE|'=1'" "$prog" "$@" --set =1
+  expect_error "--set m|finite" "$prog" "$@" --set m=
+  expect_error "m = 0|parameter m" "$prog" "$@" --set m=0
+  expect_error "m = -1|parameter m" "$prog" "$@" --set m=-1
+  expect_error "l = 0|parameter l" "$prog" "$@" --set l=0
+}
+
+# A real controller file (made once, when first needed) and corrupt versions of it.
+files_ready=0
+make_controller_files() {
+  [ $files_ready = 1 ] && return 0
+  files_ready=1
+  F="$work/files"
+  mkdir -p "$F"
+  if ! "$bin/pendulum_swingup" --scheme vg-robust --controllers 1 --trials 2 --threads 1 --quiet \
+       --out "$F/real" > "$F/make.log" 2>&1; then
+    fail "pendulum_swingup could not make a controller file to test with:"
+    sed 's/^/    /' "$F/make.log"
+    return 1
+  fi
+  if ! command -v python3 > /dev/null; then
+    fail "python3 is needed to write the corrupt controller files"
+    return 1
+  fi
+  REAL="$F/real/controller-0.json"
+  python3 - "$REAL" "$F" <<'EOF' || { fail "could not write the corrupt controller files"; return 1; }
+import copy, json, random, sys
+real, out = sys.argv[1], sys.argv[2]
+text = open(real).read()
+j = json.loads(text)
+def write(name, data):
+    with open(out + "/" + name, "w") as f:
+        f.write(data)
+def edited(name, change):
+    k = copy.deepcopy(j)
+    change(k)
+    write(name, json.dumps(k))
+def set_weight(value):
+    return lambda k: k["critic"]["weights"][0].__setitem__(1, value)
+write("empty.json", "")
+write("truncated.json", text[: len(text) // 2])
+rng = random.Random(12345)
+with open(out + "/random.bin", "wb") as f:
+    f.write(bytes(rng.randrange(256) for _ in range(4096)))
+write("object.json", json.dumps({"format": "something-else", "version": 1}))
+write("array.json", "[1, 2, 3]\n")
+write("number.json", "42\n")
+edited("weight_string.json", set_weight("0.5"))
+edited("weight_nan_string.json", set_weight("NaN"))
+edited("weight_null.json", set_weight(None))
+# JSON has no NaN: "NaN" as a bare word is invalid JSON, 1e999 overflows a double.
+critic_weights = json.dumps(j["critic"]["weights"])
+assert critic_weights in json.dumps(j)
+write("weight_nan_literal.json", json.dumps(j).replace(critic_weights, critic_weights.replace("[[", "[[NaN, ", 1), 1))
+write("weight_overflow.json", json.dumps(j).replace(critic_weights, critic_weights.replace("[[", "[[1e999, ", 1), 1))
+edited("task_cart_pole.json", lambda k: k.__setitem__("task", "cart_pole_swing_up"))
+edited("task_linear.json", lambda k: k.__setitem__("task", "linear_balance"))
+edited("task_unknown.json", lambda k: k.__setitem__("task", "no_such_task"))
+edited("weights_one_short.json", lambda k: k["critic"]["weights"][0].pop())
+edited("weight_rows_one_short.json", lambda k: k["model"]["weights"].pop())
+edited("no_critic.json", lambda k: k.pop("critic"))
+edited("bad_version.json", lambda k: k.__setitem__("version", 99))
+edited("bad_mass.json", lambda k: k["parameters"].__setitem__("m", -1.0))
+EOF
+}
+
+# Every unreadable or corrupt controller file: PROGRAM ARGS... where @FILE@ stands for the file.
+bad_controller_files() {
+  local prog=$1
+  shift
+  make_controller_files || return 0
+  local name pattern
+  while read -r name pattern; do
+    local args=() a
+    for a in "$@"; do args+=("${a//@FILE@/$F/$name}"); done
+    expect_error "$pattern" "$prog" "${args[@]}"
+  done <<EOF
+missing.json missing\.json
+empty.json empty\.json
+truncated.json truncated\.json
+random.bin random\.bin
+object.json object\.json
+array.json array\.json
+number.json number\.json
+real/summary.json summary\.json
+weight_string.json weight_string\.json.*weight
+weight_nan_string.json weight_nan_string\.json.*weight
+weight_null.json weight_null\.json.*weight
+weight_nan_literal.json weight_nan_literal\.json
+weight_overflow.json weight_overflow\.json
+task_cart_pole.json task_cart_pole\.json.*cart_pole
+task_linear.json task_linear\.json.*linear_balance
+task_unknown.json task_unknown\.json.*no_such_task
+weights_one_short.json weights_one_short\.json.*weight
+weight_rows_one_short.json weight_rows_one_short\.json
+no_critic.json no_critic\.json.*critic
+bad_version.json bad_version\.json.*version
+bad_mass.json bad_mass\.json.*(parameter m|m = -1)
+EOF
+}
+
+# ---- the programs ----
+
+test_linear_hinf() {
+  local p=linear_hinf
+  expect_help $p
+  expect_error "--bogus" $p --out @OUT@ --trials 1 --bogus
+  expect_error "--bogus|bogus" $p --out @OUT@ --trials 1 bogus
+  expect_error "--out" $p --trials 1
+  expect_error "--out" $p --trials 1 --out
+  expect_error "--out|folder" $p --trials 1 --out ""
+  bad_numbers integer --trials $p --out @OUT@
+  bad_numbers number --tau-n $p --out @OUT@ --trials 1
+  expect_error "--seed" $p --out @OUT@ --trials 1 --seed abc
+  expect_error "--seed" $p --out @OUT@ --trials 1 --seed -1
+  expect_error "--seed" $p --out @OUT@ --trials 1 --seed 1.5
+  expect_error "--trials" $p --out @OUT@ --trials 1 --trials 2
+}
+
+swing_up_common() {
+  local p=$1
+  local base=(--out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet)
+  expect_help $p
+  expect_error "--bogus" $p "${base[@]}" --bogus
+  expect_error "--out" $p --controllers 1 --trials 1 --quiet
+  expect_error "--out|folder" $p --controllers 1 --trials 1 --quiet --out ""
+  bad_numbers integer --trials $p --out @OUT@ --controllers 1 --threads 1 --quiet
+  bad_numbers integer --controllers $p --out @OUT@ --trials 1 --threads 1 --quiet
+  expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads -1
+  expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads abc
+  expect_error "--seed" $p "${base[@]}" --seed abc
+  expect_error "--seed" $p "${base[@]}" --seed -1
+  expect_error "--scheme" $p "${base[@]}" --scheme bogus
+  expect_error "--scheme" $p "${base[@]}" --scheme ""
+  expect_error "--input-gain" $p "${base[@]}" --input-gain bogus
+  bad_sets $p "${base[@]}"
+}
+
+test_pendulum_swingup() {
+  local p=pendulum_swingup
+  swing_up_common $p
+  bad_numbers number --gamma $p --out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet
+}
+
+test_cartpole_swingup() {
+  local p=cartpole_swingup
+  local base=(--out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet)
+  swing_up_common $p
+  bad_numbers number --gamma $p "${base[@]}"
+  expect_error "gamma" $p "${base[@]}" --gamma 0.5
+  expect_error "--scheme|vg-robust" $p "${base[@]}" --scheme adc
+  expect_error "--scheme|vg-robust" $p "${base[@]}" --scheme ac
+}
+
+test_evaluate() {
+  local p=evaluate
+  expect_help $p
+  make_controller_files || return 0
+  local base=(--controller "$REAL" --trace @OUT@/trace.csv)
+  expect_error "--bogus" $p "${base[@]}" --bogus
+  expect_error "--controller" $p --trace @OUT@/trace.csv
+  expect_error "--controller" $p --controller
+  expect_error "--controller|''|file|read" $p --controller "" --trace @OUT@/trace.csv
+  bad_numbers number --duration $p "${base[@]}"
+  expect_error "--theta0" $p "${base[@]}" --theta0 abc
+  expect_error "--theta0" $p "${base[@]}" --theta0 nan
+  expect_error "--theta0" $p "${base[@]}" --theta0 inf
+  expect_error "--theta0" $p "${base[@]}" --theta0 1e9
+  bad_sets $p "${base[@]}"
+  bad_controller_files $p --controller @FILE@ --trace @OUT@/trace.csv
+}
+
+test_robustness_search() {
+  local p=robustness_search
+  expect_help $p
+  make_controller_files || return 0
+  local small=(--max-evaluations 2 --global-evaluations 1)
+  local mp=(--search max-param --controller "$REAL" --param m "${small[@]}")
+  local mg=(--search min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --out @OUT@)
+  local t1=(--search table1 --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}")
+  expect_error "--bogus" $p "${mp[@]}" --bogus
+  expect_error "--search" $p --controller "$REAL" --param m
+  expect_error "--search" $p --search bogus --controller "$REAL" --param m
+  # max-param
+  expect_error "--param" $p --search max-param --controller "$REAL" "${small[@]}"
+  expect_error "--controller" $p --search max-param --param m "${small[@]}"
+  expect_error "bogus" $p --search max-param --controller "$REAL" --param bogus "${small[@]}"
+  expect_error "--param|''|parameter" $p --search max-param --controller "$REAL" --param "" "${small[@]}"
+  bad_numbers number --xtol $p "${mp[@]}"
+  bad_numbers number --grid-step $p "${mp[@]}"
+  bad_numbers integer --max-evaluations $p --search max-param --controller "$REAL" --param m --global-evaluations 1
+  bad_numbers integer --global-evaluations $p --search max-param --controller "$REAL" --param m --max-evaluations 2
+  expect_error "--lower" $p "${mp[@]}" --lower abc
+  expect_error "--lower" $p "${mp[@]}" --lower nan
+  expect_error "--upper" $p "${mp[@]}" --upper nan
+  expect_error "--upper|inf" $p "${mp[@]}" --upper inf
+  expect_error "--upper|--lower" $p "${mp[@]}" --lower 2 --upper 1
+  expect_error "--lower|m = 0|parameter m" $p "${mp[@]}" --lower 0
+  expect_error "--lower|m = -1|parameter m" $p "${mp[@]}" --lower -1
+  expect_error "--theta0" $p "${mp[@]}" --theta0 abc
+  expect_error "--theta0" $p "${mp[@]}" --theta0 nan
+  expect_error "--theta0" $p "${mp[@]}" --theta0 inf
+  bad_sets $p "${mp[@]}"
+  bad_controller_files $p --search max-param --controller @FILE@ --param m "${small[@]}"
+  # min-gamma (--out given: nothing may be written for bad input)
+  expect_error "--scheme" $p "${mg[@]}" --scheme bogus
+  expect_error "--scheme|adc|vg-robust" $p "${mg[@]}" --scheme vg-standard
+  expect_error "--method" $p "${mg[@]}" --method bogus
+  bad_numbers integer --controllers $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --out @OUT@
+  bad_numbers integer --trials $p --search min-gamma --controllers 1 --required 1 --threads 1 --quiet --out @OUT@
+  bad_numbers integer --required $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@
+  expect_error "--required" $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@ --required 2
+  bad_numbers number --gamma-lo $p "${mg[@]}"
+  bad_numbers number --gamma-hi $p "${mg[@]}"
+  expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
+  bad_sets $p "${mg[@]}"
+  # table1
+  bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
+  bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
+  expect_error "--xtol" $p "${t1[@]}" --xtol 0
+}
+
+start=$SECONDS
+for prog in "${programs[@]}"; do
+  if [ ! -x "$bin/$prog" ]; then
+    fail "no program $bin/$prog"
+    continue
+  fi
+  case $prog in
+    linear_hinf) test_linear_hinf ;;
+    pendulum_swingup) test_pendulum_swingup ;;
+    cartpole_swingup) test_cartpole_swingup ;;
+    evaluate) test_evaluate ;;
+    robustness_search) test_robustness_search ;;
+    *) fail "unknown program $prog" ;;
+  esac
+done
+echo "${programs[*]}: $cases cases, $failures failed ($((SECONDS - start)) s)"
+[ "$failures" -eq 0 ]
