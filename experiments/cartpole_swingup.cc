@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   return rrl::cli::run(app, argc, argv, [&] {
     if (o.scheme != "vg-robust" && o.scheme != "vg-standard")
       throw std::invalid_argument("--scheme must be vg-robust or vg-standard for the cart-pole");
-    return rrl::cli::run_swing_up<rrl::CartPoleSwingUp>("cartpole_swingup", o, [](const auto&, const std::string&) {});
+    return rrl::cli::run_swing_up<rrl::CartPoleSwingUp>("cartpole_swingup", o,
+                                                        [](const auto&, const std::string&) {});
   });
 }

@@ -3,7 +3,6 @@
 // learning run that diverged, 1 for anything else; nothing is written before the work is done.
 
 #include <CLI/CLI.hpp>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -27,7 +26,8 @@ inline std::atomic<bool>& stop_requested() {
   return flag;
 }
 inline void install_stop_handlers() {
-  static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+  static_assert(std::atomic<bool>::is_always_lock_free,
+                "the signal handler needs a lock-free flag");
   stop_requested();  // constructed before any signal can arrive
   auto handler = [](int) { stop_requested().store(true); };
   std::signal(SIGINT, handler);
@@ -68,7 +68,8 @@ inline CLI::Validator positive_number() {
         try {
           size_t used = 0;
           const double v = std::stod(s, &used);
-          if (used != s.size() || !std::isfinite(v) || !(v > 0)) return "must be a finite number > 0";
+          if (used != s.size() || !std::isfinite(v) || !(v > 0))
+            return "must be a finite number > 0";
         } catch (...) {
           return "must be a finite number > 0";
         }

@@ -4,9 +4,8 @@
 //
 //   evaluate --controller FILE [--set NAME=VALUE]... [--theta0 RAD] [--duration S] [--trace F.csv]
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli.h"
@@ -50,7 +49,8 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
       csv += "\n";
     };
   }
-  const rrl::TrialResult r = learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
+  const rrl::TrialResult r =
+      learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
   if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
   nlohmann::json out = {{"controller", o.controller},
                         {"task", Task::kName},

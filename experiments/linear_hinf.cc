@@ -6,10 +6,9 @@
 //
 // Writes DIR/adc.csv, DIR/value_gradient.csv (parameters against trial) and DIR/summary.json.
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -80,8 +79,8 @@ std::string csv_row(int trial, const Snapshot& s, bool model) {
   r << trial << ',' << s.P(0, 0) << ',' << s.P(0, 1) << ',' << s.P(1, 1) << ',' << s.offset << ','
     << s.K_u[0] << ',' << s.K_u[1] << ',' << s.K_w[0] << ',' << s.K_w[1];
   if (model)
-    r << ',' << s.A_hat(0, 0) << ',' << s.A_hat(0, 1) << ',' << s.A_hat(1, 0) << ',' << s.A_hat(1, 1)
-      << ',' << s.B1_hat[0] << ',' << s.B1_hat[1];
+    r << ',' << s.A_hat(0, 0) << ',' << s.A_hat(0, 1) << ',' << s.A_hat(1, 0) << ','
+      << s.A_hat(1, 1) << ',' << s.B1_hat[0] << ',' << s.B1_hat[1];
   r << '\n';
   return r.str();
 }
@@ -128,7 +127,9 @@ json closed_loop_norm(const rrl::hinf::GameProblem& game, const Eigen::MatrixXd&
 }
 
 json snapshot_json(const Snapshot& s, bool model) {
-  json j = {{"P", matrix_json(s.P)}, {"c", s.offset}, {"K_u", matrix_json(s.K_u)},
+  json j = {{"P", matrix_json(s.P)},
+            {"c", s.offset},
+            {"K_u", matrix_json(s.K_u)},
             {"K_w", matrix_json(s.K_w)}};
   if (model) {
     j["A_hat"] = matrix_json(s.A_hat);
@@ -198,11 +199,16 @@ int main(int argc, char** argv) {
     summary["trials"] = trials;
     summary["seed"] = seed;
     summary["averaged_over_last_trials"] = std::max(1, trials / 4);
-    summary["settings"] = {{"eta", settings.eta},         {"eta_u", settings.eta_u},
-                           {"eta_w", settings.eta_w},     {"eta_model", settings.eta_model},
-                           {"tau", settings.tau},         {"kappa", settings.kappa},
-                           {"tau_n", settings.tau_n},     {"sigma_u", settings.sigma_u},
-                           {"sigma_w", settings.sigma_w}, {"critic_offset", options.critic_offset},
+    summary["settings"] = {{"eta", settings.eta},
+                           {"eta_u", settings.eta_u},
+                           {"eta_w", settings.eta_w},
+                           {"eta_model", settings.eta_model},
+                           {"tau", settings.tau},
+                           {"kappa", settings.kappa},
+                           {"tau_n", settings.tau_n},
+                           {"sigma_u", settings.sigma_u},
+                           {"sigma_w", settings.sigma_w},
+                           {"critic_offset", options.critic_offset},
                            {"dt", settings.dt}};
 
     rrl::make_directories(out);

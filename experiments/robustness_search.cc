@@ -16,11 +16,10 @@
 //     pendulum each swings up from 5π/6 with μ = 0.01.
 // Prints one JSON object on stdout.
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
@@ -59,12 +58,15 @@ json tried_json(const BoundarySearchResult& r) {
 }
 
 json result_json(const BoundarySearchResult& r) {
-  return {{"found", r.found}, {"value", r.found ? json(r.value) : json(nullptr)},
-          {"evaluations", r.evaluations}, {"tried", tried_json(r)}};
+  return {{"found", r.found},
+          {"value", r.found ? json(r.value) : json(nullptr)},
+          {"evaluations", r.evaluations},
+          {"tried", tried_json(r)}};
 }
 
 int threads_of(const Options& o) {
-  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return o.threads > 0 ? o.threads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 template <class Task>
@@ -84,13 +86,21 @@ int max_param(const json& file, const Options& o) {
   rrl::set_parameter(controller.task().plant, o.param, s.upper);
   rrl::set_parameter(controller.task().plant, o.param, nominal);
   const BoundarySearchResult r = rrl::search::max_parameter(controller, o.param, theta0, s);
-  json out = {{"param", o.param}, {"value", r.found ? json(r.value) : json(nullptr)}, {"found", r.found},
-              {"evaluations", r.evaluations}, {"method", "nlopt-direct-l"}, {"lower", s.lower},
-              {"upper", s.upper}, {"xtol", s.xtol}, {"theta0", theta0},
+  json out = {{"param", o.param},
+              {"value", r.found ? json(r.value) : json(nullptr)},
+              {"found", r.found},
+              {"evaluations", r.evaluations},
+              {"method", "nlopt-direct-l"},
+              {"lower", s.lower},
+              {"upper", s.upper},
+              {"xtol", s.xtol},
+              {"theta0", theta0},
               {"parameters", rrl::io::parameters_to_json(controller.task().plant)}};
   if (o.grid_step > 0) {
-    const auto g = rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper, o.grid_step);
-    out["grid"] = {{"step", o.grid_step}, {"value", g.found ? json(g.value) : json(nullptr)},
+    const auto g =
+        rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper, o.grid_step);
+    out["grid"] = {{"step", o.grid_step},
+                   {"value", g.found ? json(g.value) : json(nullptr)},
                    {"evaluations", g.evaluations}};
   }
   std::printf("%s\n", out.dump().c_str());
@@ -99,7 +109,8 @@ int max_param(const json& file, const Options& o) {
 
 int min_gamma(const Options& o) {
   const rrl::Scheme scheme = rrl::parse_scheme(o.scheme);
-  if (!rrl::is_robust(scheme)) throw std::invalid_argument("--scheme must be adc or vg-robust for min-gamma");
+  if (!rrl::is_robust(scheme))
+    throw std::invalid_argument("--scheme must be adc or vg-robust for min-gamma");
   if (o.required < 1 || o.required > o.controllers)
     throw std::invalid_argument("--required must be between 1 and --controllers");
   rrl::PendulumSwingUp task;
@@ -113,13 +124,14 @@ int min_gamma(const Options& o) {
   a.seed = o.seed;
   a.threads = threads_of(o);
   a.theta0 = task.test_angle;
-  json out = {{"search", "min-gamma"}, {"scheme", o.scheme}, {"trials", o.trials},
-              {"controllers", o.controllers}, {"required", o.required}, {"seed", o.seed},
+  json out = {{"search", "min-gamma"},  {"scheme", o.scheme},
+              {"trials", o.trials},     {"controllers", o.controllers},
+              {"required", o.required}, {"seed", o.seed},
               {"theta0", a.theta0}};
   if (o.method == "nlopt" || o.method == "both") {
     int runs = 0;
-    const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol, o.global_evaluations,
-                                          o.max_evaluations, &runs);
+    const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol,
+                                          o.global_evaluations, o.max_evaluations, &runs);
     out["nlopt"] = result_json(r);
     out["nlopt"]["learner_runs"] = runs;
     out["nlopt"]["bounds"] = {o.gamma_lo, o.gamma_hi};
@@ -146,11 +158,12 @@ int table1(const Options& o) {
   const double kInf = std::numeric_limits<double>::infinity();
   json rows = json::array();
   for (double gamma : {0.25, 0.5, 1.0, kInf}) {
-    const rrl::Scheme scheme = std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
+    const rrl::Scheme scheme =
+        std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
-    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::paper_settings(scheme), o.trials,
-                                                o.controllers, o.seed, threads_of(o));
+    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::paper_settings(scheme),
+                                                o.trials, o.controllers, o.seed, threads_of(o));
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());
     rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {
@@ -169,14 +182,24 @@ int table1(const Options& o) {
     for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
     json per = json::array();
     for (size_t k = 0; k < masses.size(); ++k)
-      per.push_back({{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
-    rows.push_back({{"gamma", rrl::io::inf_or_number(gamma)}, {"scheme", rrl::scheme_name(scheme)},
-                    {"mean_max_m", mean}, {"std_max_m", std::sqrt(var)}, {"controllers", per}});
+      per.push_back(
+          {{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
+    rows.push_back({{"gamma", rrl::io::inf_or_number(gamma)},
+                    {"scheme", rrl::scheme_name(scheme)},
+                    {"mean_max_m", mean},
+                    {"std_max_m", std::sqrt(var)},
+                    {"controllers", per}});
     if (!o.quiet) std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
   }
-  json out = {{"search", "table1"}, {"trials", o.trials}, {"controllers", o.controllers}, {"seed", o.seed},
-              {"theta0", rrl::PendulumSwingUp().test_angle}, {"mu", 0.01}, {"xtol", o.xtol},
-              {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}}, {"rows", rows}};
+  json out = {{"search", "table1"},
+              {"trials", o.trials},
+              {"controllers", o.controllers},
+              {"seed", o.seed},
+              {"theta0", rrl::PendulumSwingUp().test_angle},
+              {"mu", 0.01},
+              {"xtol", o.xtol},
+              {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},
+              {"rows", rows}};
   const std::string text = out.dump(1) + "\n";
   if (!o.out.empty()) {
     rrl::make_directories(o.out);
@@ -201,21 +224,28 @@ int main(int argc, char** argv) {
   app.add_option("--lower", o.lower, "smallest value searched (default: the controller's)");
   app.add_option("--upper", o.upper, "largest value searched (default: 10 times the controller's)");
   app.add_option("--xtol", o.xtol, "resolution of the search")->check(rrl::cli::positive_number());
-  app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")->check(CLI::PositiveNumber);
+  app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")
+      ->check(CLI::PositiveNumber);
   app.add_option("--global-evaluations", o.global_evaluations, "budget of the DIRECT-L phase")
       ->check(CLI::PositiveNumber);
   app.add_option("--grid-step", o.grid_step, "also scan a grid with this step (max-param)")
       ->check(rrl::cli::positive_number());
-  app.add_option("--scheme", o.scheme, "adc or vg-robust (min-gamma)")->check(CLI::IsMember({"adc", "vg-robust"}));
+  app.add_option("--scheme", o.scheme, "adc or vg-robust (min-gamma)")
+      ->check(CLI::IsMember({"adc", "vg-robust"}));
   app.add_option("--method", o.method, "nlopt, sweep or both (min-gamma)")
       ->check(CLI::IsMember({"nlopt", "sweep", "both"}));
-  app.add_option("--controllers", o.controllers, "learners per setting")->check(CLI::PositiveNumber);
+  app.add_option("--controllers", o.controllers, "learners per setting")
+      ->check(CLI::PositiveNumber);
   app.add_option("--trials", o.trials, "learning trials per learner")->check(CLI::PositiveNumber);
-  app.add_option("--required", o.required, "learners that must swing up (min-gamma)")->check(CLI::PositiveNumber);
+  app.add_option("--required", o.required, "learners that must swing up (min-gamma)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--seed", o.seed, "seed of the first learner");
-  app.add_option("--threads", o.threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")->check(rrl::cli::positive_number());
-  app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")->check(rrl::cli::positive_number());
+  app.add_option("--threads", o.threads, "threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")
+      ->check(rrl::cli::positive_number());
+  app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")
+      ->check(rrl::cli::positive_number());
   app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)");
   app.add_flag("--quiet", o.quiet, "no progress lines");
   return rrl::cli::run(app, argc, argv, [&] {

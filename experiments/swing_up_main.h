@@ -2,13 +2,12 @@
 // The program shared by pendulum_swingup and cartpole_swingup: learn K controllers of one scheme
 // on a swing-up task, write the learning curves, a summary and every controller.
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -81,11 +80,13 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
       ->check(CLI::IsMember({"adc", "ac", "vg-robust", "vg-standard"}));
   app.add_option("--gamma", o.gamma, "robustness parameter γ (default: the paper's for the scheme)")
       ->check(positive_number());
-  app.add_option("--trials", o.trials, "learning trials per controller")->check(CLI::PositiveNumber);
+  app.add_option("--trials", o.trials, "learning trials per controller")
+      ->check(CLI::PositiveNumber);
   app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
       ->check(CLI::PositiveNumber);
   app.add_option("--seed", o.seed, "seed of the first controller");
-  app.add_option("--threads", o.threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", o.threads, "threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--input-gain", o.input_gain, "value-gradient input gain: model (D.9) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
@@ -125,18 +126,21 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
     task.set_gamma(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
   } else if (o.gamma > 0) {
-    throw std::invalid_argument(std::string(Task::kName) + " has no gamma: its disturbance costs set the robustness");
+    throw std::invalid_argument(std::string(Task::kName) +
+                                " has no gamma: its disturbance costs set the robustness");
   }
   task.validate();
   LearnerSettings settings = Task::paper_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   Progress progress(program + " " + o.scheme, static_cast<long>(o.trials) * o.controllers, o.quiet);
   make_directories(o.out);
   install_stop_handlers();
-  auto controllers = learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads,
-                                       [&](int, int) { progress.tick(); }, kDefaultWindowRadius,
-                                       &stop_requested());
+  auto controllers = learn_controllers(
+      task, settings, o.trials, o.controllers, o.seed, threads, [&](int, int) { progress.tick(); },
+      kDefaultWindowRadius, &stop_requested());
   // Interrupted: keep the controllers that finished all their trials, and say so.
   std::vector<int> finished;
   for (int k = 0; k < o.controllers; ++k)
@@ -147,8 +151,10 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["program"] = program;
   summary["task"] = Task::kName;
   summary["scheme"] = o.scheme;
-  summary["gamma"] = Task::kHasGamma ? io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity())
-                                     : nlohmann::json(nullptr);
+  summary["gamma"] =
+      Task::kHasGamma
+          ? io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity())
+          : nlohmann::json(nullptr);
   summary["input_gain"] = is_value_gradient(scheme) ? o.input_gain : "none";
   summary["trials"] = o.trials;
   summary["controllers"] = o.controllers;
@@ -175,7 +181,10 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     sum_last += last;
     int failures = 0;
     for (bool f : c.failed) failures += f;
-    per.push_back({{"index", k}, {"seed", c.seed}, {"mean_t_up_last_100", last}, {"failures", failures},
+    per.push_back({{"index", k},
+                   {"seed", c.seed},
+                   {"mean_t_up_last_100", last},
+                   {"failures", failures},
                    {"t_up", c.t_up}});
   }
   const double mean_last = finished.empty() ? 0.0 : sum_last / finished.size();
@@ -184,8 +193,9 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["interrupted"] = interrupted;
   // Everything is computed before anything is written; each file is written atomically.
   for (int k : finished)
-    write_file_atomically(o.out + "/controller-" + std::to_string(k) + ".json",
-                          io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+    write_file_atomically(
+        o.out + "/controller-" + std::to_string(k) + ".json",
+        io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
   if (!finished.empty()) {
     write_file_atomically(o.out + "/learning_curves.csv", csv);
     if (!interrupted) extra(controllers, o.out);

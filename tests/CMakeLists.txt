@@ -20,3 +20,11 @@ add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
                  ${CMAKE_BINARY_DIR}/install_consumer)
 rrl_add_test(learner_test)
 rrl_add_test(trace_test)
+
+# The experiment programs as a user runs them.
+foreach(seed 1 2 3 4 5)
+  add_test(NAME LinearHinf.MeetsTargetsWithDefaults.Seed${seed}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin linear-targets ${seed})
+endforeach()
+add_test(NAME Reproducibility.IdenticalForAnyThreadCount
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin thread-determinism)

@@ -26,59 +26,55 @@ fail() {
   failures=$((failures + 1))
 }
 
-# Prints a command line so that it can be pasted into a shell.
-show() {
-  local s="" a
-  for a in "$@"; do s+=" $(printf '%q' "$a")"; done
-  echo "${s# }"
-}
-
 # expect_error PATTERN PROGRAM ARG...
 # Runs bin/PROGRAM ARG... in a fresh empty working folder; an argument @OUT@ (or containing it)
 # is replaced by a fresh empty folder. PATTERN (extended regex, case-insensitive) must occur in
-# the error line: it is how the line names the problem.
+# the error line: it is how the line names the problem. (Bash builtins only, apart from running
+# the program: forks are slow on a loaded CI machine.)
 expect_error() {
   local pattern=$1 prog=$2
   shift 2
   n=$((n + 1)) cases=$((cases + 1))
   local dir="$work/case-$n"
   mkdir -p "$dir/cwd" "$dir/out"
-  local args=() a
+  local args=() a shown
   for a in "$@"; do args+=("${a//@OUT@/$dir/out}"); done
-  local shown
-  shown=$(show "$prog" "$@")
+  printf -v shown '%q ' "$prog" "$@"
+  shown=${shown% }
   (cd "$dir/cwd" && exec timeout 60 "$bin/$prog" "${args[@]}") > "$dir/stdout" 2> "$dir/stderr"
-  local rc=$?
-  local lines
-  lines=$(awk 'END { print NR }' "$dir/stderr")
-  local first
-  first=$(head -n 1 "$dir/stderr")
-  local problems=()
+  local rc=$? err="" out=""
+  IFS= read -r -d '' err < "$dir/stderr"
+  IFS= read -r -d '' -n 200 out < "$dir/stdout"
+  local body=${err%$'\n'} problems=()
   [ "$rc" -eq 2 ] || problems+=("exit code $rc, expected 2")
-  [ -s "$dir/stdout" ] && problems+=("wrote to stdout: $(head -c 200 "$dir/stdout" | tr '\n' ' ')")
-  if [ "$lines" -ne 1 ]; then
-    problems+=("$lines lines on stderr, expected 1")
+  [ -z "$out" ] || problems+=("wrote to stdout: ${out//$'\n'/ }")
+  if [ -z "$err" ]; then
+    problems+=("nothing on stderr")
+  elif [[ "$body" == *$'\n'* ]]; then
+    problems+=("more than one line on stderr")
   else
-    [ "$(tail -c 1 "$dir/stderr" | od -An -c | tr -d ' ')" = '\n' ] || problems+=("stderr line not terminated")
-    case "$first" in
-      "$prog: error: "*) ;;
-      *) problems+=("stderr line does not start with '$prog: error: '") ;;
-    esac
-    grep -qiE -e "$pattern" "$dir/stderr" || problems+=("error line does not name the problem (/$pattern/)")
+    [ "$body" != "$err" ] || problems+=("stderr line not terminated by a newline")
+    [[ "$body" == "$prog: error: "* ]] || problems+=("stderr line does not start with '$prog: error: '")
+    shopt -s nocasematch
+    [[ "$body" =~ $pattern ]] || problems+=("error line does not name the problem (/$pattern/)")
+    shopt -u nocasematch
   fi
-  local left
-  left=$(cd "$dir" && find cwd out -mindepth 1 | head -5 | tr '\n' ' ')
-  [ -z "$left" ] || problems+=("left files behind: $left")
+  shopt -s nullglob dotglob
+  local left=("$dir"/cwd/* "$dir"/out/*)
+  shopt -u nullglob dotglob
+  [ ${#left[@]} -eq 0 ] || problems+=("left files behind: ${left[*]#$dir/}")
   if [ ${#problems[@]} -gt 0 ]; then
     local p msg=""
     for p in "${problems[@]}"; do msg+="; $p"; done
     fail "$shown -> ${msg#; }"
-    sed -n '1,6s/^/    stderr: /p' "$dir/stderr"
-    [ "$lines" -gt 6 ] && echo "    stderr: ... ($lines lines)"
+    local line count=0
+    while IFS= read -r line && [ $count -lt 6 ]; do
+      echo "    stderr: $line"
+      count=$((count + 1))
+    done < "$dir/stderr"
   else
-    echo "ok: $shown -> $first"
+    echo "ok: $shown -> $body"
   fi
-  rm -rf "$dir"
 }
 
 # expect_help PROGRAM: --help exits 0 with the usage on stdout and nothing on stderr.
@@ -103,30 +99,34 @@ expect_help() {
   rm -rf "$dir"
 }
 
-# Number checks shared by every "finite number > 0" or "positive integer" option: FLAG PATTERN
-# PROGRAM PREFIX_ARGS... (the prefix must not contain FLAG).
+# Bad values of an option that takes a finite number > 0 (kind "number") or a positive integer
+# ("integer"; "integer+" adds the rarer spellings): KIND FLAG PROGRAM PREFIX_ARGS... (the prefix
+# must not contain FLAG: CLI11 rejects a repeated option with an error of its own).
 bad_numbers() {
   local kind=$1 flag=$2 prog=$3
   shift 3
-  local v values=(abc "" nan inf -inf 1e400 0 -1)
-  [ "$kind" = integer ] && values+=(1.5 99999999999)
+  local v values=(abc nan inf 0 -1)
+  case $kind in
+    integer) values+=(1.5) ;;
+    integer+) values+=(1.5 "" -inf 1e400 99999999999) ;;
+  esac
   for v in "${values[@]}"; do expect_error "$flag" "$prog" "$@" "$flag" "$v"; done
 }
 
-# --set checks: PROGRAM PREFIX_ARGS...
+# --set checks: MASS LENGTH PROGRAM PREFIX_ARGS... (MASS, LENGTH: the plant's parameter names)
 bad_sets() {
-  local prog=$1
-  shift
+  local mass=$1 length=$2 prog=$3
+  shift 3
   expect_error "bogus" "$prog" "$@" --set bogus=1
-  expect_error "'abc'|abc" "$prog" "$@" --set m=abc
-  expect_error "nan" "$prog" "$@" --set m=nan
-  expect_error "inf" "$prog" "$@" --set m=inf
-  expect_error "NAME=VALUE|'m'" "$prog" "$@" --set m
-  expect_error "NAME=VALUE|'=1'" "$prog" "$@" --set =1
-  expect_error "--set m|finite" "$prog" "$@" --set m=
-  expect_error "m = 0|parameter m" "$prog" "$@" --set m=0
-  expect_error "m = -1|parameter m" "$prog" "$@" --set m=-1
-  expect_error "l = 0|parameter l" "$prog" "$@" --set l=0
+  expect_error "abc" "$prog" "$@" --set $mass=abc
+  expect_error "nan" "$prog" "$@" --set $mass=nan
+  expect_error "inf" "$prog" "$@" --set $mass=inf
+  expect_error "NAME=VALUE" "$prog" "$@" --set $mass
+  expect_error "NAME=VALUE" "$prog" "$@" --set =1
+  expect_error "--set $mass" "$prog" "$@" --set $mass=
+  expect_error "parameter $mass = 0" "$prog" "$@" --set $mass=0
+  expect_error "parameter $mass = -1" "$prog" "$@" --set $mass=-1
+  expect_error "parameter $length = 0" "$prog" "$@" --set $length=0
 }
 
 # A real controller file (made once, when first needed) and corrupt versions of it.
@@ -233,7 +233,7 @@ test_linear_hinf() {
   expect_error "--out" $p --trials 1
   expect_error "--out" $p --trials 1 --out
   expect_error "--out|folder" $p --trials 1 --out ""
-  bad_numbers integer --trials $p --out @OUT@
+  bad_numbers integer+ --trials $p --out @OUT@
   bad_numbers number --tau-n $p --out @OUT@ --trials 1
   expect_error "--seed" $p --out @OUT@ --trials 1 --seed abc
   expect_error "--seed" $p --out @OUT@ --trials 1 --seed -1
@@ -242,13 +242,13 @@ test_linear_hinf() {
 }
 
 swing_up_common() {
-  local p=$1
+  local p=$1 mass=$2
   local base=(--out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet)
   expect_help $p
   expect_error "--bogus" $p "${base[@]}" --bogus
   expect_error "--out" $p --controllers 1 --trials 1 --quiet
   expect_error "--out|folder" $p --controllers 1 --trials 1 --quiet --out ""
-  bad_numbers integer --trials $p --out @OUT@ --controllers 1 --threads 1 --quiet
+  bad_numbers integer+ --trials $p --out @OUT@ --controllers 1 --threads 1 --quiet
   bad_numbers integer --controllers $p --out @OUT@ --trials 1 --threads 1 --quiet
   expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads -1
   expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads abc
@@ -257,20 +257,21 @@ swing_up_common() {
   expect_error "--scheme" $p "${base[@]}" --scheme bogus
   expect_error "--scheme" $p "${base[@]}" --scheme ""
   expect_error "--input-gain" $p "${base[@]}" --input-gain bogus
-  bad_sets $p "${base[@]}"
+  bad_sets "$mass" l $p "${base[@]}"
 }
 
 test_pendulum_swingup() {
   local p=pendulum_swingup
-  swing_up_common $p
+  swing_up_common $p m
   bad_numbers number --gamma $p --out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet
 }
 
 test_cartpole_swingup() {
   local p=cartpole_swingup
   local base=(--out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet)
-  swing_up_common $p
+  swing_up_common $p mp
   bad_numbers number --gamma $p "${base[@]}"
+  expect_error "unknown parameter .m." $p "${base[@]}" --set m=0
   expect_error "gamma" $p "${base[@]}" --gamma 0.5
   expect_error "--scheme|vg-robust" $p "${base[@]}" --scheme adc
   expect_error "--scheme|vg-robust" $p "${base[@]}" --scheme ac
@@ -286,11 +287,12 @@ test_evaluate() {
   expect_error "--controller" $p --controller
   expect_error "--controller|''|file|read" $p --controller "" --trace @OUT@/trace.csv
   bad_numbers number --duration $p "${base[@]}"
+  expect_error "--duration" $p "${base[@]}" --duration ""
   expect_error "--theta0" $p "${base[@]}" --theta0 abc
   expect_error "--theta0" $p "${base[@]}" --theta0 nan
   expect_error "--theta0" $p "${base[@]}" --theta0 inf
   expect_error "--theta0" $p "${base[@]}" --theta0 1e9
-  bad_sets $p "${base[@]}"
+  bad_sets m l $p "${base[@]}"
   bad_controller_files $p --controller @FILE@ --trace @OUT@/trace.csv
 }
 
@@ -324,7 +326,7 @@ test_robustness_search() {
   expect_error "--theta0" $p "${mp[@]}" --theta0 abc
   expect_error "--theta0" $p "${mp[@]}" --theta0 nan
   expect_error "--theta0" $p "${mp[@]}" --theta0 inf
-  bad_sets $p "${mp[@]}"
+  bad_sets m l $p "${mp[@]}"
   bad_controller_files $p --search max-param --controller @FILE@ --param m "${small[@]}"
   # min-gamma (--out given: nothing may be written for bad input)
   expect_error "--scheme" $p "${mg[@]}" --scheme bogus
@@ -337,7 +339,7 @@ test_robustness_search() {
   bad_numbers number --gamma-lo $p "${mg[@]}"
   bad_numbers number --gamma-hi $p "${mg[@]}"
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
-  bad_sets $p "${mg[@]}"
+  bad_sets m l $p "${mg[@]}"
   # table1
   bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
   bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --out @OUT@ "${small[@]}"

@@ -1,10 +1,10 @@
 // Control and disturbance costs (3.15, 3.23, C.8-C.10) and the greedy inverses the policies use.
 
+#include "rrl/reward/costs.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rrl/reward/costs.h"
 
 namespace rrl {
 namespace {

@@ -14,7 +14,8 @@ namespace {
 
 double MeanAbsTd(LinearLearner& learner, const LinearBalance& task, int trials) {
   double s = 0.0;
-  for (int t = 0; t < trials; ++t) s += learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t).mean_abs_td;
+  for (int t = 0; t < trials; ++t)
+    s += learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t).mean_abs_td;
   return s / trials;
 }
 
@@ -79,10 +80,12 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
   PendulumSwingUp task;
   task.plant.m = 1.5;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 5);
+  auto learner =
+      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 5);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 400, &record);
-  for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(1.0, 2.0)}) {
+  for (const Eigen::Vector2d& x :
+       {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(1.0, 2.0)}) {
     const auto gain = learner.model_input_gain(x);
     EXPECT_NEAR(gain(1, 0), 1 / 1.5, 0.15 / 1.5) << "at " << x.transpose();
     EXPECT_NEAR(gain(0, 0), 0.0, 0.05) << "at " << x.transpose();
@@ -92,11 +95,13 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
 TEST(ControllerFile, ReloadsToTheSameActions) {
   PendulumSwingUp task;
   task.set_gamma(0.45);
-  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorDisturberCritic), 11);
+  auto learner =
+      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorDisturberCritic), 11);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 5, &record);
   const auto text = io::controller_to_json(learner, 11).dump();
-  auto loaded = io::controller_from_json<PendulumSwingUp>(io::parse_controller_text(text, "mem"), "mem");
+  auto loaded =
+      io::controller_from_json<PendulumSwingUp>(io::parse_controller_text(text, "mem"), "mem");
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-6, 6);
   for (int i = 0; i < 30; ++i) {
@@ -113,15 +118,16 @@ TEST(ControllerFile, ReloadsToTheSameActions) {
 TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
   PendulumSwingUp task;
   LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kActorCritic);
-  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
-                                             std::nullopt, std::nullopt, 1),
+  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()),
+                                             std::nullopt, std::nullopt, std::nullopt, 1),
                std::invalid_argument);  // actor-critic without an actor
   s.kappa = 0.0;
   EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
   s = PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust);
-  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
-                                             std::nullopt, NGnet(PendulumSwingUp::value_grid(), 2), 1),
-               std::invalid_argument);  // a model over (x) instead of (x, u)
+  EXPECT_THROW(
+      NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
+                                    std::nullopt, NGnet(PendulumSwingUp::value_grid(), 2), 1),
+      std::invalid_argument);  // a model over (x) instead of (x, u)
 }
 
 TEST(Learner, DivergenceStopsWithTrialAndStep) {
@@ -134,7 +140,8 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
   s.input_gain = InputGain::kExact;
   auto learner = make_ngnet_learner(task, s, 1);
   try {
-    for (int t = 0; t < 20; ++t) learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
+    for (int t = 0; t < 20; ++t)
+      learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
     FAIL() << "no divergence detected";
   } catch (const DivergenceError& e) {
     const std::string what = e.what();

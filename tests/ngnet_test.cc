@@ -1,12 +1,13 @@
 // The normalized Gaussian network (appendix D): partition of unity, exact gradient, double/Jet
 // agreement, periodic seam, truncated windows against the dense network.
 
+#include "rrl/approx/ngnet.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "rrl/approx/ngnet.h"
 #include "rrl/autodiff.h"
 #include "rrl/reward/costs.h"
 
@@ -21,10 +22,16 @@ std::vector<Axis> PendulumModelGrid() {  // 4×4×2 over (θ, θ̇, u)
   return {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10, 10, 2, false}};
 }
 std::vector<Axis> CartPoleValueGrid() {  // 7×7×21×21 = 21,609
-  return {{-3.6, 3.6, 7, false}, {-3, 3, 7, false}, {-kPi, kPi, 21, true}, {-3 * kPi, 3 * kPi, 21, false}};
+  return {{-3.6, 3.6, 7, false},
+          {-3, 3, 7, false},
+          {-kPi, kPi, 21, true},
+          {-3 * kPi, 3 * kPi, 21, false}};
 }
 std::vector<Axis> CartPoleModelGrid() {  // 2×2×4×2×4 over (x, v, θ, θ̇, u)
-  return {{-3.6, 3.6, 2, false}, {-3, 3, 2, false}, {-kPi, kPi, 4, true}, {-3 * kPi, 3 * kPi, 2, false},
+  return {{-3.6, 3.6, 2, false},
+          {-3, 3, 2, false},
+          {-kPi, kPi, 4, true},
+          {-3 * kPi, 3 * kPi, 2, false},
           {-20, 20, 4, false}};
 }
 
@@ -32,7 +39,8 @@ Eigen::VectorXd RandomPoint(const std::vector<Axis>& axes, std::mt19937& rng, do
   Eigen::VectorXd x(axes.size());
   for (size_t d = 0; d < axes.size(); ++d) {
     const double span = axes[d].hi - axes[d].lo;
-    std::uniform_real_distribution<double> u(axes[d].lo - overshoot * span, axes[d].hi + overshoot * span);
+    std::uniform_real_distribution<double> u(axes[d].lo - overshoot * span,
+                                             axes[d].hi + overshoot * span);
     x[d] = u(rng);
   }
   return x;
@@ -213,7 +221,8 @@ TEST(NGnet, StaysFiniteFarOutsideTheBox) {
       EXPECT_NEAR(sum, 1.0, 1e-12) << rate;
       double g[2];
       net.gradient(f, g);
-      EXPECT_TRUE(std::isfinite(net.value(f)) && std::isfinite(g[0]) && std::isfinite(g[1])) << rate;
+      EXPECT_TRUE(std::isfinite(net.value(f)) && std::isfinite(g[0]) && std::isfinite(g[1]))
+          << rate;
       EXPECT_NEAR(g[1], 0.0, 1e-9) << rate;
     }
   }

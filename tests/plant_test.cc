@@ -32,9 +32,12 @@ void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const StateOf<Pla
   const auto jac = plant_jacobians(plant, x, u, w);
   const Eigen::MatrixXd fd = CentralDifferenceJacobian(plant, x, u, w, kFiniteDifferenceStep);
   constexpr int n = Plant::kStates, m = Plant::kControls;
-  EXPECT_TRUE(MatricesNear(jac.dfdx, fd.leftCols(n), kFiniteDifferenceTolerance)) << "df/dx at " << x.transpose();
-  EXPECT_TRUE(MatricesNear(jac.dfdu, fd.middleCols(n, m), kFiniteDifferenceTolerance)) << "df/du at " << x.transpose();
-  EXPECT_TRUE(MatricesNear(jac.dfdw, fd.rightCols(Plant::kDisturbances), kFiniteDifferenceTolerance))
+  EXPECT_TRUE(MatricesNear(jac.dfdx, fd.leftCols(n), kFiniteDifferenceTolerance))
+      << "df/dx at " << x.transpose();
+  EXPECT_TRUE(MatricesNear(jac.dfdu, fd.middleCols(n, m), kFiniteDifferenceTolerance))
+      << "df/du at " << x.transpose();
+  EXPECT_TRUE(
+      MatricesNear(jac.dfdw, fd.rightCols(Plant::kDisturbances), kFiniteDifferenceTolerance))
       << "df/dw at " << x.transpose();
   // The value part of the Jet evaluation is the double evaluation, to the last bit.
   const StateOf<Plant> f = flow(plant, x, u, w);
@@ -115,7 +118,8 @@ TEST(Rk4, MatchesMatrixExponentialOnTheLinearPendulum) {
   }
   const Eigen::Vector2d x0(0.3, -0.2);
   const Eigen::Matrix<double, 1, 1> zero(0.0);
-  EXPECT_TRUE(MatricesNear(rk4_step(lp, x0, zero, zero, kPaperTimeStep), expm * x0, kOneStepTolerance));
+  EXPECT_TRUE(
+      MatricesNear(rk4_step(lp, x0, zero, zero, kPaperTimeStep), expm * x0, kOneStepTolerance));
 }
 
 TEST(LinearPendulum, JacobiansAreTheMatricesOfB1) {
@@ -131,11 +135,13 @@ TEST(LinearPendulum, JacobiansAreTheMatricesOfB1) {
   Pendulum p;
   p.m = lp.m;
   p.mu = lp.mu;
-  const auto at_top = plant_jacobians(p, Eigen::Vector2d(0.0, 0.0), Eigen::Matrix<double, 1, 1>(0.0),
-                                      Eigen::Matrix<double, 1, 1>(0.0));
+  const auto at_top =
+      plant_jacobians(p, Eigen::Vector2d(0.0, 0.0), Eigen::Matrix<double, 1, 1>(0.0),
+                      Eigen::Matrix<double, 1, 1>(0.0));
   EXPECT_TRUE(MatricesNear(at_top.dfdx, lp.A(), 1e-15));
   EXPECT_TRUE(MatricesNear(at_top.dfdu, lp.B1(), 1e-15));
-  ExpectJacobiansMatchFiniteDifferences(lp, Eigen::Vector2d(0.1, -0.4), Eigen::Matrix<double, 1, 1>(1.0),
+  ExpectJacobiansMatchFiniteDifferences(lp, Eigen::Vector2d(0.1, -0.4),
+                                        Eigen::Matrix<double, 1, 1>(1.0),
                                         Eigen::Matrix<double, 1, 1>(0.5));
 }
 
@@ -198,7 +204,7 @@ TEST(Parameters, ByNameWithValidation) {
   EXPECT_THROW(set_parameter(p, "l", -1.0), std::invalid_argument);
   EXPECT_THROW(set_parameter(p, "mu", std::nan("")), std::invalid_argument);
   EXPECT_THROW(set_parameter(p, "mass", 1.0), std::invalid_argument);
-  EXPECT_EQ(p.m, 3.0);  // unchanged by the failed calls
+  EXPECT_EQ(p.m, 3.0);          // unchanged by the failed calls
   set_parameter(p, "mu", 0.0);  // zero friction is allowed
   CartPole cp;
   set_parameter(cp, "mp", 0.35);

@@ -13,8 +13,8 @@ namespace rrl::testing {
 
 /// |a - b| <= tol·max(1, |b|) entry by entry; on failure prints both matrices.
 template <class A, class B>
-::testing::AssertionResult MatricesNear(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
-                                        double tol) {
+::testing::AssertionResult MatricesNear(const Eigen::MatrixBase<A>& a,
+                                        const Eigen::MatrixBase<B>& b, double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
     return ::testing::AssertionFailure() << "size mismatch " << a.rows() << "x" << a.cols()
                                          << " vs " << b.rows() << "x" << b.cols();
@@ -23,8 +23,8 @@ template <class A, class B>
       const double scale = std::max(1.0, std::abs(b(i, j)));
       if (!(std::abs(a(i, j) - b(i, j)) <= tol * scale)) {
         std::ostringstream s;
-        s << "entry (" << i << "," << j << ") differs by " << std::abs(a(i, j) - b(i, j))
-          << " > " << tol << "·" << scale << "\nfirst:\n"
+        s << "entry (" << i << "," << j << ") differs by " << std::abs(a(i, j) - b(i, j)) << " > "
+          << tol << "·" << scale << "\nfirst:\n"
           << a << "\nsecond:\n"
           << b;
         return ::testing::AssertionFailure() << s.str();
@@ -36,8 +36,8 @@ template <class A, class B>
 /// Central differences of the flow with respect to all of (x, u, w), step h per coordinate.
 template <class Plant>
 Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const StateOf<Plant>& x,
-                                          const ControlOf<Plant>& u,
-                                          const DisturbanceOf<Plant>& w, double h) {
+                                          const ControlOf<Plant>& u, const DisturbanceOf<Plant>& w,
+                                          double h) {
   constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
   Eigen::Matrix<double, n + m + l, 1> z;
   z << x, u, w;

@@ -1,10 +1,10 @@
 // The lazy eligibility trace (learn/trace.h) against the literal Euler steps of (3.9, 3.10).
 
+#include "rrl/learn/trace.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "rrl/learn/trace.h"
 
 namespace rrl {
 namespace {
@@ -44,10 +44,12 @@ TEST(LazyTdTrace, MatchesTheLiteralUpdateAtEveryStep) {
         w_dense.row(0) += c * e.transpose();
         trace.step(phi, c, w_lazy);
         const double scale = w_dense.cwiseAbs().maxCoeff();
-        for (int i = 0; i < K; i += 7) ASSERT_NEAR(trace.weight(w_lazy, i), w_dense(0, i), kAgreement * scale);
+        for (int i = 0; i < K; i += 7)
+          ASSERT_NEAR(trace.weight(w_lazy, i), w_dense(0, i), kAgreement * scale);
       }
       trace.fold(w_lazy);
-      EXPECT_LT((w_lazy - w_dense).cwiseAbs().maxCoeff(), kAgreement * w_dense.cwiseAbs().maxCoeff());
+      EXPECT_LT((w_lazy - w_dense).cwiseAbs().maxCoeff(),
+                kAgreement * w_dense.cwiseAbs().maxCoeff());
     }
   }
 }

@@ -1,9 +1,8 @@
 #include "rrl/search/boundary.h"
 
-#include <nlopt.hpp>
-
 #include <cmath>
 #include <map>
+#include <nlopt.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -37,11 +36,9 @@ BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& t
   opt.set_upper_bounds(std::vector<double>{o.upper});
   opt.set_xtol_abs(o.xtol);
   opt.set_maxeval(std::min(o.global_evaluations, o.max_evaluations));
-  opt.set_max_objective(
-      [](unsigned, const double* x, double*, void* data) {
-        return (*static_cast<decltype(score)*>(data))(x[0]);
-      },
-      &score);
+  opt.set_max_objective([](unsigned, const double* x, double*,
+                           void* data) { return (*static_cast<decltype(score)*>(data))(x[0]); },
+                        &score);
   std::vector<double> x{0.5 * (o.lower + o.upper)};
   double best = 0.0;
   try {

@@ -24,10 +24,10 @@ namespace rrl {
 /// The features of an approximator at one point: the active (non-negligible) features, their
 /// values φ_k(x) and their gradients ∂φ_k/∂x.
 struct Features {
-  int active = 0;           ///< number of active features
-  std::vector<int> index;   ///< feature index k of each active feature
-  std::vector<double> b;    ///< φ_k(x) of each active feature
-  std::vector<double> db;   ///< ∂φ_k/∂x_d, active-major: db[j * dims + d]
+  int active = 0;          ///< number of active features
+  std::vector<int> index;  ///< feature index k of each active feature
+  std::vector<double> b;   ///< φ_k(x) of each active feature
+  std::vector<double> db;  ///< ∂φ_k/∂x_d, active-major: db[j * dims + d]
   // Per-axis scratch of grid approximators: window start, length, flat-index offsets, β and
   // dβ/dx per axis.
   std::vector<int> first, length, offset;

@@ -4,9 +4,8 @@
 /// function V(x) = -x'Px (4.2, 4.12) and the linear maps used for the actor and disturber
 /// (A_u = v_u'x) and for the linear dynamics model ẋ - B2 w ≈ Â x + B̂1 u (4.5).
 
-#include <stdexcept>
-
 #include <Eigen/Core>
+#include <stdexcept>
 
 #include "rrl/approx/features.h"
 
@@ -84,7 +83,8 @@ class QuadraticForm {
   void gradient(const Features& f, double* grad, int = 0) const {
     for (int d = 0; d < dims_; ++d) grad[d] = 0.0;
     for (int k = 0; k < f.active; ++k)
-      for (int d = 0; d < dims_; ++d) grad[d] += weights_(0, k) * f.db[static_cast<size_t>(k) * dims_ + d];
+      for (int d = 0; d < dims_; ++d)
+        grad[d] += weights_(0, k) * f.db[static_cast<size_t>(k) * dims_ + d];
   }
   template <class T>
   void evaluate(const T* x, T* out) const {

@@ -23,16 +23,15 @@
 /// neglected factors are below exp(-(r + 1/2)²) relative to the nearest one (r = 4: 1.6e-9).
 /// window_radius = 0 evaluates every basis (the exact, dense network).
 
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <ceres/jet.h>
-
-#include <Eigen/Core>
 
 #include "rrl/approx/features.h"
 
@@ -84,7 +83,8 @@ class NGnet {
     if (outputs_ < 1) throw std::invalid_argument("NGnet: needs at least one output");
     if (radius_ < 0) throw std::invalid_argument("NGnet: window radius must be >= 0");
     if (static_cast<int>(axes_.size()) > kMaxDims)
-      throw std::invalid_argument("NGnet: at most " + std::to_string(kMaxDims) + " input dimensions");
+      throw std::invalid_argument("NGnet: at most " + std::to_string(kMaxDims) +
+                                  " input dimensions");
     size_ = 1;
     max_window_ = 0;
     stride_.assign(axes_.size(), 1);
@@ -213,8 +213,8 @@ class NGnet {
     T* beta = needed > kStack ? heap_beta.data() : stack_beta;
     int first[kMaxDims], length[kMaxDims];
     for (int d = 0; d < D; ++d)
-      length[d] = axis_activations(d, x[d], &beta[static_cast<size_t>(d) * max_window_],
-                                   &first[d], static_cast<T*>(nullptr), static_cast<T*>(nullptr));
+      length[d] = axis_activations(d, x[d], &beta[static_cast<size_t>(d) * max_window_], &first[d],
+                                   static_cast<T*>(nullptr), static_cast<T*>(nullptr));
     for (int o = 0; o < outputs_; ++o) out[o] = T(0.0);
     const int last = D - 1;
     const T* beta_last = &beta[static_cast<size_t>(last) * max_window_];
@@ -272,8 +272,7 @@ class NGnet {
     // Window placement compares values only (piecewise-constant in x: no derivative).
     int start = 0;
     if (len < ax.count) {
-      const int nearest =
-          static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
+      const int nearest = static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
       start = nearest - radius_;
       if (!ax.periodic) start = std::clamp(start, 0, ax.count - len);
     }

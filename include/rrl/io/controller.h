@@ -6,7 +6,6 @@
 /// one, with a one-line std::invalid_argument.
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "rrl/io/files.h"
@@ -73,11 +72,14 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
   const json& cc = member(j, "control_cost", where);
   const json& dc = member(j, "disturbance_cost", where);
   if (!cc.is_array() || cc.size() != task.control_cost.size()) bad(where, "bad \"control_cost\"");
-  if (!dc.is_array() || dc.size() != task.disturbance_cost.size()) bad(where, "bad \"disturbance_cost\"");
-  for (size_t i = 0; i < cc.size(); ++i) from_json_checked(cc[i], &task.control_cost[i], where + ".control_cost");
+  if (!dc.is_array() || dc.size() != task.disturbance_cost.size())
+    bad(where, "bad \"disturbance_cost\"");
+  for (size_t i = 0; i < cc.size(); ++i)
+    from_json_checked(cc[i], &task.control_cost[i], where + ".control_cost");
   for (size_t i = 0; i < dc.size(); ++i)
     from_json_checked(dc[i], &task.disturbance_cost[i], where + ".disturbance_cost");
-  const LearnerSettings settings = settings_from_json(member(j, "settings", where), where + ".settings");
+  const LearnerSettings settings =
+      settings_from_json(member(j, "settings", where), where + ".settings");
   const json& seed_json = member(j, "seed", where);
   if (!seed_json.is_number_unsigned() && !seed_json.is_number_integer()) bad(where, "bad \"seed\"");
   auto optional_net = [&](const char* key) -> std::optional<NGnet> {
@@ -91,8 +93,9 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
   auto model = optional_net("model");
   // Learner's constructor checks the shapes against the plant and the scheme.
   try {
-    return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor), std::move(disturber),
-                              std::move(model), seed_json.get<std::uint64_t>());
+    return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
+                              std::move(disturber), std::move(model),
+                              seed_json.get<std::uint64_t>());
   } catch (const std::invalid_argument& e) {
     bad(where, e.what());
   }

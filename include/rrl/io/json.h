@@ -3,9 +3,8 @@
 /// JSON forms of rrl's objects (NGnet, costs, learner settings, plant parameters), with readers
 /// that check everything they read and say what is wrong in one line (std::invalid_argument).
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -41,7 +40,8 @@ inline double number(const json& j, const char* key, const std::string& where) {
 /// A number that may be +infinity, written as the string "inf".
 inline double number_or_inf(const json& j, const char* key, const std::string& where) {
   const json& v = member(j, key, where);
-  if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
+  if (v.is_string() && v.get<std::string>() == "inf")
+    return std::numeric_limits<double>::infinity();
   return number(j, key, where);
 }
 inline json inf_or_number(double v) { return std::isinf(v) ? json("inf") : json(v); }
@@ -111,7 +111,9 @@ inline NGnet ngnet_from_json(const json& j, const std::string& where) {
 }
 
 // ---- costs ----
-inline json to_json(const QuadraticCost& c) { return {{"type", "quadratic"}, {"weight", inf_or_number(c.weight)}}; }
+inline json to_json(const QuadraticCost& c) {
+  return {{"type", "quadratic"}, {"weight", inf_or_number(c.weight)}};
+}
 inline json to_json(const SaturatingCost& c) {
   return {{"type", "saturating"}, {"scale", c.scale}, {"maximum", c.maximum}};
 }
@@ -149,14 +151,24 @@ void parameters_from_json(const json& j, Plant* plant, const std::string& where)
 
 // ---- learner settings ----
 inline json to_json(const LearnerSettings& s) {
-  return {{"scheme", scheme_name(s.scheme)},
-          {"input_gain", s.input_gain == InputGain::kExact ? "exact" : "model"},
-          {"actor_output", s.actor_output == ActorOutput::kIdentity ? "identity" : "greedy_inverse"},
-          {"noise", s.noise == NoisePlacement::kOnAction ? "on_action" : "inside_output"},
-          {"dt", s.dt}, {"tau", s.tau}, {"kappa", s.kappa}, {"eta", s.eta}, {"eta_u", s.eta_u},
-          {"eta_w", s.eta_w}, {"eta_model", s.eta_model}, {"tau_n", s.tau_n},
-          {"sigma_u", s.sigma_u}, {"sigma_w", s.sigma_w}, {"modulate_noise", s.modulate_noise},
-          {"v0", s.v0}, {"v1", s.v1}};
+  return {
+      {"scheme", scheme_name(s.scheme)},
+      {"input_gain", s.input_gain == InputGain::kExact ? "exact" : "model"},
+      {"actor_output", s.actor_output == ActorOutput::kIdentity ? "identity" : "greedy_inverse"},
+      {"noise", s.noise == NoisePlacement::kOnAction ? "on_action" : "inside_output"},
+      {"dt", s.dt},
+      {"tau", s.tau},
+      {"kappa", s.kappa},
+      {"eta", s.eta},
+      {"eta_u", s.eta_u},
+      {"eta_w", s.eta_w},
+      {"eta_model", s.eta_model},
+      {"tau_n", s.tau_n},
+      {"sigma_u", s.sigma_u},
+      {"sigma_w", s.sigma_w},
+      {"modulate_noise", s.modulate_noise},
+      {"v0", s.v0},
+      {"v1", s.v1}};
 }
 inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
   LearnerSettings s;
@@ -166,7 +178,8 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
     bad(where, e.what());
   }
   const std::string gain = string(j, "input_gain", where);
-  if (gain != "exact" && gain != "model") bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
+  if (gain != "exact" && gain != "model")
+    bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
   s.input_gain = gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   const std::string out = string(j, "actor_output", where);
   if (out != "identity" && out != "greedy_inverse") bad(where, "bad \"actor_output\"");

@@ -21,6 +21,7 @@
 /// the critic keeps learning from q = task.terminal_reward with V̇ = 0 (NOTES.md: "the learner
 /// keeps receiving r = -2 for 0.5 s"); then the trial ends.
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -29,8 +30,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "rrl/approx/features.h"
 #include "rrl/autodiff.h"
@@ -56,19 +55,24 @@ inline bool is_value_gradient(Scheme s) {
 }
 inline const char* scheme_name(Scheme s) {
   switch (s) {
-    case Scheme::kActorDisturberCritic: return "adc";
-    case Scheme::kActorCritic: return "ac";
-    case Scheme::kValueGradientRobust: return "vg-robust";
-    case Scheme::kValueGradientStandard: return "vg-standard";
+    case Scheme::kActorDisturberCritic:
+      return "adc";
+    case Scheme::kActorCritic:
+      return "ac";
+    case Scheme::kValueGradientRobust:
+      return "vg-robust";
+    case Scheme::kValueGradientStandard:
+      return "vg-standard";
   }
   return "?";
 }
 /// Parses "adc", "ac", "vg-robust", "vg-standard"; throws std::invalid_argument otherwise.
 inline Scheme parse_scheme(const std::string& s) {
-  for (Scheme k : {Scheme::kActorDisturberCritic, Scheme::kActorCritic, Scheme::kValueGradientRobust,
-                   Scheme::kValueGradientStandard})
+  for (Scheme k : {Scheme::kActorDisturberCritic, Scheme::kActorCritic,
+                   Scheme::kValueGradientRobust, Scheme::kValueGradientStandard})
     if (s == scheme_name(k)) return k;
-  throw std::invalid_argument("unknown scheme '" + s + "' (known: adc, ac, vg-robust, vg-standard)");
+  throw std::invalid_argument("unknown scheme '" + s +
+                              "' (known: adc, ac, vg-robust, vg-standard)");
 }
 
 /// Where the value-gradient policies take the input gain ∂f/∂u from.
@@ -196,7 +200,8 @@ class Learner {
       throw std::invalid_argument("actor must take the state and have one output per control");
     if (s_.scheme == Scheme::kActorDisturberCritic &&
         (!disturber_ || disturber_->dims() != n || disturber_->outputs() != l))
-      throw std::invalid_argument("disturber must take the state and have one output per disturbance");
+      throw std::invalid_argument(
+          "disturber must take the state and have one output per disturbance");
     if (is_value_gradient(s_.scheme) && s_.input_gain == InputGain::kLearnedModel &&
         (!model_ || model_->dims() != n + m || model_->outputs() != n))
       throw std::invalid_argument("model must take (x, u) and predict every state derivative");
@@ -269,8 +274,10 @@ class Learner {
       Eigen::Matrix<double, m, 1> nu;
       Eigen::Matrix<double, l, 1> nw;
       if (learn) {
-        const double su = s_.modulate_noise ? control_noise_scale(s_.sigma_u, v, s_.v0, s_.v1) : s_.sigma_u;
-        const double sw = s_.modulate_noise ? disturbance_noise_scale(s_.sigma_w, v, s_.v0, s_.v1) : s_.sigma_w;
+        const double su =
+            s_.modulate_noise ? control_noise_scale(s_.sigma_u, v, s_.v0, s_.v1) : s_.sigma_u;
+        const double sw =
+            s_.modulate_noise ? disturbance_noise_scale(s_.sigma_w, v, s_.v0, s_.v1) : s_.sigma_w;
         noise_u_.step(su, rng_);
         noise_w_.step(sw, rng_);
       }
@@ -300,7 +307,8 @@ class Learner {
           if (s_.noise == NoisePlacement::kOnAction) {
             for (int i = 0; i < m; ++i) nu[i] = actor_input_u(i, u[i]) - actor_->value(psi_u_, i);
             if (s_.scheme == Scheme::kActorDisturberCritic)
-              for (int j = 0; j < l; ++j) nw[j] = actor_input_w(j, w[j]) - disturber_->value(psi_w_, j);
+              for (int j = 0; j < l; ++j)
+                nw[j] = actor_input_w(j, w[j]) - disturber_->value(psi_w_, j);
           }
           update_actors(td, nu, nw);
         }
@@ -386,12 +394,13 @@ class Learner {
     } else {
       actor_->features(x.data(), &psi_u_);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
-        (*u)[i] = task_.control_cost[i].admissible(
-            with_noise(actor_->value(psi_u_, i), nu[i], [&](double z) { return actor_output_u(i, z); }));
+        (*u)[i] = task_.control_cost[i].admissible(with_noise(
+            actor_->value(psi_u_, i), nu[i], [&](double z) { return actor_output_u(i, z); }));
       if (robust) disturber_->features(x.data(), &psi_w_);
       for (int j = 0; j < l; ++j)  // (3.12, D.4)
-        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(with_noise(
-                               disturber_->value(psi_w_, j), nw[j], [&](double z) { return actor_output_w(j, z); }))
+        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(
+                               with_noise(disturber_->value(psi_w_, j), nw[j],
+                                          [&](double z) { return actor_output_w(j, z); }))
                          : 0.0;
     }
   }
@@ -438,15 +447,18 @@ class Learner {
   }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.
-  void update_actors(double td, const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
+  void update_actors(double td, const Eigen::Matrix<double, m, 1>& nu,
+                     const Eigen::Matrix<double, l, 1>& nw) {
     for (int i = 0; i < m; ++i) {
       const double gain = s_.dt * s_.eta_u * td * nu[i];
-      for (int j = 0; j < psi_u_.active; ++j) actor_->weights()(i, psi_u_.index[j]) += gain * psi_u_.b[j];
+      for (int j = 0; j < psi_u_.active; ++j)
+        actor_->weights()(i, psi_u_.index[j]) += gain * psi_u_.b[j];
     }
     if (s_.scheme == Scheme::kActorDisturberCritic) {
       for (int k = 0; k < l; ++k) {
         const double gain = -s_.dt * s_.eta_w * td * nw[k];
-        for (int j = 0; j < psi_w_.active; ++j) disturber_->weights()(k, psi_w_.index[j]) += gain * psi_w_.b[j];
+        for (int j = 0; j < psi_w_.active; ++j)
+          disturber_->weights()(k, psi_w_.index[j]) += gain * psi_w_.b[j];
       }
     }
   }

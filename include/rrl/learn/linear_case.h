@@ -33,7 +33,8 @@ inline LearnerSettings linear_case_settings(Scheme scheme, const LinearCaseOptio
   LearnerSettings s;
   s.scheme = scheme;
   s.input_gain = InputGain::kLearnedModel;
-  s.actor_output = ActorOutput::kIdentity;  // "The output functions s_u() and s_w() are identities."
+  s.actor_output =
+      ActorOutput::kIdentity;  // "The output functions s_u() and s_w() are identities."
   s.tau = 1.0;
   s.kappa = 0.1;
   s.eta = 1.0;

@@ -33,7 +33,8 @@ inline constexpr int kDefaultWindowRadius = 4;
 /// A fresh learner with zero weights (4.2.1: v = 0, v^u = 0, v^w = 0, v^M = 0).
 template <class Task>
 NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& settings,
-                                      std::uint64_t seed, int window_radius = kDefaultWindowRadius) {
+                                      std::uint64_t seed,
+                                      int window_radius = kDefaultWindowRadius) {
   using Plant = typename Task::Plant;
   task.validate();
   NGnet critic(Task::value_grid(), 1, window_radius);
@@ -45,8 +46,8 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& s
   } else if (settings.input_gain == InputGain::kLearnedModel) {
     model = NGnet(Task::model_grid(), Plant::kStates, NGnet::kDense);
   }
-  return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor), std::move(disturber),
-                            std::move(model), seed);
+  return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
+                            std::move(disturber), std::move(model), seed);
 }
 
 /// One learned controller and its learning curve.
@@ -64,7 +65,8 @@ struct LearnedController {
 /// Stops early, leaving out->complete false, when `*stop` becomes true.
 template <class Task>
 void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Task>* out,
-                  const std::function<void(int)>& on_trial = {}, const std::atomic<bool>* stop = nullptr) {
+                  const std::function<void(int)>& on_trial = {},
+                  const std::atomic<bool>* stop = nullptr) {
   out->complete = false;
   for (int t = 0; t < trials; ++t) {
     if (stop && stop->load()) return;
@@ -118,7 +120,8 @@ std::vector<LearnedController<Task>> learn_controllers(
     c.learner.emplace(make_ngnet_learner(task, settings, c.seed, window_radius));
     c.t_up.reserve(trials);
     learn_trials(
-        *c.learner, trials, &c, [&](int t) {
+        *c.learner, trials, &c,
+        [&](int t) {
           if (on_trial) on_trial(k, t);
         },
         stop);

@@ -9,16 +9,16 @@
 /// step (21,609 weights for the cart-pole). Within an epoch that starts with trace e0 and
 /// weights v0 (steps r = 0, 1, ...), unrolling the recursions gives
 ///   e_r = λ^r Ã_r,   v_r = v0 + S_r Ã_r - B_r,   with
-///   Ã_r = λ e0 + Σ_{j≤r} Δt λ^{-j} φ_j,   S_r = Σ_{i≤r} c_i λ^i,   B_r = Σ_{j≤r} Δt λ^{-j} S_{j-1} φ_j,
+///   Ã_r = λ e0 + Σ_{j≤r} Δt λ^{-j} φ_j,   S_r = Σ_{i≤r} c_i λ^i,   B_r = Σ_{j≤r} Δt λ^{-j} S_{j-1}
+///   φ_j,
 /// so a step touches Ã and B at the active features only and updates one scalar S. (Check:
 /// v_r - v_{r-1} = (S_r - S_{r-1}) Ã_r = c_r λ^r Ã_r = c_r e_r.) Before λ^{-r} grows large the
 /// epoch is folded into v0 and e0 (one O(K) pass); the folded weights equal the literal update's
 /// to rounding (tests/trace_test.cc).
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Core>
 
 #include "rrl/approx/features.h"
 

@@ -28,18 +28,16 @@ struct CartPole {
   static constexpr int kDisturbances = 2;
   static constexpr const char* kName = "cart_pole";
 
-  double mc = 1.0;      ///< cart mass [kg], > 0
-  double mp = 0.1;      ///< pole mass [kg], > 0
-  double l = 0.5;       ///< pole half-length [m], > 0
-  double g = 9.8;       ///< gravity [m/s²], >= 0
-  double mu_c = 5e-4;   ///< friction of cart on track [N], >= 0 (Coulomb)
-  double mu_p = 2e-6;   ///< friction of pole on cart [N·m·s/rad], >= 0 (viscous)
-  double track = 3.6;   ///< half-length of the track [m], > 0
+  double mc = 1.0;     ///< cart mass [kg], > 0
+  double mp = 0.1;     ///< pole mass [kg], > 0
+  double l = 0.5;      ///< pole half-length [m], > 0
+  double g = 9.8;      ///< gravity [m/s²], >= 0
+  double mu_c = 5e-4;  ///< friction of cart on track [N], >= 0 (Coulomb)
+  double mu_p = 2e-6;  ///< friction of pole on cart [N·m·s/rad], >= 0 (viscous)
+  double track = 3.6;  ///< half-length of the track [m], > 0
 
   static std::array<bool, kStates> periodic() { return {false, false, true, false}; }
-  static std::array<const char*, kStates> state_names() {
-    return {"x", "v", "theta", "theta_dot"};
-  }
+  static std::array<const char*, kStates> state_names() { return {"x", "v", "theta", "theta_dot"}; }
   static auto parameters() {
     return std::array<Parameter<CartPole>, 7>{{
         {"mc", "kg", "cart mass", &CartPole::mc, 0.0, false},
@@ -67,8 +65,9 @@ struct CartPole {
     const T num = g * s + c * ((mu_c * sgn - u[0] - (mp * l) * rate2 * s) * inv_total) -
                   (mu_p / (mp * l)) * x[3];
     const T den = l * (4.0 / 3.0 - (mp * inv_total) * (c * c));
-    const T theta_acc = num * reciprocal(den);                                          // (C.1)
-    const T cart_acc = (u[0] + (mp * l) * (rate2 * s - theta_acc * c) - mu_c * sgn) * inv_total;  // (C.2)
+    const T theta_acc = num * reciprocal(den);  // (C.1)
+    const T cart_acc =
+        (u[0] + (mp * l) * (rate2 * s - theta_acc * c) - mu_c * sgn) * inv_total;  // (C.2)
     xdot[0] = x[1];
     xdot[1] = cart_acc + w[0];  // B2 of (C.6)
     xdot[2] = x[3];

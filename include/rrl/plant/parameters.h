@@ -43,7 +43,8 @@ void validate_parameters(const Plant& plant) {
 template <class Plant>
 std::string parameter_names() {
   std::string names;
-  for (const auto& p : Plant::parameters()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  for (const auto& p : Plant::parameters())
+    names += (names.empty() ? "" : ", ") + std::string(p.name);
   return names;
 }
 

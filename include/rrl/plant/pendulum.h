@@ -3,10 +3,9 @@
 /// The single pendulum of appendix A, and its linearisation about the upright position
 /// (appendix B).
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
-
-#include <Eigen/Core>
 
 #include "rrl/plant/parameters.h"
 #include "rrl/plant/plant.h"

@@ -29,8 +29,8 @@ struct TestOutcome {
 };
 
 struct BoundarySearchOptions {
-  double lower = 0.0;        ///< smallest x tried
-  double upper = 1.0;        ///< largest x tried
+  double lower = 0.0;           ///< smallest x tried
+  double upper = 1.0;           ///< largest x tried
   double xtol = 0.01;           ///< resolution in x of the final bracket
   int global_evaluations = 20;  ///< budget of tests of phase 1 (DIRECT-L)
   int max_evaluations = 60;     ///< budget of tests in all

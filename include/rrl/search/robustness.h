@@ -22,8 +22,8 @@ namespace rrl::search {
 /// A greedy test trial of `controller` from rest at theta0 with parameter `name` = value:
 /// passes when t_up > the task's success time; closeness is t_up / trial length.
 template <class Task>
-TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name, double value,
-                            double theta0) {
+TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name,
+                            double value, double theta0) {
   NGnetLearner<Task> learner = controller;
   set_parameter(learner.task().plant, name, value);
   const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
@@ -36,13 +36,15 @@ template <class Task>
 BoundarySearchResult max_parameter(const NGnetLearner<Task>& controller, const std::string& name,
                                    double theta0, const BoundarySearchOptions& options) {
   get_parameter(controller.task().plant, name);  // unknown names fail here, with the list
-  return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); }, options);
+  return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); },
+                         options);
 }
 
 /// The same by a scan of every `step` from lower to upper: the largest passing grid value.
 template <class Task>
-BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller, const std::string& name,
-                                        double theta0, double lower, double upper, double step) {
+BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
+                                        const std::string& name, double theta0, double lower,
+                                        double upper, double step) {
   BoundarySearchResult r;
   const int points = static_cast<int>(std::floor((upper - lower) / step + 1e-9)) + 1;
   for (int i = 0; i < points; ++i) {
@@ -75,10 +77,12 @@ struct AcquisitionTest {
 /// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
 /// the learning runs made.
 template <class Task>
-TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma, int* learner_runs) {
+TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma,
+                     int* learner_runs) {
   Task task = nominal;
   task.set_gamma(gamma);
-  const auto learned = learn_controllers(task, a.settings, a.trials, a.controllers, a.seed, a.threads);
+  const auto learned =
+      learn_controllers(task, a.settings, a.trials, a.controllers, a.seed, a.threads);
   *learner_runs += a.controllers;
   int successes = 0;
   for (const auto& c : learned) {
@@ -92,8 +96,9 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
 /// The smallest γ in [gamma_lo, gamma_hi] with which the scheme acquires the task, by DIRECT-L
 /// over x = -γ (so "largest passing x" is "smallest passing γ"), to resolution xtol.
 template <class Task>
-BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, double gamma_lo, double gamma_hi,
-                               double xtol, int global_evaluations, int max_evaluations, int* learner_runs) {
+BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, double gamma_lo,
+                               double gamma_hi, double xtol, int global_evaluations,
+                               int max_evaluations, int* learner_runs) {
   BoundarySearchOptions o;
   o.lower = -gamma_hi;
   o.upper = -gamma_lo;
@@ -110,8 +115,8 @@ BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, doubl
 /// The paper's procedure: γ = start, start - step, ... while the scheme acquires the task; the
 /// answer is the last γ that did (found = false if even `start` did not).
 template <class Task>
-BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a, double start, double step,
-                                     double floor_gamma, int* learner_runs) {
+BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a, double start,
+                                     double step, double floor_gamma, int* learner_runs) {
   BoundarySearchResult r;
   for (int i = 0;; ++i) {
     const double g = std::round((start - i * step) * 1e9) / 1e9;  // 1.0, 0.95, ... exactly

@@ -2,12 +2,11 @@
 /// \file
 /// The cart-pole swing-up task of section 4.3 and appendix C.
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "rrl/approx/ngnet.h"
 #include "rrl/learn/learner.h"
@@ -29,20 +28,22 @@ struct CartPoleSwingUp {
   static constexpr const char* kName = "cart_pole_swing_up";
 
   CartPole plant;
-  std::array<SaturatingCost, 1> control_cost{{{1.0, 20.0}}};                // c, u_max
+  std::array<SaturatingCost, 1> control_cost{{{1.0, 20.0}}};                  // c, u_max
   std::array<SaturatingCost, 2> disturbance_cost{{{1.0, 1.0}, {1.0, 10.0}}};  // d_j, w_j^max
   double trial_duration = 20.0;
   double over_rotation = 5 * kPi;
   double up_angle = 12.0 * kPi / 180.0;
   double terminal_reward = -1.0;
   double terminal_duration = 0.5;
-  double success_time = 5.0;   ///< a test trial succeeds when t_up > 5 s (4.3)
-  double test_angle = kPi;     ///< θ(0) of Fig. 9
+  double success_time = 5.0;  ///< a test trial succeeds when t_up > 5 s (4.3)
+  double test_angle = kPi;    ///< θ(0) of Fig. 9
 
   /// The cart-pole's robust policy has no γ: its robustness is set by d_j and w^max (C.9).
   static constexpr bool kHasGamma = false;
 
-  double state_reward(const Eigen::Vector4d& x) const { return 0.5 * (std::cos(x[2]) - 1.0); }  // (C.7)
+  double state_reward(const Eigen::Vector4d& x) const {
+    return 0.5 * (std::cos(x[2]) - 1.0);
+  }  // (C.7)
   bool failed(const Eigen::Vector4d& x) const {
     return std::abs(x[0]) > plant.track || std::abs(x[2]) > over_rotation;
   }
@@ -58,11 +59,17 @@ struct CartPoleSwingUp {
   /// [-3, 3] m/s, θ periodic with 21 centres over [-π, π), θ̇ over [-3π, 3π] rad/s. (The paper
   /// gives the counts only; the ranges cover what a swing-up visits.)
   static std::vector<Axis> value_grid() {
-    return {{-3.6, 3.6, 7, false}, {-3.0, 3.0, 7, false}, {-kPi, kPi, 21, true}, {-3 * kPi, 3 * kPi, 21, false}};
+    return {{-3.6, 3.6, 7, false},
+            {-3.0, 3.0, 7, false},
+            {-kPi, kPi, 21, true},
+            {-3 * kPi, 3 * kPi, 21, false}};
   }
   /// 2×2×4×2×4 bases over (x, v, θ, θ̇, u) for the dynamics model (4.3), u over ±u_max.
   static std::vector<Axis> model_grid() {
-    return {{-3.6, 3.6, 2, false}, {-3.0, 3.0, 2, false}, {-kPi, kPi, 4, true}, {-3 * kPi, 3 * kPi, 2, false},
+    return {{-3.6, 3.6, 2, false},
+            {-3.0, 3.0, 2, false},
+            {-kPi, kPi, 4, true},
+            {-3 * kPi, 3 * kPi, 2, false},
             {-20.0, 20.0, 4, false}};
   }
   /// The settings of 4.3 (value-gradient schemes only), noise on the action.

@@ -2,12 +2,11 @@
 /// \file
 /// The linear inverted pendulum task of section 4.1 and appendix B.
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "rrl/plant/pendulum.h"
 #include "rrl/reward/costs.h"
@@ -25,7 +24,7 @@ struct LinearBalance {
 
   LinearPendulum plant;
   Eigen::Matrix2d Q = (Eigen::Matrix2d() << 0.5, 0.0, 0.0, 0.0).finished();
-  std::array<QuadraticCost, 1> control_cost{{{1.0}}};        // R
+  std::array<QuadraticCost, 1> control_cost{{{1.0}}};            // R
   std::array<QuadraticCost, 1> disturbance_cost{{{1.5 * 1.5}}};  // γ²
   double trial_duration = 2.0;
   double start_range = kPi / 6;  ///< θ(0), θ̇(0) ~ U(-start_range, start_range)

@@ -2,12 +2,11 @@
 /// \file
 /// The pendulum swing-up task of section 4.2 and appendix A.
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "rrl/approx/ngnet.h"
 #include "rrl/learn/learner.h"
@@ -27,14 +26,14 @@ struct PendulumSwingUp {
   static constexpr const char* kName = "pendulum_swing_up";
 
   Pendulum plant;
-  std::array<QuadraticCost, 1> control_cost{{{0.05}}};           // R
+  std::array<QuadraticCost, 1> control_cost{{{0.05}}};             // R
   std::array<QuadraticCost, 1> disturbance_cost{{{0.25 * 0.25}}};  // γ²
   double trial_duration = 20.0;
   double over_rotation = 5 * kPi;
   double up_angle = kPi / 4;
   double terminal_reward = -2.0;
   double terminal_duration = 0.5;
-  double success_time = 5.0;  ///< a test trial succeeds when t_up > success_time (4.2.3)
+  double success_time = 5.0;        ///< a test trial succeeds when t_up > success_time (4.2.3)
   double test_angle = 5 * kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
 
   static constexpr bool kHasGamma = true;  ///< Ω(w) = γ² w² (3.4)
@@ -74,9 +73,12 @@ struct PendulumSwingUp {
   /// the standard schemes.
   static double paper_gamma(Scheme scheme) {
     switch (scheme) {
-      case Scheme::kActorDisturberCritic: return 0.45;
-      case Scheme::kValueGradientRobust: return 0.25;
-      default: return std::numeric_limits<double>::infinity();
+      case Scheme::kActorDisturberCritic:
+        return 0.45;
+      case Scheme::kValueGradientRobust:
+        return 0.25;
+      default:
+        return std::numeric_limits<double>::infinity();
     }
   }
 
