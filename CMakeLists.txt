@@ -16,6 +16,7 @@ option(RRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RRL_BUILD_EXPERIMENTS "Build the experiment programs" ON)
 option(RRL_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
 option(RRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RRL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 if(RRL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -63,3 +64,7 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/rrlConfig.cmake ${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+
+if(RRL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -28,3 +28,17 @@ foreach(seed 1 2 3 4 5)
 endforeach()
 add_test(NAME Reproducibility.IdenticalForAnyThreadCount
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin thread-determinism)
+
+# Bad input to every program: exit code 2, one "NAME: error: ..." line, no stdout, no files left.
+if(RRL_BUILD_EXPERIMENTS)
+  foreach(entry LinearHinf:linear_hinf PendulumSwingup:pendulum_swingup
+                CartpoleSwingup:cartpole_swingup Evaluate:evaluate RobustnessSearch:robustness_search)
+    string(REPLACE ":" ";" entry "${entry}")
+    list(GET entry 0 test_name)
+    list(GET entry 1 program)
+    add_test(NAME CliErrors.${test_name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_test.sh ${CMAKE_BINARY_DIR}
+                     ${CMAKE_BINARY_DIR}/bin ${program})
+    set_tests_properties(CliErrors.${test_name} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

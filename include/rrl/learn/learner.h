@@ -89,13 +89,16 @@ enum class ActorOutput {
 
 /// Where the exploration noise enters (section 4, "Exploration strategy").
 enum class NoisePlacement {
-  /// u = s_u(z + n), as printed in (3.11, 3.12, D.5, D.6). With the pendulum's quadratic cost,
-  /// s_u(z) = z/(2R) multiplies the noise by 1/(2R) = 10: a torque noise of up to 20 N·m whose
-  /// control cost R u² drives V far below V0, which keeps σ at its maximum (seen: V ≈ -15 after
-  /// 100 trials, no swing-up).
+  /// u = s_u(z + n), as printed in (3.11, 3.12, D.5, D.6): σ is in the units of s_u's input.
+  /// With the pendulum's quadratic cost, s_u(z) = z/(2R) multiplies the noise by 1/(2R) = 10: a
+  /// torque noise of up to 20 N·m whose control cost R u² drives V far below V0, which keeps σ
+  /// at its maximum (seen: V ≈ -15 after 100 trials, no swing-up). On the cart-pole, σ = 2
+  /// inside u_max s(·) saturates the force and the disturbances (V → -5 standard, +3 robust).
   kInsideOutput,
-  /// u = s_u(z) + n: σ is the size of the perturbation of the action itself (torque [N·m],
-  /// disturbance [rad/s²]). The same as kInsideOutput for identity outputs (4.1).
+  /// u = s_u(z + S''(0) n): σ is the size of the perturbation of the action itself near the
+  /// centre of s_u (s_u'(0) = 1/S''(0)), e.g. a torque [N·m] or a force [N]; a saturating
+  /// output still keeps the action in its range. For a quadratic cost this is s_u(z) + n; for
+  /// identity outputs (4.1) the two placements are the same.
   kOnAction,
 };
 
@@ -384,31 +387,33 @@ class Learner {
       const Eigen::Matrix<double, n, m> gu =
           (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
       for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
-        (*u)[i] = task_.control_cost[i].admissible(with_noise(
-            gu.col(i).dot(dv), nu[i], [&](double z) { return task_.control_cost[i].greedy(z); }));
+        (*u)[i] = task_.control_cost[i].admissible(
+            with_noise(gu.col(i).dot(dv), nu[i], task_.control_cost[i].curvature(),
+                       [&](double z) { return task_.control_cost[i].greedy(z); }));
       for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
-        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(with_noise(
-                               -gains_.dfdw.col(j).dot(dv), nw[j],
-                               [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
+        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(
+                               with_noise(-gains_.dfdw.col(j).dot(dv), nw[j], task_.disturbance_cost[j].curvature(),
+                                          [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
                          : 0.0;
     } else {
       actor_->features(x.data(), &psi_u_);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
-        (*u)[i] = task_.control_cost[i].admissible(with_noise(
-            actor_->value(psi_u_, i), nu[i], [&](double z) { return actor_output_u(i, z); }));
+        (*u)[i] = task_.control_cost[i].admissible(
+            with_noise(actor_->value(psi_u_, i), nu[i], actor_curvature_u(i),
+                       [&](double z) { return actor_output_u(i, z); }));
       if (robust) disturber_->features(x.data(), &psi_w_);
       for (int j = 0; j < l; ++j)  // (3.12, D.4)
         (*w)[j] = robust ? task_.disturbance_cost[j].admissible(
-                               with_noise(disturber_->value(psi_w_, j), nw[j],
+                               with_noise(disturber_->value(psi_w_, j), nw[j], actor_curvature_w(j),
                                           [&](double z) { return actor_output_w(j, z); }))
                          : 0.0;
     }
   }
 
-  // s(z + n) or s(z) + n, as settings().noise says.
+  // s(z + n) or s(z + k n) with k = S''(0) (1 for identity outputs), as settings().noise says.
   template <class Output>
-  double with_noise(double z, double noise, const Output& s) const {
-    return s_.noise == NoisePlacement::kInsideOutput ? s(z + noise) : s(z) + noise;
+  double with_noise(double z, double noise, double curvature, const Output& s) const {
+    return s_.noise == NoisePlacement::kInsideOutput ? s(z + noise) : s(z + curvature * noise);
   }
 
   // s_u⁻¹ and s_w⁻¹: the cost derivative S' (Ω') for greedy-inverse outputs, else identity.
@@ -417,6 +422,14 @@ class Learner {
   }
   double actor_input_w(int j, double a) const {
     return s_.actor_output == ActorOutput::kIdentity ? a : task_.disturbance_cost[j].derivative(a);
+  }
+
+  // The inverse slope at 0 of the actor's and the disturber's output functions.
+  double actor_curvature_u(int i) const {
+    return s_.actor_output == ActorOutput::kIdentity ? 1.0 : task_.control_cost[i].curvature();
+  }
+  double actor_curvature_w(int j) const {
+    return s_.actor_output == ActorOutput::kIdentity ? 1.0 : task_.disturbance_cost[j].curvature();
   }
 
   double actor_output_u(int i, double z) const {

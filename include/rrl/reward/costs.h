@@ -33,6 +33,8 @@ struct QuadraticCost {
   double greedy(double z) const { return std::isinf(weight) ? 0.0 : z / (2.0 * weight); }
   /// The nearest admissible action (all of them are).
   double admissible(double a) const { return a; }
+  /// S''(0): the inverse of the slope of the greedy output S'⁻¹ at 0.
+  double curvature() const { return 2.0 * weight; }
   void validate() const {
     if (!(weight > 0.0)) throw std::invalid_argument("quadratic cost: weight must be > 0");
   }
@@ -50,6 +52,8 @@ struct SaturatingCost {
   }
   double derivative(double a) const { return scale * sigmoid_inverse(a / maximum); }
   double greedy(double z) const { return maximum * sigmoid(z / scale); }
+  /// S''(0) = c/u_max: the inverse of the slope of u_max s(z/c) at 0.
+  double curvature() const { return scale / maximum; }
   /// The nearest action of finite cost: |a| is kept below the maximum (exploration noise added
   /// to a saturated action would otherwise leave the domain of S).
   double admissible(double a) const {

@@ -72,7 +72,9 @@ struct CartPoleSwingUp {
             {-3 * kPi, 3 * kPi, 2, false},
             {-20.0, 20.0, 4, false}};
   }
-  /// The settings of 4.3 (value-gradient schemes only), noise on the action.
+  /// The settings of 4.3 (value-gradient schemes only), noise of σ in action units at the centre
+  /// of the sigmoid (NoisePlacement::kOnAction): σ_u = 2 N on the force, σ_w = 2 on w1 and w2,
+  /// the actions staying inside ±u_max, ±w^max.
   static LearnerSettings paper_settings(Scheme scheme) {
     LearnerSettings s;
     s.scheme = scheme;
