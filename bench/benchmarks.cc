@@ -8,6 +8,9 @@
 //   ngnet/<grid>/<window>/double   the double fast path: features (with ∂b/∂x) + value + gradient
 //   ngnet/<grid>/<window>/jet      evaluate<Jet<D>> through evaluate_jacobian: value + gradient
 //   ngnet/<grid>/<window>/features the features alone (with ∂b/∂x), for the cost breakdown
+//   ngnet/model_<grid>/dense/values the dynamics model's share of a step: features without
+//                                  ∂b/∂x at (x, u) and the value of every output
+//   model_input_gain/<plant>       ∂f̂/∂u of the learned model at u = 0 through Jets (D.9)
 //   learn_step/<plant>/<scheme>    one learning trial (Mode::kLearn) of a learner that keeps
 //                                  learning across iterations; the per-step time is the counter
 //                                  `per_step` = CPU time / simulated steps (a trial that fails
@@ -76,9 +79,15 @@ std::vector<rrl::Axis> PlantBox<rrl::LinearPendulum>() {
 }
 template <>
 std::vector<rrl::Axis> PlantBox<rrl::CartPole>() {
-  return {{-3.0, 3.0}, {-3.0, 3.0}, {-rrl::kPi, rrl::kPi}, {-8.0, 8.0},  // x, v, θ, θ̇
-          {-20.0, 20.0},                                                // F
-          {-1.0, 1.0},  {-10.0, 10.0}};                                 // w1, w2
+  return {
+      {-3.0, 3.0},            // x
+      {-3.0, 3.0},            // v
+      {-rrl::kPi, rrl::kPi},  // θ
+      {-8.0, 8.0},            // θ̇
+      {-20.0, 20.0},          // F
+      {-1.0, 1.0},            // w1
+      {-10.0, 10.0},          // w2
+  };
 }
 
 template <class Plant>
@@ -215,7 +224,55 @@ void BM_NGnetJet(benchmark::State& state, std::vector<rrl::Axis> axes, int radiu
   SetBasisCounters(state, net);
 }
 
+// The dynamics model's part of learn_model (D.8): features without ∂b/∂x at (x, u), then every
+// output's value.
+void BM_NGnetModelValues(benchmark::State& state, std::vector<rrl::Axis> axes, int outputs) {
+  rrl::NGnet net(axes, outputs, rrl::NGnet::kDense);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int o = 0; o < outputs; ++o)
+    for (int k = 0; k < net.size(); ++k) net.weights()(o, k) = normal(rng);
+  const std::vector<double> points = RandomPoints(axes, 29);
+  rrl::Features f = net.make_features();
+  const int D = net.dims();
+  int k = 0;
+  for (auto _ : state) {
+    net.features(&points[static_cast<size_t>(k) * D], &f, false);
+    for (int o = 0; o < outputs; ++o) {
+      double v = net.value(f, o);
+      benchmark::DoNotOptimize(v);
+    }
+    k = (k + 1) % kPoints;
+  }
+  SetBasisCounters(state, net);
+}
+
 // ---- learners ----------------------------------------------------------------------------
+
+// The model's input gain ∂f̂/∂u at (x, u = 0) through Jets (D.9), as act() computes it every
+// step of a value-gradient learner with InputGain::kLearnedModel; model weights N(0, 1).
+template <class Task>
+void BM_ModelInputGain(benchmark::State& state) {
+  Task task;
+  auto learner =
+      rrl::make_ngnet_learner(task, Task::paper_settings(rrl::Scheme::kValueGradientStandard), 1);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd& w = learner.model()->weights();
+  for (int o = 0; o < w.rows(); ++o)
+    for (int k = 0; k < w.cols(); ++k) w(o, k) = normal(rng);
+  const std::vector<double> points = RandomPoints(Task::value_grid(), 31);
+  constexpr int n = Task::Plant::kStates;
+  int k = 0;
+  for (auto _ : state) {
+    const Eigen::Map<const rrl::StateOf<typename Task::Plant>> x(
+        &points[static_cast<size_t>(k) * n]);
+    auto gain = learner.model_input_gain(x);
+    benchmark::DoNotOptimize(gain);
+    k = (k + 1) % kPoints;
+  }
+  state.counters["bases"] = learner.model()->size();
+}
 
 // One learning trial per iteration, the learner learning on across iterations (as in a run).
 template <class L>
@@ -301,20 +358,30 @@ void RegisterAll() {
   const std::vector<rrl::Axis> pend = rrl::PendulumSwingUp::value_grid();
   const std::vector<rrl::Axis> cart = rrl::CartPoleSwingUp::value_grid();
   for (int radius : {rrl::NGnet::kDense, rrl::kDefaultWindowRadius}) {
-    const std::string w = radius == rrl::NGnet::kDense ? "dense" : "window" + std::to_string(radius);
+    const std::string w =
+        radius == rrl::NGnet::kDense ? "dense" : "window" + std::to_string(radius);
     benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/double").c_str(), BM_NGnetDouble, pend,
                                  radius);
     benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/jet").c_str(), BM_NGnetJet<2>, pend,
                                  radius);
-    benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/features").c_str(), BM_NGnetFeatures,
-                                 pend, radius);
-    benchmark::RegisterBenchmark(("ngnet/7x7x21x21/" + w + "/double").c_str(), BM_NGnetDouble,
-                                 cart, radius);
+    benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/features").c_str(), BM_NGnetFeatures, pend,
+                                 radius);
+    benchmark::RegisterBenchmark(("ngnet/7x7x21x21/" + w + "/double").c_str(), BM_NGnetDouble, cart,
+                                 radius);
     benchmark::RegisterBenchmark(("ngnet/7x7x21x21/" + w + "/jet").c_str(), BM_NGnetJet<4>, cart,
                                  radius);
     benchmark::RegisterBenchmark(("ngnet/7x7x21x21/" + w + "/features").c_str(), BM_NGnetFeatures,
                                  cart, radius);
   }
+
+  benchmark::RegisterBenchmark("ngnet/model_4x4x2/dense/values", BM_NGnetModelValues,
+                               rrl::PendulumSwingUp::model_grid(), rrl::Pendulum::kStates);
+  benchmark::RegisterBenchmark("ngnet/model_2x2x4x2x4/dense/values", BM_NGnetModelValues,
+                               rrl::CartPoleSwingUp::model_grid(), rrl::CartPole::kStates);
+  benchmark::RegisterBenchmark("model_input_gain/pendulum",
+                               BM_ModelInputGain<rrl::PendulumSwingUp>);
+  benchmark::RegisterBenchmark("model_input_gain/cart_pole",
+                               BM_ModelInputGain<rrl::CartPoleSwingUp>);
 
   using rrl::InputGain;
   using rrl::Scheme;

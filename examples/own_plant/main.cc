@@ -12,7 +12,8 @@
 //             [--set NAME=VALUE]... [--exact-gain] [--expect-robust-wins]
 // Exit codes: 0 it ran (and, with --expect-robust-wins, the robust controllers' mean maximum mass
 // exceeds the standard ones'); 1 the Jacobian check failed; 2 bad arguments; 3 learning diverged;
-// 4 --expect-robust-wins and the robust controllers did not tolerate a larger mass.
+// 4 --expect-robust-wins and the robust controllers did not tolerate a larger mass; 5 the
+// fixed-policy test disagrees with rrl::search::max_parameter for the learned-model gain.
 
 #include <Eigen/Core>
 #include <array>
@@ -208,7 +209,7 @@ bool check_jacobians(const LinkagePendulum& plant) {
 
 struct Options {
   int controllers = 3;
-  int trials = 400;
+  int trials = 200;
   std::uint64_t seed = 1;
   double gamma = 0.5;
   int threads = 1;
@@ -361,12 +362,6 @@ std::vector<Row> learn_and_search(const LinkageSwingUp& nominal, rrl::Scheme sch
   return rows;
 }
 
-double mean_of(const std::vector<Row>& rows, double Row::*field) {
-  double s = 0.0;
-  for (const Row& r : rows) s += r.*field;
-  return s / rows.size();
-}
-
 void print_rows(const char* label, double gamma, const std::vector<Row>& rows) {
   std::printf("%s (gamma = %g):\n", label, gamma);
   std::printf("  %4s %9s %9s %7s %7s %10s %8s %5s %8s %8s\n", "seed", "learn t_up", "nominal",
@@ -414,15 +409,21 @@ int main(int argc, char** argv) {
   if (!own::check_jacobians(task.plant)) return 1;
 
   std::printf("task %s: %d learning trials of %g s per controller, %d controllers per scheme "
-              "(seeds %llu..%llu), learned-model input gain\n",
+              "(seeds %llu..%llu), %s input gain\n",
               own::LinkageSwingUp::kName, o.trials, task.trial_duration, o.controllers,
               static_cast<unsigned long long>(o.seed),
-              static_cast<unsigned long long>(o.seed + o.controllers - 1));
-  std::printf("  columns: learn t_up = mean over the last 50 learning trials; nominal = greedy "
-              "t_up from 5pi/6 at m = 1;\n  b^ = the learned model's d(th'')/du at th = 0 "
-              "(true %.3f) and th = pi (true %.3f);\n  m=3,mu=.5 = greedy t_up there (Fig. 7B); "
-              "max m = heaviest pendulum still swung up from 5pi/6 (t_up > 5 s)\n\n",
-              task.plant.input_gain(0.0), task.plant.input_gain(own::kPi));
+              static_cast<unsigned long long>(o.seed + o.controllers - 1),
+              o.exact_gain ? "exact" : "learned-model");
+  std::printf(
+      "  learn t_up = mean t_up of the last 50 learning trials; nominal = greedy t_up from 5pi/6,"
+      " m = 1\n"
+      "  b^(0), b^(pi) = the d(th'')/du the policy uses upright and hanging (true %.3f, %.3f)\n"
+      "  m=3,mu=.5 = greedy t_up from 5pi/6 on that plant (Fig. 7B)\n"
+      "  max m = rrl::search::max_parameter: heaviest m in [1, 20] still swung up from 5pi/6"
+      " (t_up > 5 s)\n"
+      "  fixed = the same search with the policy held fixed (test_fixed_policy)\n"
+      "  exact b = fixed, with the learned critic and the nominal plant's exact d(th'')/du\n\n",
+      task.plant.input_gain(0.0), task.plant.input_gain(own::kPi));
   std::vector<own::Row> robust, standard;
   const double kInf = std::numeric_limits<double>::infinity();
   try {
@@ -442,22 +443,41 @@ int main(int argc, char** argv) {
     for (const auto& r : rows) n += r.found;
     return n;
   };
-  const double mr = own::mean_of(robust, &own::Row::max_m);
-  const double ms = own::mean_of(standard, &own::Row::max_m);
-  const double fr = own::mean_of(robust, &own::Row::max_m_fixed);
-  const double fs = own::mean_of(standard, &own::Row::max_m_fixed);
-  std::printf("comparison (max m [kg] from 5pi/6, nominal m = 1 kg; 0 counts a controller that "
-              "fails even at m = 1):\n");
-  std::printf("  %-12s %6s %9s %11s %11s\n", "scheme", "gamma", "swung up", "mean max m",
-              "mean fixed");
-  std::printf("  %-12s %6g %6d/%-2d %11.3f %11.3f\n", "vg-robust", o.gamma, swung_up(robust),
-              o.controllers, mr, fr);
-  std::printf("  %-12s %6s %6d/%-2d %11.3f %11.3f\n", "vg-standard", "inf", swung_up(standard),
-              o.controllers, ms, fs);
-  const bool robust_wins = mr > ms;
+  auto mean = [](const std::vector<own::Row>& rows, double own::Row::*field) {
+    double s = 0.0;
+    for (const own::Row& r : rows) s += r.*field;
+    return s / rows.size();
+  };
+  std::printf("comparison: mean over the controllers of the heaviest m [kg] swung up from 5pi/6\n"
+              "(nominal m = 1 kg; a controller that fails even at m = 1 counts 0)\n");
+  std::printf("  %-12s %6s %9s %9s %9s %9s\n", "scheme", "gamma", "swung up", "max m", "fixed",
+              "exact b");
+  double fixed_mean[2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const auto& rows = k == 0 ? robust : standard;
+    fixed_mean[k] = mean(rows, &own::Row::max_m_fixed);
+    char gamma[16];
+    std::snprintf(gamma, sizeof gamma, "%g", k == 0 ? o.gamma : kInf);
+    std::printf("  %-12s %6s %6d/%-2d %9.3f %9.3f %9.3f\n", k == 0 ? "vg-robust" : "vg-standard",
+                gamma, swung_up(rows), o.controllers, mean(rows, &own::Row::max_m),
+                fixed_mean[k], mean(rows, &own::Row::max_m_exact));
+  }
+  // The verdict uses the fixed-policy search: with the learned-model gain it is
+  // rrl::search::max_parameter's result (checked below); with --exact-gain the library's test
+  // changes the policy's gain along with the plant, which is not what "robustness" asks.
+  bool agree = true;
+  for (const auto* rows : {&robust, &standard})
+    for (const auto& r : *rows) agree = agree && r.max_m == r.max_m_fixed;
+  std::printf("fixed-policy search equals rrl::search::max_parameter for every controller: %s%s\n",
+              agree ? "yes" : "no",
+              o.exact_gain ? " (expected no: with the exact gain the library's test moves the "
+                             "policy's gain with m)"
+                           : "");
+  const bool robust_wins = fixed_mean[0] > fixed_mean[1];
   std::printf("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",
-              robust_wins ? "yes" : "no", mr, ms);
+              robust_wins ? "yes" : "no", fixed_mean[0], fixed_mean[1]);
   std::printf("run time %.1f s\n", elapsed());
+  if (!o.exact_gain && !agree) return 5;
   if (o.expect_robust_wins && !robust_wins) return 4;
   return 0;
 }
