@@ -22,7 +22,8 @@ Adding an experiment (Figs. 4-9, Table 1, gamma search) = appending an Experimen
   rows      function(exp_dir) -> list of rows (one cell per column) of that table
   notes     optional function(exp_dir) -> list of markdown lines shown below the table
 The output of each command goes to EXP_DIR/<program>.log; a program that runs more than once in
-an experiment gets EXP_DIR/<program>-<basename of its --out>.log (or -<index>).
+an experiment gets EXP_DIR/<program>-<basename of its --out>.log, or, when the runs share their
+--out, -<its --scheme>.log (else -<index>).
 """
 
 import argparse
@@ -635,6 +636,334 @@ def pendulum_notes(exp_dir):
     return lines
 
 
+# --- Table 1: robustness against the pendulum mass, per γ (section 4.2.3) ----------------------
+
+TABLE1_GAMMAS = ("0.25", "0.5", "1.0", "inf")
+TABLE1_LABELS = {"0.25": "0.25", "0.5": "0.5", "1.0": "1.0", "inf": "∞"}
+TABLE1_QUICK = ["--controllers", "2", "--trials", "150"]   # full: the program's 10 × 1000
+
+
+def robustness_search_argv():
+    return [shown(os.path.join(BIN, "robustness_search"))]
+
+
+def table1_commands(ctx, exp_dir):
+    argv = robustness_search_argv() + ["--search", "table1"]
+    if ctx.quick:
+        argv += TABLE1_QUICK
+    return [argv + ["--out", shown(exp_dir)]]
+
+
+def table1_stats(exp_dir):
+    path = os.path.join(exp_dir, "table1_stats.json")
+    return load_json(path), shown(path)
+
+
+def seeds_range(seeds):
+    if seeds and seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        return f"{seeds[0]}..{seeds[-1]}" if len(seeds) > 1 else str(seeds[0])
+    return ", ".join(map(str, seeds))
+
+
+def table1_rows(exp_dir):
+    st, where = table1_stats(exp_dir)
+    rows = []
+    for k in TABLE1_GAMMAS:
+        g = get(st, "gammas", k, where=where)
+        values = ", ".join(f"{m:.2f}" if m > 0 else "**0**" for m in g["max_m"])
+        per = f"{values} (seeds {seeds_range(g['seeds'])} in this order)"
+        if g["failed_nominal"]:
+            per += (f"; **0** = swings up no mass tried in [1, 10] kg: {g['failed_nominal']} of "
+                    f"{g['controllers']}")
+            if g["mean_of_successful"] is not None:
+                per += f"; mean of the others {g['mean_of_successful']:.2f} kg"
+        if g.get("at_upper_end"):
+            per += f"; {g['at_upper_end']} at the upper end of the search (10 kg: a lower bound)"
+        ev = g["evaluations"]
+        rows.append([f"{TABLE1_LABELS[k]} ({g['scheme']})",
+                     "—" if g["paper"] is None else f"{g['paper']:g} kg",
+                     f"{g['mean']:.2f} ± {g['std']:.2f} kg", per,
+                     f"{g['evaluations_mean']:.1f} (range {min(ev)}-{max(ev)})"])
+    return rows
+
+
+def table1_notes(exp_dir):
+    st, where = table1_stats(exp_dir)
+    c = get(st, "checks", where=where)
+    gam = st["gammas"]
+    n, trials = st["controllers"], st["trials"]
+    seeds = seeds_range(gam["0.25"]["seeds"])
+    lines = [f"Protocol (4.2.3): per γ, {n} value-gradient controllers (γ = 0.25, 0.5, 1.0: "
+             "robust policy; γ = ∞: standard policy) learn for "
+             f"{trials} trials with m = 1 kg, μ = {fmt(st.get('mu'))}; then for each controller "
+             "the largest m at which a greedy 20 s trial from θ(0) = 5π/6 (μ unchanged) has "
+             "t_up > 5 s, searched in [1, 10] kg by DIRECT-L + bisection to "
+             f"{fmt(st.get('xtol'))} kg (`include/rrl/search/boundary.h`). Means and sds are "
+             "over all controllers, zeros included. max m = 0: none of the masses tried passed; "
+             "robustness_search reports this as “not even the nominal pendulum”, but the "
+             "search samples [1, 10] kg and does not necessarily test m = 1 kg itself. **This is one run, seeds "
+             f"{seeds} for every γ** (the same seeds for all four γ); it was not repeated, so "
+             "the spread between runs is unknown; the standard error of a mean is about "
+             f"sd/√{n}.", ""]
+    if trials < 1000 or n < 10:
+        lines += [f"**Quick run** ({n} controllers × {trials} trials instead of 10 × 1000): "
+                  "its numbers are not comparable with the paper.", ""]
+    label_key = {v: k for k, v in TABLE1_LABELS.items()}
+
+    def se(k):
+        g = gam[k]
+        return g["std"] / math.sqrt(g["controllers"]) if g["controllers"] > 0 else 0.0
+
+    def pair(p):
+        a, b = label_key[p["from"]], label_key[p["to"]]
+        d, e = p["mean_from"] - p["mean_to"], math.hypot(se(a), se(b))
+        size = f", by {abs(d):.2f} kg = {abs(d) / e:.1f} standard errors" if e > 0 else ""
+        return (f"{p['from']} → {p['to']}: {p['mean_from']:.2f} → {p['mean_to']:.2f} "
+                f"({'falls' if p['falls'] else 'rises' if d < 0 else 'equal'}{size})")
+
+    pair_text = "; ".join(pair(p) for p in c["adjacent_pairs"])
+    falling = [f"{p['from']}→{p['to']}" for p in c["adjacent_pairs"] if p["falls"]]
+    rising = [f"{p['from']}→{p['to']}" for p in c["adjacent_pairs"] if not p["falls"]]
+    verdict1 = ("met: every adjacent pair falls" if c["means_fall"] else
+                "not met: " + (f"falls for {', '.join(falling)}; " if falling else "")
+                + f"does not fall for {', '.join(rising)}")
+    ratio = c["ratio_025_inf"]
+    verdict2 = ("undefined: the γ = ∞ mean is 0" if ratio is None else
+                f"{'met' if c['ratio_met'] else 'not met'}: ratio {ratio:.2f}")
+    paper = {k: gam[k]["paper"] for k in TABLE1_GAMMAS}
+    paper_pairs = all(paper[a] > paper[b] for a, b in zip(TABLE1_GAMMAS, TABLE1_GAMMAS[1:])
+                      if paper[a] is not None and paper[b] is not None)
+    checks = [["mean max m falls as γ grows (0.25 → 0.5 → 1.0 → ∞)",
+               ("yes: " if paper_pairs else "no: ") + " > ".join(f"{paper[k]:g}" for k in
+                                                                TABLE1_GAMMAS),
+               pair_text, verdict1],
+              ["mean at γ = 0.25 ≥ 1.5 × mean at γ = ∞",
+               "—" if c["paper_ratio_025_inf"] is None else
+               f"{paper['0.25']:g} / {paper['inf']:g} = {c['paper_ratio_025_inf']:.2f}",
+               f"{gam['0.25']['mean']:.2f} / {gam['inf']['mean']:.2f}"
+               + ("" if ratio is None else f" = {ratio:.2f}"), verdict2]]
+    lines += ["Targets:", "", md_table(["check", "paper", "ours", "outcome"], checks), ""]
+
+    diffs = []
+    for k in TABLE1_GAMMAS:
+        g = gam[k]
+        if g["paper"] is None:
+            continue
+        se = g["std"] / math.sqrt(g["controllers"]) if g["controllers"] > 0 else 0.0
+        d = g["mean"] - g["paper"]
+        beyond = abs(d) > 2 * se
+        diffs.append(f"γ = {TABLE1_LABELS[k]}: ours {g['mean']:.2f} kg vs paper {g['paper']:g} kg "
+                     f"({'+' if d >= 0 else '−'}{abs(d):.2f} kg, {'+' if d >= 0 else '−'}"
+                     f"{abs(100 * d / g['paper']):.0f} %; "
+                     f"standard error of our mean {se:.2f} kg: "
+                     + ("outside" if beyond else "within") + " 2 standard errors)"
+                     + (f"; {g['failed_nominal']} of {g['controllers']} controllers swing up no "
+                        "mass tried and count as 0"
+                        if g["failed_nominal"] else "") + ".")
+    lines += ["**Where ours differs from the paper.** The paper prints only the four means "
+              "(no spread, no seeds, not how the maximum mass was searched) and says nothing "
+              "about controllers that fail the nominal pendulum; a controller with no passing "
+              "mass counts as 0 kg in our mean.", ""] + [f"- {d}" for d in diffs]
+    if not c["means_fall"]:
+        lines += [f"- The paper's ordering (smaller γ, heavier pendulum) is not reproduced for "
+                  f"{', '.join(rising)}."]
+        zeros = [k for k in TABLE1_GAMMAS if gam[k]["failed_nominal"]
+                 and gam[k]["mean_of_successful"] is not None]
+        if zeros:
+            lines += ["- Without the controllers with max m = 0 the means would be "
+                      + ", ".join(f"γ = {TABLE1_LABELS[k]}: {gam[k]['mean_of_successful']:.2f} kg "
+                                  f"({gam[k]['controllers'] - gam[k]['failed_nominal']} of "
+                                  f"{gam[k]['controllers']})" for k in zeros)
+                      + " — compare with the other γ in the table; the paper does not say "
+                      "whether it averaged over such controllers."]
+    if ratio is not None and not c["ratio_met"]:
+        lines += [f"- The robust advantage at γ = 0.25 is {ratio:.2f} × the standard policy's "
+                  f"mean, below the target 1.5 × (paper: {c['paper_ratio_025_inf']:.2f} ×)."]
+    return lines
+
+
+# --- smallest γ that still acquires the swing-up (section 4.2.1) ------------------------------
+
+GAMMA_SEARCH_SCHEMES = ("vg-robust", "adc")
+GAMMA_SEARCH_PAPER = {"vg-robust": 0.25, "adc": 0.45}    # 4.2.1
+GAMMA_SEARCH_FULL = {"global-evaluations": "6", "max-evaluations": "12"}
+GAMMA_SEARCH_QUICK = {"global-evaluations": "3", "max-evaluations": "4"}
+# quick: fewer, shorter learners; and the sweep (1.0, 0.95, ... until the first failure) stops
+# at 0.8 (--gamma-lo, also the lower end of the NLopt range).
+GAMMA_SEARCH_QUICK_EXTRA = ["--controllers", "2", "--required", "2", "--trials", "100",
+                            "--gamma-lo", "0.8"]
+
+
+def gamma_search_commands(ctx, exp_dir):
+    budget = GAMMA_SEARCH_QUICK if ctx.quick else GAMMA_SEARCH_FULL
+    cmds = []
+    for scheme in GAMMA_SEARCH_SCHEMES:
+        argv = robustness_search_argv() + ["--search", "min-gamma", "--scheme", scheme,
+                                           "--method", "both"]
+        for key in ("global-evaluations", "max-evaluations"):
+            argv += [f"--{key}", budget[key]]
+        argv += ["--xtol", "0.02"]
+        if ctx.quick:
+            argv += GAMMA_SEARCH_QUICK_EXTRA
+        cmds.append(argv + ["--out", shown(exp_dir)])
+    return cmds
+
+
+def gamma_search_stats(exp_dir):
+    path = os.path.join(exp_dir, "gamma_search_stats.json")
+    st = load_json(path)
+    where = shown(path)
+    return {s: get(st, "schemes", s, where=where) for s in GAMMA_SEARCH_SCHEMES}, where
+
+
+def g3(x):
+    """γ as written in the paper: 1.0, 0.95, 0.8; other values with three decimals."""
+    if abs(x - round(x, 2)) < 1e-9:
+        text = f"{x:.2f}".rstrip("0")
+        return text + "0" if text.endswith(".") else text
+    return f"{x:.3f}"
+
+
+def tried_text(tried):
+    return ", ".join(f"{g3(g)} {'✓' if p else '✗'}" for g, p in tried) or "none"
+
+
+def sweep_answer(sw):
+    if not sw["found"]:
+        first = sw["tried"][0][0] if sw["tried"] else 1.0
+        return f"none: fails already at γ = {g3(first)}"
+    if sw["stopped_at_floor"]:
+        return (f"≤ {g3(sw['value'])}: acquires at every γ tried down to the floor "
+                f"{g3(sw['lowest_tried'])} (--gamma-lo); the true answer may be smaller")
+    fail = [g for g, p in sw["tried"] if not p]
+    return (f"{g3(sw['value'])} (first failure at {g3(fail[0])}; "
+            f"{sw['evaluations']} γ tested)")
+
+
+def nlopt_answer(nl):
+    lo, hi = nl["bounds"]
+    if not nl["found"]:
+        return f"none: no γ tested in [{g3(lo)}, {g3(hi)}] acquires ({nl['evaluations']} tests)"
+    text = f"{nl['value']:.3f} ({nl['evaluations']} tests in [{g3(lo)}, {g3(hi)}]"
+    if nl["at_lower_bound"]:
+        text += "; at the lower end of the range: the true answer may be smaller"
+    return text + ")"
+
+
+def gamma_search_rows(exp_dir):
+    stats, _ = gamma_search_stats(exp_dir)
+    rows = []
+    for scheme in GAMMA_SEARCH_SCHEMES:
+        st = stats[scheme]
+        sw, nl = st["sweep"], st["nlopt"]
+        d = st["difference"]
+        if d is None:
+            diff = "— (not both found)"
+        else:
+            diff = f"{d:.3f}: {'met' if d <= 0.05 + 1e-9 else 'not met'}"
+            if sw["stopped_at_floor"] or nl["at_lower_bound"]:
+                diff += " (an answer is at the end of the range)"
+        runs = (f"{sw['learner_runs']} vs {nl['learner_runs']}: "
+                + ("met (NLopt fewer)" if st["nlopt_fewer_runs"] else "not met (NLopt not fewer)")
+                + (f"; the sweep stopped after {sw['evaluations']} γ"
+                   if not sw["found"] or sw["evaluations"] <= 2 else ""))
+        rows.append([f"{PENDULUM_NAMES[scheme]} ({scheme})",
+                     f"γ = {g3(GAMMA_SEARCH_PAPER[scheme])}", sweep_answer(sw), nlopt_answer(nl),
+                     diff, runs])
+    return rows
+
+
+def gamma_search_notes(exp_dir):
+    stats, _ = gamma_search_stats(exp_dir)
+    any_st = stats[GAMMA_SEARCH_SCHEMES[0]]
+    lines = ["“Acquires with γ”: at least `required` of `controllers` learners (seeds "
+             f"{any_st['seed']}, {any_st['seed'] + 1}, …), each trained with γ for `trials` "
+             "trials on the nominal pendulum (m = 1 kg, μ = 0.01), swing up greedily (no noise, "
+             "no disturber) from θ(0) = 5π/6 with t_up > 5 s. The paper's procedure (4.2.1) is "
+             "the sweep: γ = 1.0, 0.95, 0.90, … until the first γ that does not acquire; the "
+             "answer is the last γ that did. The NLopt search (DIRECT-L, then bisection of the "
+             "bracket to xtol; `include/rrl/search/boundary.h`) looks for the smallest passing "
+             "γ in a range without assuming that acquisition is monotone in γ. Both use the same "
+             "seeds, so a γ tested by both gives the same learners. The paper does not say how "
+             "many learners it trained per γ nor what counted as acquiring.", ""]
+    rows = []
+    for scheme in GAMMA_SEARCH_SCHEMES:
+        st = stats[scheme]
+        nl = st["nlopt"]
+        rows.append([scheme, f"{st['required']} of {st['controllers']}", st["trials"],
+                     f"[{g3(nl['bounds'][0])}, {g3(nl['bounds'][1])}], xtol {fmt(nl['xtol'])}",
+                     tried_text(st["sweep"]["tried"]), tried_text(nl["tried"])])
+    lines += ["Settings and every γ tested (✓ acquires, ✗ does not; NLopt in the order tried):",
+              "", md_table(["scheme", "required", "trials", "NLopt range", "sweep tested",
+                            "NLopt tested"], rows), ""]
+    quick = any(st["trials"] < 1000 or st["controllers"] < 10 for st in stats.values())
+    if quick:
+        lines += ["**Quick run** (fewer and shorter learners, sweep and NLopt stopped at γ = "
+                  "0.8): its answers are not comparable with the paper's.", ""]
+    diffs = []
+    for scheme in GAMMA_SEARCH_SCHEMES:
+        st = stats[scheme]
+        sw, nl, paper = st["sweep"], st["nlopt"], GAMMA_SEARCH_PAPER[scheme]
+        name = PENDULUM_NAMES[scheme]
+        for method, r in (("sweep", sw), ("NLopt", nl)):
+            if r["found"] and abs(r["value"] - paper) > 0.05 + 1e-9:
+                diffs.append(f"{name}: the {method} answer {g3(r['value'])} is "
+                             f"{'larger' if r['value'] > paper else 'smaller'} than the paper's "
+                             f"γ = {g3(paper)} by {abs(r['value'] - paper):.3f}"
+                             + (" (at the end of the searched range)"
+                                if (method == "sweep" and sw["stopped_at_floor"])
+                                or (method == "NLopt" and nl["at_lower_bound"]) else "") + ".")
+            elif r["found"]:
+                diffs.append(f"{name}: the {method} answer {g3(r['value'])} agrees with the "
+                             f"paper's γ = {g3(paper)} within 0.05 (|Δ| = "
+                             f"{abs(r['value'] - paper):.3f}).")
+            else:
+                diffs.append(f"{name}: {'the sweep' if method == 'sweep' else 'NLopt'} finds no γ that acquires the swing-up "
+                             f"(paper: γ = {g3(paper)}).")
+        bad = st["non_monotone_pairs"]
+        if bad:
+            fails = sorted({f for f, _ in bad}, reverse=True)
+            passes = sorted({q for _, q in bad}, reverse=True)
+            diffs.append(f"{name}: acquisition is not monotone in γ for these seeds: it fails "
+                         f"at γ = {', '.join(map(g3, fails))} but acquires at the smaller "
+                         f"γ = {', '.join(map(g3, passes))}. The sweep stops at its first failure and misses smaller γ "
+                         "that acquire; the two answers then measure different things.")
+        if st["same_gamma_different_outcome"]:
+            diffs.append(f"{name}: γ = "
+                         + ", ".join(g3(g) for g in st["same_gamma_different_outcome"])
+                         + " gave different outcomes in the sweep and in the NLopt search, "
+                         "although the seeds are the same: the learners are not reproducible.")
+    t1 = os.path.join(os.path.dirname(exp_dir), "table1", "table1_stats.json")
+    vg = stats["vg-robust"]
+    if os.path.isfile(t1) and not vg["sweep"]["found"]:
+        try:
+            with open(t1, encoding="utf-8") as f:
+                t = json.load(f)
+            g1 = t["gammas"]["1.0"]
+            if (t["trials"] == vg["trials"] and t["seed"] == vg["seed"]
+                    and t["controllers"] == vg["controllers"]):
+                ok = g1["controllers"] - g1["failed_nominal"]
+                lines += [f"Cross-check with Table 1 of this results folder (the same seeds and "
+                          f"{vg['trials']} trials): {g1['failed_nominal']} of its "
+                          f"{g1['controllers']} γ = 1.0 value-gradient robust controllers swing "
+                          "up none of the masses tried in [1, 10] kg from 5π/6 (max m = 0)"
+                          + (f"; if they also fail m = 1 kg (not tested there), at most {ok} "
+                             f"pass, fewer than the {vg['required']} required: this fits the "
+                             "sweep failing at γ = 1.0." if ok < vg["required"] else "."), ""]
+        except (OSError, ValueError, KeyError, TypeError):
+            pass
+    lines += ["**Ours vs the paper.** The paper reports only the two answers "
+              "(γ = 0.45 for the actor-disturber-critic, 0.25 for the value-gradient robust "
+              "policy), found by hand with the sweep."]
+    if diffs:
+        lines += [""] + [f"- {d}" for d in diffs]
+    else:
+        lines += ["", "- Both answers of both schemes lie within 0.05 of the paper's γ."]
+    lines += ["", "One run per scheme (seeds as above), not repeated: with other seeds the "
+              "answers can move by a step or more."]
+    return lines
+
+
 EXPERIMENTS = [
     Experiment(
         name="fig3",
@@ -659,6 +988,31 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=pendulum_rows,
         notes=pendulum_notes,
+    ),
+    Experiment(
+        name="table1",
+        title="Table 1 — heaviest pendulum swung up from 5π/6 per robustness parameter γ "
+              "(section 4.2.3)",
+        commands=table1_commands,
+        plot="plot_table1.py",
+        images=["table1.png"],
+        columns=["γ", "paper max m", "ours: mean ± sd", "per-controller max m [kg]",
+                 "evaluations per search (mean)"],
+        rows=table1_rows,
+        notes=table1_notes,
+    ),
+    Experiment(
+        name="gamma_search",
+        title="Smallest γ with which a robust scheme acquires the swing-up: the paper's sweep "
+              "vs an NLopt search (section 4.2.1)",
+        commands=gamma_search_commands,
+        plot="plot_gamma_search.py",
+        images=["gamma_search.png"],
+        columns=["scheme", "paper (by hand: sweep from 1.0 in steps of 0.05)",
+                 "ours: sweep answer", "ours: NLopt answer", "|difference| (target ≤ 0.05)",
+                 "learner runs sweep vs NLopt (target: NLopt fewer)"],
+        rows=gamma_search_rows,
+        notes=gamma_search_notes,
     ),
 ]
 
@@ -685,13 +1039,22 @@ def log_names(argvs, script=False):
     def base(argv):
         return os.path.splitext(os.path.basename(argv[1 if script else 0]))[0]
 
+    def value(argv, flag):
+        return argv[argv.index(flag) + 1] if flag in argv[:-1] else None
+
     names = [base(a) for a in argvs]
     out = []
     for i, (argv, name) in enumerate(zip(argvs, names)):
         if names.count(name) > 1:
+            same = [a for a, n in zip(argvs, names) if n == name]
             tag = str(i)
-            if "--out" in argv[:-1]:
-                tag = os.path.basename(os.path.normpath(argv[argv.index("--out") + 1]))
+            # the first of --out (basename), --scheme that tells the runs apart
+            for flag, show in (("--out", lambda v: os.path.basename(os.path.normpath(v))),
+                               ("--scheme", lambda v: v)):
+                tags = [value(a, flag) for a in same]
+                if None not in tags and len({show(t) for t in tags}) == len(tags):
+                    tag = show(value(argv, flag))
+                    break
             name = f"{name}-{tag}"
         out.append(name + ".log")
     return out

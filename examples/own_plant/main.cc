@@ -83,8 +83,8 @@ struct LinkagePendulum {
   void operator()(const T* x, const T* u, const T* w, T* xdot) const {
     using std::cos;
     using std::sin;
-    const double inv_ml2 = 1.0 / (m * l * l);                     // double / double
-    const T gain = (b0 * inv_ml2) * (1.0 + c * cos(x[0]));        // b(θ)/(m l²)
+    const double inv_ml2 = 1.0 / (m * l * l);               // double / double
+    const T gain = (b0 * inv_ml2) * (1.0 + c * cos(x[0]));  // b(θ)/(m l²)
     xdot[0] = x[1];
     xdot[1] = (g / l) * sin(x[0]) - (mu * inv_ml2) * x[1] + gain * u[0] + w[0];
   }
@@ -139,8 +139,7 @@ struct LinkageSwingUp {
   void validate() const {
     rrl::validate_parameters(plant);  // the lower bounds of parameters()
     // rrl::Parameter has no upper bound: c >= 1 would stall or reverse the motor when hanging.
-    if (!(plant.c < 1.0))
-      throw std::invalid_argument("linkage_pendulum: parameter c must be < 1");
+    if (!(plant.c < 1.0)) throw std::invalid_argument("linkage_pendulum: parameter c must be < 1");
     control_cost[0].validate();
     disturbance_cost[0].validate();
   }
@@ -218,6 +217,26 @@ struct Options {
   std::vector<std::pair<std::string, double>> set;  ///< plant parameters NAME=VALUE
 };
 
+// std::stod and std::stoi with the argument's name in the error and no trailing garbage.
+double number(const std::string& flag, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw std::invalid_argument(flag + ": '" + text + "' is not a finite number");
+  return v;
+}
+int integer(const std::string& flag, const std::string& text) {
+  const double v = number(flag, text);
+  if (v != std::floor(v) || std::abs(v) > 1e9)
+    throw std::invalid_argument(flag + ": '" + text + "' is not an integer");
+  return static_cast<int>(v);
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -227,20 +246,22 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--controllers") {
-      o.controllers = std::stoi(value());
+      o.controllers = integer(a, value());
     } else if (a == "--trials") {
-      o.trials = std::stoi(value());
+      o.trials = integer(a, value());
     } else if (a == "--seed") {
-      o.seed = std::stoull(value());
+      const int seed = integer(a, value());
+      if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+      o.seed = static_cast<std::uint64_t>(seed);
     } else if (a == "--gamma") {
-      o.gamma = std::stod(value());
+      o.gamma = number(a, value());
     } else if (a == "--threads") {
-      o.threads = std::stoi(value());
+      o.threads = integer(a, value());
     } else if (a == "--set") {
       const std::string nv = value();
       const auto eq = nv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set expects NAME=VALUE");
-      o.set.emplace_back(nv.substr(0, eq), std::stod(nv.substr(eq + 1)));
+      o.set.emplace_back(nv.substr(0, eq), number("--set " + nv.substr(0, eq), nv.substr(eq + 1)));
     } else if (a == "--exact-gain") {
       o.exact_gain = true;
     } else if (a == "--expect-robust-wins") {
@@ -289,8 +310,8 @@ struct Row {
   std::uint64_t seed = 0;
   double learn_t_up = 0.0;    ///< mean t_up of the last 50 learning trials [s]
   double nominal_t_up = 0.0;  ///< greedy t_up from 5π/6 on the nominal plant [s]
-  double gain_up = 0.0;       ///< learned-model ∂θ̈/∂u upright (true: 1.5)
-  double gain_down = 0.0;     ///< learned-model ∂θ̈/∂u hanging (true: 0.5)
+  double gain_up = 0.0;       ///< the policy's ∂θ̈/∂u upright (true b(0)/(m l²) = 3)
+  double gain_down = 0.0;     ///< the policy's ∂θ̈/∂u hanging (true b(π)/(m l²) = 1)
   double heavy_t_up = 0.0;    ///< greedy t_up from 5π/6 with m = 3, μ = 0.5 [s]
   bool found = false;         ///< succeeded at the nominal mass at all
   double max_m = 0.0;         ///< the largest mass it swings up (0 when not even the nominal)
@@ -312,7 +333,7 @@ std::vector<Row> learn_and_search(const LinkageSwingUp& nominal, rrl::Scheme sch
   task.set_gamma(gamma);
   rrl::LearnerSettings settings;  // the paper's pendulum settings of 4.2.1
   settings.scheme = scheme;
-  settings.input_gain = o.exact_gain ? rrl::InputGain::kExact           // the plant's, via Jets
+  settings.input_gain = o.exact_gain ? rrl::InputGain::kExact          // the plant's, via Jets
                                      : rrl::InputGain::kLearnedModel;  // the model's (D.9)
   const auto learned =
       rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed, o.threads);
@@ -408,12 +429,13 @@ int main(int argc, char** argv) {
   std::printf("\n\n");
   if (!own::check_jacobians(task.plant)) return 1;
 
-  std::printf("task %s: %d learning trials of %g s per controller, %d controllers per scheme "
-              "(seeds %llu..%llu), %s input gain\n",
-              own::LinkageSwingUp::kName, o.trials, task.trial_duration, o.controllers,
-              static_cast<unsigned long long>(o.seed),
-              static_cast<unsigned long long>(o.seed + o.controllers - 1),
-              o.exact_gain ? "exact" : "learned-model");
+  std::printf(
+      "task %s: %d learning trials of %g s per controller, %d controllers per scheme "
+      "(seeds %llu..%llu), %s input gain\n",
+      own::LinkageSwingUp::kName, o.trials, task.trial_duration, o.controllers,
+      static_cast<unsigned long long>(o.seed),
+      static_cast<unsigned long long>(o.seed + o.controllers - 1),
+      o.exact_gain ? "exact" : "learned-model");
   std::printf(
       "  learn t_up = mean t_up of the last 50 learning trials; nominal = greedy t_up from 5pi/6,"
       " m = 1\n"
@@ -448,8 +470,9 @@ int main(int argc, char** argv) {
     for (const own::Row& r : rows) s += r.*field;
     return s / rows.size();
   };
-  std::printf("comparison: mean over the controllers of the heaviest m [kg] swung up from 5pi/6\n"
-              "(nominal m = 1 kg; a controller that fails even at m = 1 counts 0)\n");
+  std::printf(
+      "comparison: mean over the controllers of the heaviest m [kg] swung up from 5pi/6\n"
+      "(nominal m = 1 kg; a controller that fails even at m = 1 counts 0)\n");
   std::printf("  %-12s %6s %9s %9s %9s %9s\n", "scheme", "gamma", "swung up", "max m", "fixed",
               "exact b");
   double fixed_mean[2] = {};
@@ -459,8 +482,8 @@ int main(int argc, char** argv) {
     char gamma[16];
     std::snprintf(gamma, sizeof gamma, "%g", k == 0 ? o.gamma : kInf);
     std::printf("  %-12s %6s %6d/%-2d %9.3f %9.3f %9.3f\n", k == 0 ? "vg-robust" : "vg-standard",
-                gamma, swung_up(rows), o.controllers, mean(rows, &own::Row::max_m),
-                fixed_mean[k], mean(rows, &own::Row::max_m_exact));
+                gamma, swung_up(rows), o.controllers, mean(rows, &own::Row::max_m), fixed_mean[k],
+                mean(rows, &own::Row::max_m_exact));
   }
   // The verdict uses the fixed-policy search: with the learned-model gain it is
   // rrl::search::max_parameter's result (checked below); with --exact-gain the library's test

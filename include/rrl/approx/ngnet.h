@@ -269,39 +269,54 @@ class NGnet {
     const double inv_sigma = 1.0 / sigma;
     const double period = ax.hi - ax.lo;
     const int len = window_length(d);
-    // Window placement compares values only (piecewise-constant in x: no derivative).
+    // Window placement compares values only (piecewise-constant in x: no derivative). A dense
+    // periodic axis is centred on the nearest centre too, so that on every axis the window's
+    // distances are consecutive: z_j = z_0 - j (in units of σ).
+    const int nearest = static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
     int start = 0;
     if (len < ax.count) {
-      const int nearest = static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
       start = nearest - radius_;
       if (!ax.periodic) start = std::clamp(start, 0, ax.count - len);
+    } else if (ax.periodic) {
+      start = nearest - ax.count / 2;
     }
     *first = start;
+    T diff0 = x - ax.center(wrap_index(d, start));
+    if (ax.periodic) {
+      // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
+      // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
+      // The window runs from diff0 down to diff0 - (len - 1)σ: centre that run on 0.
+      diff0 = diff0 - period * std::floor(scalar_value(diff0) / period + 0.5 - (len - 1) / (2.0 * ax.count));
+    }
+    const T z0 = diff0 * inv_sigma;
     // β is unchanged when every α on the axis is multiplied by one constant: scale them by
     // exp(z_near²), z_near the distance (in σ) to the nearest centre, so that the nearest α is
     // exp(0) = 1 and nothing underflows far outside the box (exp(-z²) is 0 in double beyond
     // z ≈ 27). The constant is a double: it carries no derivative, and needs none.
-    double z_near2 = 0.0;
-    if (!ax.periodic) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < len; ++j) {
-        const double dz = (scalar_value(x) - ax.center(wrap_index(d, start + j))) * inv_sigma;
-        best = std::min(best, dz * dz);
-      }
-      z_near2 = best;
+    double z_near2 = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < len; ++j) {
+      const double dz = scalar_value(z0) - j;
+      z_near2 = std::min(z_near2, dz * dz);
     }
+    // α_j = exp(z_near² - z_j²) by the recurrence α_{j+1} = α_j ρ_j, ρ_j = exp(2 z_j - 1),
+    // ρ_{j+1} = ρ_j e^{-2}: two exponentials per axis instead of one per centre. Far outside the
+    // box (|z_0| > 32, where ρ could overflow) each α is computed directly.
+    const bool recurrence = std::abs(scalar_value(z0)) <= 32.0;
+    constexpr double kExpMinus2 = 0.1353352832366127;  // e^{-2}
+    T a = exp(z_near2 - z0 * z0);
+    T ratio = recurrence ? exp(2.0 * z0 - 1.0) : T(0.0);
     T sum(0.0);
     T dsum_raw(0.0);
     for (int j = 0; j < len; ++j) {
-      const int i = wrap_index(d, start + j);
-      T diff = x - ax.center(i);
-      if (ax.periodic) {
-        // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
-        // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
-        diff = diff - period * std::floor(scalar_value(diff) / period + 0.5);
+      const T z = z0 - static_cast<double>(j);
+      if (j > 0) {
+        if (recurrence) {
+          a = a * ratio;
+          ratio = ratio * kExpMinus2;
+        } else {
+          a = exp(z_near2 - z * z);
+        }
       }
-      const T z = diff * inv_sigma;
-      const T a = exp(z_near2 - z * z);
       beta[j] = a;
       sum = sum + a;
       if (dalpha) {

@@ -444,19 +444,12 @@ class Learner {
     trace_.step(phi, s_.dt * s_.eta * td, critic_.weights());
   }
 
-  // V and ∂V/∂x with the weights as updated so far in this trial.
+  // V and ∂V/∂x with the weights as updated so far in this trial (rows = 1: contiguous).
   double critic_value(const Features& f) const {
-    double v = 0.0;
-    for (int j = 0; j < f.active; ++j) v += trace_.weight(critic_.weights(), f.index[j]) * f.b[j];
-    return v;
+    return trace_.dot(critic_.weights().data(), f, f.b.data(), 1);
   }
   void critic_gradient(const Features& f, double* grad) const {
-    for (int d = 0; d < n; ++d) grad[d] = 0.0;
-    for (int j = 0; j < f.active; ++j) {
-      const double wk = trace_.weight(critic_.weights(), f.index[j]);
-      const double* g = &f.db[static_cast<size_t>(j) * n];
-      for (int d = 0; d < n; ++d) grad[d] += wk * g[d];
-    }
+    for (int d = 0; d < n; ++d) grad[d] = trace_.dot(critic_.weights().data(), f, f.db.data() + d, n);
   }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.

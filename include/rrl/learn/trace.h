@@ -46,6 +46,20 @@ class LazyTdTrace {
   /// The effective weight i given the folded weights `w` (row 0 of the critic's weights).
   double weight(const Eigen::MatrixXd& w, int i) const { return w(0, i) + s_ * a_[i] - b_[i]; }
 
+  /// Σ_j (effective weight of feature j) · values[j] over the active features of `f`, with
+  /// `folded` the critic's weights as stored (a 1 × K row, contiguous) and `values` either
+  /// f.b or one column of ∂φ/∂x (stride `stride`).
+  double dot(const double* folded, const Features& f, const double* values, int stride) const {
+    const double* a = a_.data();
+    const double* b = b_.data();
+    double v = 0.0;
+    for (int j = 0; j < f.active; ++j) {
+      const int i = f.index[j];
+      v += (folded[i] + s_ * a[i] - b[i]) * values[static_cast<size_t>(j) * stride];
+    }
+    return v;
+  }
+
   /// One step: e ← λe + Δt φ, then v ← v + c e with c = Δt η δ.
   void step(const Features& phi, double c, Eigen::MatrixXd& w) {
     const double inv_power = 1.0 / power_;  // λ^{-r}
