@@ -27,7 +27,7 @@ template <class Task>
 int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
   Task& task = learner.task();
-  rrl::cli::apply_sets(task.plant, o.set);
+  rrl::cli::apply_sets(learner.environment(), o.set);
   if (o.duration > 0) task.trial_duration = o.duration;
   const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
   std::string csv;
@@ -55,7 +55,7 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   nlohmann::json out = {{"controller", o.controller},
                         {"task", Task::kName},
                         {"scheme", rrl::scheme_name(learner.settings().scheme)},
-                        {"parameters", rrl::io::parameters_to_json(task.plant)},
+                        {"parameters", rrl::io::parameters_to_json(learner.environment())},
                         {"theta0", theta0},
                         {"duration", task.trial_duration},
                         {"t_up", r.t_up},

@@ -72,8 +72,8 @@ int threads_of(const Options& o) {
 template <class Task>
 int max_param(const json& file, const Options& o) {
   auto controller = rrl::io::controller_from_json<Task>(file, o.controller);
-  rrl::cli::apply_sets(controller.task().plant, o.set);
-  const double nominal = rrl::get_parameter(controller.task().plant, o.param);
+  rrl::cli::apply_sets(controller.environment(), o.set);
+  const double nominal = rrl::get_parameter(controller.environment(), o.param);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
   BoundarySearchOptions s;
   s.lower = std::isnan(o.lower) ? nominal : o.lower;
@@ -82,9 +82,9 @@ int max_param(const json& file, const Options& o) {
   s.global_evaluations = o.global_evaluations;
   s.max_evaluations = o.max_evaluations;
   if (!(s.upper > s.lower)) throw std::invalid_argument("--upper must be > --lower");
-  rrl::set_parameter(controller.task().plant, o.param, s.lower);  // the range must be admissible
-  rrl::set_parameter(controller.task().plant, o.param, s.upper);
-  rrl::set_parameter(controller.task().plant, o.param, nominal);
+  rrl::set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
+  rrl::set_parameter(controller.environment(), o.param, s.upper);
+  rrl::set_parameter(controller.environment(), o.param, nominal);
   const BoundarySearchResult r = rrl::search::max_parameter(controller, o.param, theta0, s);
   json out = {{"param", o.param},
               {"value", r.found ? json(r.value) : json(nullptr)},
@@ -95,7 +95,7 @@ int max_param(const json& file, const Options& o) {
               {"upper", s.upper},
               {"xtol", s.xtol},
               {"theta0", theta0},
-              {"parameters", rrl::io::parameters_to_json(controller.task().plant)}};
+              {"parameters", rrl::io::parameters_to_json(controller.environment())}};
   if (o.grid_step > 0) {
     const auto g =
         rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper, o.grid_step);

@@ -9,14 +9,19 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
 
-clangxx=""
-for c in clang++ clang++-14 clang++-15 clang++-16; do
-  if command -v "$c" > /dev/null; then clangxx=$c; break; fi
+# clang with libFuzzer's runtime, from Debian's packages when missing (as scripts/setup.sh does).
+missing=()
+for p in clang libclang-rt-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ -z "$clangxx" ]; then
-  echo "rrl: fuzz: no clang++ found (Debian: clang libclang-rt-dev); skipping" >&2
-  exit 1
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "rrl: fuzz: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+clangxx=$(command -v clang++) || { echo "rrl: fuzz: no clang++" >&2; exit 1; }
 if [ ! -x build/bin/pendulum_swingup ]; then
   echo "rrl: fuzz: build/bin/pendulum_swingup is missing: run scripts/test.sh first" >&2
   exit 1
@@ -33,6 +38,7 @@ echo "rrl: fuzz: built in $(( $(date +%s) - start )) s (log in build-fuzz.log)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 corpus=$work/corpus
+rm -rf build-fuzz/findings
 mkdir -p "$corpus" "$work/artifacts" build-fuzz/findings
 # Real controllers of both shapes: vg-robust (critic + model), adc (critic + actor + disturber).
 for scheme in vg-robust adc; do

@@ -166,7 +166,7 @@ inline json to_json(const LearnerSettings& s) {
       {"tau_n", s.tau_n},
       {"sigma_u", s.sigma_u},
       {"sigma_w", s.sigma_w},
-      {"modulate_noise", s.modulate_noise},
+      {"modulate_noise", s.modulate_noise}, {"charge_noise", s.charge_noise},
       {"v0", s.v0},
       {"v1", s.v1}};
 }
@@ -198,6 +198,7 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
   s.sigma_u = number(j, "sigma_u", where);
   s.sigma_w = number(j, "sigma_w", where);
   s.modulate_noise = boolean(j, "modulate_noise", where);
+  s.charge_noise = boolean(j, "charge_noise", where);
   s.v0 = number(j, "v0", where);
   s.v1 = number(j, "v1", where);
   try {

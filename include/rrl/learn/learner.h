@@ -119,6 +119,15 @@ struct LearnerSettings {
   double sigma_u = 2.0;        ///< σ_u⁰, control noise size (maximum when modulated)
   double sigma_w = 1.5;        ///< σ_w⁰, disturbance noise size
   bool modulate_noise = true;  ///< σ modulated by V between V0 and V1 (4.2.1)
+  /// Value-gradient schemes: whether the augmented reward charges the actions with their
+  /// exploration noise (true) or the greedy actions the policy chose (false, the default). The
+  /// actor-disturber-critic and actor-critic always charge the actions taken: their actor update
+  /// (3.13, 3.14) needs the cost of the perturbation. For the value gradient the noise's cost
+  /// only biases V: with Ω(w) = γ² w² and σ_w = 1.5 on the disturbance, the credit γ² σ_w² for
+  /// the noise (2.25/s at γ = 1) raised V near upright above 1.5 while V(π) rose from -3.0 to
+  /// -0.4; the more V rose, the larger the modulated σ_w (4.2.1), and at γ = 1 three of four
+  /// learners did not learn the swing-up in 1000 trials, against four of four with σ_w = 0.
+  bool charge_noise = false;
   double v0 = -2.0;            ///< V0, minimal level of expected reward
   double v1 = 0.0;             ///< V1, maximal level
 
@@ -186,6 +195,7 @@ class Learner {
   Learner(Task task, LearnerSettings settings, Critic critic, std::optional<Actor> actor,
           std::optional<Actor> disturber, std::optional<Model> model, std::uint64_t seed)
       : task_(std::move(task)),
+        environment_(task_.plant),
         s_(settings),
         critic_(std::move(critic)),
         actor_(std::move(actor)),
@@ -215,8 +225,15 @@ class Learner {
     if (model_) chi_ = model_->make_features();
   }
 
+  /// The task the learner was built for. Its plant is the learner's knowledge of the plant:
+  /// the exact input gain (InputGain::kExact) and the disturbance gain ∂f/∂w come from it.
   const Task& task() const { return task_; }
   Task& task() { return task_; }
+  /// The plant that is simulated: task().plant unless changed. Changing it (a heavier
+  /// pendulum, Fig. 7, Table 1) tests the learned controller on another plant without telling
+  /// the controller, as a physical change would.
+  const Plant& environment() const { return environment_; }
+  Plant& environment() { return environment_; }
   const LearnerSettings& settings() const { return s_; }
   const Critic& critic() const { return critic_; }
   Critic& critic() { return critic_; }
@@ -287,12 +304,17 @@ class Learner {
       for (int i = 0; i < m; ++i) nu[i] = learn ? noise_u_[i] : 0.0;
       for (int j = 0; j < l; ++j) nw[j] = learn ? noise_w_[j] : 0.0;
       act(x, learn, &u, &w, nu, nw);
-      // Augmented reward (3.3, 3.15): L(x) - Σ S_i(u_i) + Σ Ω_j(w_j).
+      // Augmented reward (3.3, 3.15): L(x) - Σ S_i(u_i) + Σ Ω_j(w_j). The value-gradient critic
+      // is charged for the greedy actions, without their exploration noise (see
+      // LearnerSettings::charge_noise).
+      const bool noise_free = is_value_gradient(s_.scheme) && !s_.charge_noise;
+      const Control& u_cost = noise_free ? u_greedy_ : u;
+      const Disturbance& w_cost = noise_free ? w_greedy_ : w;
       double q = task_.state_reward(x);
-      for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u[i]);
+      for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u_cost[i]);
       if (learn && is_robust(s_.scheme))
-        for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w[j]);
-      const State next = rk4_step(task_.plant, x, u, w, dt);
+        for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w_cost[j]);
+      const State next = rk4_step(environment_, x, u, w, dt);
       if (!next.allFinite() || !std::isfinite(q)) diverged(trial, k, "the state or the reward");
       if (observer) observer((k + 1) * dt, next, u, w);
       if (learn) {
@@ -386,6 +408,9 @@ class Learner {
       const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad);
       const Eigen::Matrix<double, n, m> gu =
           (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
+      for (int i = 0; i < m; ++i) u_greedy_[i] = task_.control_cost[i].greedy(gu.col(i).dot(dv));
+      for (int j = 0; j < l; ++j)
+        w_greedy_[j] = robust ? task_.disturbance_cost[j].greedy(-gains_.dfdw.col(j).dot(dv)) : 0.0;
       for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
         (*u)[i] = task_.control_cost[i].admissible(
             with_noise(gu.col(i).dot(dv), nu[i], task_.control_cost[i].curvature(),
@@ -493,6 +518,7 @@ class Learner {
   }
 
   Task task_;
+  Plant environment_;
   LearnerSettings s_;
   Critic critic_;
   std::optional<Actor> actor_, disturber_;
@@ -502,7 +528,9 @@ class Learner {
   FilteredNoise<l> noise_w_;
   LazyTdTrace trace_;
   Features phi_, phi_next_, psi_u_, psi_w_, chi_;
-  PlantJacobians<Plant> gains_;  // the plant's gains at the current state (value gradient)
+  PlantJacobians<Plant> gains_;
+  Control u_greedy_ = Control::Zero();          // value gradient: the action without noise
+  Disturbance w_greedy_ = Disturbance::Zero();  // the plant's gains at the current state (value gradient)
 };
 
 }  // namespace rrl

@@ -35,7 +35,7 @@ TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::str
 template <class Task>
 BoundarySearchResult max_parameter(const NGnetLearner<Task>& controller, const std::string& name,
                                    double theta0, const BoundarySearchOptions& options) {
-  get_parameter(controller.task().plant, name);  // unknown names fail here, with the list
+  get_parameter(controller.environment(), name);  // unknown names fail here, with the list
   return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); },
                          options);
 }
