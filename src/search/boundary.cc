@@ -1,6 +1,7 @@
 #include "rrl/search/boundary.h"
 
 #include <cmath>
+#include <exception>
 #include <map>
 #include <nlopt.hpp>
 #include <stdexcept>
@@ -31,23 +32,37 @@ BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& t
     const TestOutcome& t = it->second;
     return t.passed ? x : o.lower - 1.0 + std::min(std::max(t.closeness, 0.0), 0.999);
   };
+  // An exception from the test must not cross NLopt's C code: keep it and stop the search.
+  std::exception_ptr error;
+  auto guarded = [&](double x) {
+    if (error) throw nlopt::forced_stop();
+    try {
+      return score(x);
+    } catch (...) {
+      error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  };
   nlopt::opt opt(nlopt::GN_DIRECT_L, 1);
   opt.set_lower_bounds(std::vector<double>{o.lower});
   opt.set_upper_bounds(std::vector<double>{o.upper});
   opt.set_xtol_abs(o.xtol);
   opt.set_maxeval(std::min(o.global_evaluations, o.max_evaluations));
   opt.set_max_objective([](unsigned, const double* x, double*,
-                           void* data) { return (*static_cast<decltype(score)*>(data))(x[0]); },
-                        &score);
+                           void* data) { return (*static_cast<decltype(guarded)*>(data))(x[0]); },
+                        &guarded);
   std::vector<double> x{0.5 * (o.lower + o.upper)};
   double best = 0.0;
   try {
     opt.optimize(x, best);
   } catch (const nlopt::roundoff_limited&) {
     // DIRECT-L cannot refine further: the best point so far stands.
+  } catch (const nlopt::forced_stop&) {
+    // the test threw: rethrown below
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("search: NLopt failed: ") + e.what());
+    if (!error) throw std::runtime_error(std::string("search: NLopt failed: ") + e.what());
   }
+  if (error) std::rethrow_exception(error);
   // Phase 2: bisect between the largest passing point and the smallest failing point above it.
   if (!result.found) return result;
   while (result.evaluations < o.max_evaluations) {

@@ -75,21 +75,26 @@ struct AcquisitionTest {
 };
 
 /// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
-/// the learning runs made.
+/// the learning runs made. A learner that diverges (DivergenceError) has not acquired the task.
 template <class Task>
-TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma,
-                     int* learner_runs) {
+TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma, int* learner_runs) {
   Task task = nominal;
   task.set_gamma(gamma);
-  const auto learned =
-      learn_controllers(task, a.settings, a.trials, a.controllers, a.seed, a.threads);
+  std::vector<int> success(a.controllers, 0);
+  parallel_for(a.controllers, a.threads, [&](int k) {
+    auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
+    LearnedController<Task> record;
+    try {
+      learn_trials(learner, a.trials, &record);
+    } catch (const DivergenceError&) {
+      return;  // diverged: not acquired
+    }
+    const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
+    success[k] = r.t_up > task.success_time;
+  });
   *learner_runs += a.controllers;
   int successes = 0;
-  for (const auto& c : learned) {
-    NGnetLearner<Task> learner = *c.learner;
-    const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
-    successes += r.t_up > task.success_time;
-  }
+  for (int v : success) successes += v;
   return {successes >= a.required, static_cast<double>(successes) / a.controllers};
 }
 
