@@ -19,13 +19,14 @@
 
 namespace rrl::search {
 
-/// A greedy test trial of `controller` from rest at theta0 with parameter `name` = value:
+/// A greedy test trial of `controller` from rest at theta0 on its environment with parameter
+/// `name` = value (the controller is not told: an exact input gain stays the nominal plant's):
 /// passes when t_up > the task's success time; closeness is t_up / trial length.
 template <class Task>
 TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
   NGnetLearner<Task> learner = controller;
-  set_parameter(learner.task().plant, name, value);
+  set_parameter(learner.environment(), name, value);
   const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
   return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
 }
