@@ -64,6 +64,9 @@ BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& t
   }
   if (error) std::rethrow_exception(error);
   // Phase 2: bisect between the largest passing point and the smallest failing point above it.
+  // When phase 1 found no passing point, the lower end (the nominal value of a robustness
+  // search, the likeliest to pass) decides whether there is anything to refine.
+  if (!result.found && result.evaluations < o.max_evaluations) score(o.lower);
   if (!result.found) return result;
   while (result.evaluations < o.max_evaluations) {
     double fail_above = o.upper;

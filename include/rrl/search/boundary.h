@@ -11,7 +11,8 @@
 /// so every passing point ranks above every failing one and among passing points the larger wins.
 /// Phase 2, local: DIRECT-L refines a step boundary slowly (it keeps sampling the big unexplored
 /// intervals), so the bracket between the largest passing point x_p and the smallest failing
-/// point above it is bisected until it is narrower than `xtol`.
+/// point above it is bisected until it is narrower than `xtol`. If phase 1 found no passing
+/// point, `lower` is tested, and the bracket is [lower, the smallest failing point above].
 /// Returned: the largest passing x evaluated. Exact for the points tried; a passing island that
 /// phase 1 did not sample (narrower than the intervals it left unexplored) can be missed.
 /// (tests/search_test.cc compares the result with a fine grid scan.)
