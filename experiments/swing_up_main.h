@@ -72,6 +72,7 @@ struct SwingUpOptions {
   std::string input_gain = "model";
   std::string out;
   bool quiet = false;
+  bool greedy_cost = false;
   std::vector<std::string> set;
 };
 
@@ -92,6 +93,8 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   app.add_option("--out", o.out, "results folder")->required();
   app.add_flag("--quiet", o.quiet, "no progress lines");
+  app.add_flag("--greedy-cost", o.greedy_cost,
+               "value gradient: charge the reward for the greedy actions, not their exploration noise");
 }
 
 /// Applies NAME=VALUE assignments to a plant (std::invalid_argument on a bad one).
@@ -132,6 +135,7 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   task.validate();
   LearnerSettings settings = Task::paper_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
+  settings.charge_noise = !o.greedy_cost;
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
