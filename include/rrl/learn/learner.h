@@ -477,7 +477,13 @@ class Learner {
     return trace_.dot(critic_.weights().data(), f, f.b.data(), 1);
   }
   void critic_gradient(const Features& f, double* grad) const {
-    for (int d = 0; d < n; ++d) grad[d] = trace_.dot(critic_.weights().data(), f, f.db.data() + d, n);
+    const double* folded = critic_.weights().data();
+    for (int d = 0; d < n; ++d) grad[d] = 0.0;
+    for (int j = 0; j < f.active; ++j) {  // one pass: each effective weight read once
+      const double wk = trace_.weight_of(folded, f.index[j]);
+      const double* g = &f.db[static_cast<size_t>(j) * n];
+      for (int d = 0; d < n; ++d) grad[d] += wk * g[d];
+    }
   }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.

@@ -46,6 +46,9 @@ class LazyTdTrace {
   /// The effective weight i given the folded weights `w` (row 0 of the critic's weights).
   double weight(const Eigen::MatrixXd& w, int i) const { return w(0, i) + s_ * a_[i] - b_[i]; }
 
+  /// The effective weight i given the folded weights as a contiguous row.
+  double weight_of(const double* folded, int i) const { return folded[i] + s_ * a_[i] - b_[i]; }
+
   /// Σ_j (effective weight of feature j) · values[j] over the active features of `f`, with
   /// `folded` the critic's weights as stored (a 1 × K row, contiguous) and `values` either
   /// f.b or one column of ∂φ/∂x (stride `stride`).
