@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -59,6 +60,28 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
     std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
     return 1;
   }
+}
+
+/// A CLI11 validator for finite numbers (NaN and ±inf rejected).
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        try {
+          size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used != s.size() || !std::isfinite(v)) return "must be a finite number";
+        } catch (...) {
+          return "must be a finite number";
+        }
+        return {};
+      },
+      "FINITE");
+}
+
+/// A CLI11 validator for non-empty strings (paths).
+inline CLI::Validator non_empty() {
+  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; },
+                        "NONEMPTY");
 }
 
 /// A CLI11 validator for finite numbers > 0.

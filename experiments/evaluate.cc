@@ -70,13 +70,16 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"Run a saved controller greedily and report t_up", "evaluate"};
   EvaluateOptions o;
-  app.add_option("--controller", o.controller, "controller file (controller-<k>.json)")->required();
+  app.add_option("--controller", o.controller, "controller file (controller-<k>.json)")
+      ->required()
+      ->check(rrl::cli::non_empty());
   app.add_option("--set", o.set, "plant parameter NAME=VALUE (repeatable)");
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
-      ->check(CLI::Range(-1e3, 1e3));
+      ->check(rrl::cli::finite_number() & CLI::Range(-100.0, 100.0));
   app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
       ->check(rrl::cli::positive_number());
-  app.add_option("--trace", o.trace, "write t, the state and u of every step to this CSV");
+  app.add_option("--trace", o.trace, "write t, the state and u of every step to this CSV")
+      ->check(rrl::cli::non_empty());
   return rrl::cli::run(app, argc, argv, [&] {
     const nlohmann::json file =
         rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);

@@ -147,9 +147,9 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   rrl::LinearCaseOptions options;
   bool no_offset = false;
-  app.add_option("--out", out, "results folder")->required();
+  app.add_option("--out", out, "results folder")->required()->check(rrl::cli::non_empty());
   app.add_option("--trials", trials, "learning trials of each learner")->check(CLI::PositiveNumber);
-  app.add_option("--seed", seed, "random seed");
+  app.add_option("--seed", seed, "random seed")->check(CLI::NonNegativeNumber);
   app.add_option("--tau-n", options.tau_n, "exploration-noise time constant [s] (paper: 0.02)")
       ->check(rrl::cli::positive_number());
   app.add_flag("--no-offset", no_offset, "critic V = -x'Px exactly as (4.2), without the offset c");

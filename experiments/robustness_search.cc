@@ -217,12 +217,15 @@ int main(int argc, char** argv) {
   app.add_option("--search", o.search, "max-param, min-gamma or table1")
       ->required()
       ->check(CLI::IsMember({"max-param", "min-gamma", "table1"}));
-  app.add_option("--controller", o.controller, "controller file (max-param)");
+  app.add_option("--controller", o.controller, "controller file (max-param)")->check(rrl::cli::non_empty());
   app.add_option("--param", o.param, "plant parameter to search (max-param)");
-  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)");
+  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
+      ->check(rrl::cli::finite_number() & CLI::Range(-100.0, 100.0));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE held during the search");
-  app.add_option("--lower", o.lower, "smallest value searched (default: the controller's)");
-  app.add_option("--upper", o.upper, "largest value searched (default: 10 times the controller's)");
+  app.add_option("--lower", o.lower, "smallest value searched (default: the controller's)")
+      ->check(rrl::cli::finite_number());
+  app.add_option("--upper", o.upper, "largest value searched (default: 10 times the controller's)")
+      ->check(rrl::cli::finite_number());
   app.add_option("--xtol", o.xtol, "resolution of the search")->check(rrl::cli::positive_number());
   app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")
       ->check(CLI::PositiveNumber);
@@ -239,14 +242,15 @@ int main(int argc, char** argv) {
   app.add_option("--trials", o.trials, "learning trials per learner")->check(CLI::PositiveNumber);
   app.add_option("--required", o.required, "learners that must swing up (min-gamma)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--seed", o.seed, "seed of the first learner");
+  app.add_option("--seed", o.seed, "seed of the first learner")->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")
       ->check(rrl::cli::positive_number());
   app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")
       ->check(rrl::cli::positive_number());
-  app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)");
+  app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)")
+      ->check(rrl::cli::non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   return rrl::cli::run(app, argc, argv, [&] {
     if (o.search == "max-param") {

@@ -85,13 +85,13 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--seed", o.seed, "seed of the first controller");
+  app.add_option("--seed", o.seed, "seed of the first controller")->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--input-gain", o.input_gain, "value-gradient input gain: model (D.9) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
-  app.add_option("--out", o.out, "results folder")->required();
+  app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   app.add_flag("--greedy-cost", o.greedy_cost,
                "value gradient: charge the reward for the greedy actions, not their exploration noise");

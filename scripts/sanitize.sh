@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 start=$(date +%s)
+# float-cast-overflow is not part of GCC's -fsanitize=undefined: add it (double -> int casts of
+# huge or non-finite values are undefined behaviour, and the NGnet grid code does such casts).
 cmake -S . -B build-sanitize -DRRL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DRRL_BUILD_BENCHMARKS=OFF > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
+      -DRRL_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
 cmake --build build-sanitize -j"$(nproc)" >> build-sanitize.log 2>&1 || { tail -50 build-sanitize.log; exit 1; }
 built=$(date +%s)
 echo "rrl: sanitizer build done in $((built - start)) s (log in build-sanitize.log)"

@@ -185,6 +185,7 @@ edited("weight_rows_one_short.json", lambda k: k["model"]["weights"].pop())
 edited("no_critic.json", lambda k: k.pop("critic"))
 edited("bad_version.json", lambda k: k.__setitem__("version", 99))
 edited("bad_mass.json", lambda k: k["parameters"].__setitem__("m", -1.0))
+edited("window_radius_huge.json", lambda k: k["critic"].__setitem__("window_radius", 2**30))
 EOF
 }
 
@@ -220,6 +221,7 @@ weight_rows_one_short.json weight_rows_one_short\.json
 no_critic.json no_critic\.json.*critic
 bad_version.json bad_version\.json.*version
 bad_mass.json bad_mass\.json.*(parameter m|m = -1)
+window_radius_huge.json window_radius_huge\.json
 EOF
 }
 

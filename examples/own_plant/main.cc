@@ -275,11 +275,11 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-/// A greedy test trial of `controller` as a fixed policy: the simulated plant gets parameter
-/// `name` = value, the controller keeps the task and plant it learned with. The protocol is
-/// rrl::search::test_controller's (same steps, t_up, failure, success). The difference: that one
-/// changes the learner's own plant, from which InputGain::kExact reads ∂f/∂u, so with the exact
-/// gain the policy follows the change (u ∝ 1/m here); with the learned model the two agree.
+/// A greedy test trial of `controller` as a fixed policy, written out step by step: the
+/// simulated plant gets parameter `name` = value, the controller keeps the task and plant it
+/// learned with. The protocol is rrl::search::test_controller's (same steps, t_up, failure,
+/// success), which does the same through the learner's environment(); the program checks that
+/// the two agree.
 template <class Task>
 rrl::search::TestOutcome test_fixed_policy(const rrl::NGnetLearner<Task>& controller,
                                            const std::string& name, double value, double theta0) {
@@ -351,8 +351,8 @@ std::vector<Row> learn_and_search(const LinkageSwingUp& nominal, rrl::Scheme sch
     r.gain_down = learner.input_gain(Eigen::Vector2d(kPi, 0.0))(1, 0);
     {  // Fig. 7B's changed plant: heavier and stickier.
       auto copy = learner;
-      rrl::set_parameter(copy.task().plant, "m", 3.0);
-      rrl::set_parameter(copy.task().plant, "mu", 0.5);
+      rrl::set_parameter(copy.environment(), "m", 3.0);  // the plant changes, the controller not
+      rrl::set_parameter(copy.environment(), "mu", 0.5);
       r.heavy_t_up = copy.run_trial(task.start_at(task.test_angle), rrl::Mode::kGreedy).t_up;
     }
     rrl::search::BoundarySearchOptions s;  // Table 1's protocol: from 5π/6, t_up > 5 s
@@ -485,17 +485,13 @@ int main(int argc, char** argv) {
                 gamma, swung_up(rows), o.controllers, mean(rows, &own::Row::max_m), fixed_mean[k],
                 mean(rows, &own::Row::max_m_exact));
   }
-  // The verdict uses the fixed-policy search: with the learned-model gain it is
-  // rrl::search::max_parameter's result (checked below); with --exact-gain the library's test
-  // changes the policy's gain along with the plant, which is not what "robustness" asks.
+  // The verdict uses the written-out fixed-policy search, which equals
+  // rrl::search::max_parameter's result (checked below).
   bool agree = true;
   for (const auto* rows : {&robust, &standard})
     for (const auto& r : *rows) agree = agree && r.max_m == r.max_m_fixed;
-  std::printf("fixed-policy search equals rrl::search::max_parameter for every controller: %s%s\n",
-              agree ? "yes" : "no",
-              o.exact_gain ? " (expected no: with the exact gain the library's test moves the "
-                             "policy's gain with m)"
-                           : "");
+  std::printf("fixed-policy search equals rrl::search::max_parameter for every controller: %s\n",
+              agree ? "yes" : "no");
   const bool robust_wins = fixed_mean[0] > fixed_mean[1];
   std::printf("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",
               robust_wins ? "yes" : "no", fixed_mean[0], fixed_mean[1]);

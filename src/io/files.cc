@@ -45,10 +45,10 @@ void make_directories(const std::string& path) {
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  if (!in) throw std::invalid_argument("cannot read " + path);  // bad input: a missing file
   std::ostringstream s;
   s << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read " + path);
+  if (in.bad()) throw std::invalid_argument("cannot read " + path);
   return s.str();
 }
 

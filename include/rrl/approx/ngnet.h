@@ -252,7 +252,7 @@ class NGnet {
   // Number of centres evaluated on axis d.
   int window_length(int d) const {
     const int c = axes_[d].count;
-    return (radius_ == kDense || 2 * radius_ + 1 >= c) ? c : 2 * radius_ + 1;
+    return (radius_ == kDense || radius_ >= (c - 1) / 2) ? c : 2 * radius_ + 1;  // no overflow
   }
   int wrap_index(int d, int i) const {
     const int c = axes_[d].count;

@@ -56,6 +56,8 @@ inline json parse_controller_text(const std::string& text, const std::string& wh
     return json::parse(text);
   } catch (const json::parse_error&) {
     bad(where, "not valid JSON (truncated or corrupt file?)");
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    bad(where, std::string("unreadable JSON: ") + e.what());
   }
 }
 

@@ -14,7 +14,8 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// cannot, or if `path` exists and is not a folder.
 void make_directories(const std::string& path);
 
-/// The whole content of `path`; throws std::runtime_error naming the path if it cannot be read.
+/// The whole content of `path`; throws std::invalid_argument naming the path if it cannot be read
+/// (a missing or unreadable input file is bad input).
 std::string read_file(const std::string& path);
 
 }  // namespace rrl

@@ -48,7 +48,10 @@ inline json inf_or_number(double v) { return std::isinf(v) ? json("inf") : json(
 inline int integer(const json& j, const char* key, const std::string& where) {
   const json& v = member(j, key, where);
   if (!v.is_number_integer()) bad(where, std::string("\"") + key + "\" must be an integer");
-  return v.get<int>();
+  if (v.is_number_unsigned() ? v.get<unsigned long long>() > 2147483647ull
+                             : (v.get<long long>() > 2147483647ll || v.get<long long>() < -2147483647ll))
+    bad(where, std::string("\"") + key + "\" is out of range");
+  return static_cast<int>(v.get<long long>());
 }
 inline std::string string(const json& j, const char* key, const std::string& where) {
   const json& v = member(j, key, where);
@@ -92,7 +95,7 @@ inline NGnet ngnet_from_json(const json& j, const std::string& where) {
   for (const Axis& a : axes) bases *= a.count;
   if (bases > 5e7) bad(where, "grid too large");
   const int radius = integer(j, "window_radius", where);
-  if (radius < 0) bad(where, "\"window_radius\" must be >= 0");
+  if (radius < 0 || radius > 10000) bad(where, "\"window_radius\" must be between 0 and 10000");
   const json& w = member(j, "weights", where);
   if (!w.is_array() || w.empty()) bad(where, "\"weights\" must be a non-empty array of rows");
   NGnet net(axes, static_cast<int>(w.size()), radius);
