@@ -80,8 +80,9 @@ inline CLI::Validator finite_number() {
 
 /// A CLI11 validator for non-empty strings (paths).
 inline CLI::Validator non_empty() {
-  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; },
-                        "NONEMPTY");
+  return CLI::Validator(
+      [](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; },
+      "NONEMPTY");
 }
 
 /// A CLI11 validator for finite numbers > 0.

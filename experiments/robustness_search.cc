@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
   app.add_option("--search", o.search, "max-param, min-gamma or table1")
       ->required()
       ->check(CLI::IsMember({"max-param", "min-gamma", "table1"}));
-  app.add_option("--controller", o.controller, "controller file (max-param)")->check(rrl::cli::non_empty());
+  app.add_option("--controller", o.controller, "controller file (max-param)")
+      ->check(rrl::cli::non_empty());
   app.add_option("--param", o.param, "plant parameter to search (max-param)");
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
       ->check(rrl::cli::finite_number() & CLI::Range(-100.0, 100.0));

@@ -93,8 +93,9 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  app.add_flag("--greedy-cost", o.greedy_cost,
-               "value gradient: charge the reward for the greedy actions, not their exploration noise");
+  app.add_flag(
+      "--greedy-cost", o.greedy_cost,
+      "value gradient: charge the reward for the greedy actions, not their exploration noise");
 }
 
 /// Applies NAME=VALUE assignments to a plant (std::invalid_argument on a bad one).

@@ -31,20 +31,27 @@ TEST(BoundarySearch, FindsAMonotoneBoundaryWithinTolerance) {
 TEST(BoundarySearch, PrefersTheLargestPassingRegionOverTheFirstBoundary) {
   // Passes on [1, 3] and again on [6, 7.5]: the largest passing value is 7.5, not 3.
   const auto r = largest_passing(
-      [](double x) { return TestOutcome{x <= 3.0 || (x >= 6.0 && x <= 7.5), 0.0}; },
+      [](double x) {
+        return TestOutcome{x <= 3.0 || (x >= 6.0 && x <= 7.5), 0.0};
+      },
       {1.0, 10.0, 0.01, 20, 60});
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.value, 7.5, 0.01);
 }
 
 TEST(BoundarySearch, ReportsNothingWhenNothingPassesAndRejectsBadRanges) {
-  const auto r = largest_passing([](double) { return TestOutcome{false, 0.2}; }, {0.0, 1.0, 0.01, 10, 20});
+  const auto r = largest_passing(
+      [](double) {
+        return TestOutcome{false, 0.2};
+      },
+      {0.0, 1.0, 0.01, 10, 20});
   EXPECT_FALSE(r.found);
   EXPECT_THROW(largest_passing([](double) { return TestOutcome{}; }, {1.0, 1.0, 0.01, 10, 20}),
                std::invalid_argument);
-  EXPECT_THROW(largest_passing([](double x) -> TestOutcome { throw std::runtime_error(std::to_string(x)); },
-                               {0.0, 1.0, 0.01, 10, 20}),
-               std::runtime_error);  // an exception from the test reaches the caller
+  EXPECT_THROW(
+      largest_passing([](double x) -> TestOutcome { throw std::runtime_error(std::to_string(x)); },
+                      {0.0, 1.0, 0.01, 10, 20}),
+      std::runtime_error);  // an exception from the test reaches the caller
 }
 
 TEST(MaxParameter, AgreesWithAFineGridScanOfTheSameController) {
@@ -52,7 +59,8 @@ TEST(MaxParameter, AgreesWithAFineGridScanOfTheSameController) {
   // heaviest pendulum it swings up from 5π/6: DIRECT-L + bisection against every 0.01 kg.
   PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 2);
+  auto learner =
+      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 2);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 150, &record);
   BoundarySearchOptions o;

@@ -286,7 +286,8 @@ class NGnet {
       // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
       // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
       // The window runs from diff0 down to diff0 - (len - 1)σ: centre that run on 0.
-      diff0 = diff0 - period * std::floor(scalar_value(diff0) / period + 0.5 - (len - 1) / (2.0 * ax.count));
+      diff0 = diff0 - period * std::floor(scalar_value(diff0) / period + 0.5 -
+                                          (len - 1) / (2.0 * ax.count));
     }
     const T z0 = diff0 * inv_sigma;
     // β is unchanged when every α on the axis is multiplied by one constant: scale them by

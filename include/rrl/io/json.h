@@ -48,8 +48,9 @@ inline json inf_or_number(double v) { return std::isinf(v) ? json("inf") : json(
 inline int integer(const json& j, const char* key, const std::string& where) {
   const json& v = member(j, key, where);
   if (!v.is_number_integer()) bad(where, std::string("\"") + key + "\" must be an integer");
-  if (v.is_number_unsigned() ? v.get<unsigned long long>() > 2147483647ull
-                             : (v.get<long long>() > 2147483647ll || v.get<long long>() < -2147483647ll))
+  if (v.is_number_unsigned()
+          ? v.get<unsigned long long>() > 2147483647ull
+          : (v.get<long long>() > 2147483647ll || v.get<long long>() < -2147483647ll))
     bad(where, std::string("\"") + key + "\" is out of range");
   return static_cast<int>(v.get<long long>());
 }
@@ -169,7 +170,8 @@ inline json to_json(const LearnerSettings& s) {
       {"tau_n", s.tau_n},
       {"sigma_u", s.sigma_u},
       {"sigma_w", s.sigma_w},
-      {"modulate_noise", s.modulate_noise}, {"charge_noise", s.charge_noise},
+      {"modulate_noise", s.modulate_noise},
+      {"charge_noise", s.charge_noise},
       {"v0", s.v0},
       {"v1", s.v1}};
 }

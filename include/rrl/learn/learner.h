@@ -131,8 +131,8 @@ struct LearnerSettings {
   /// 10 swing up m = 3, μ = 0.5): the noise credit is part of what makes them robust here.
   /// docs/PENDULUM.md has both runs.
   bool charge_noise = true;
-  double v0 = -2.0;            ///< V0, minimal level of expected reward
-  double v1 = 0.0;             ///< V1, maximal level
+  double v0 = -2.0;  ///< V0, minimal level of expected reward
+  double v1 = 0.0;   ///< V1, maximal level
 
   /// Throws std::invalid_argument naming the first bad setting.
   void validate() const {
@@ -419,10 +419,11 @@ class Learner {
             with_noise(gu.col(i).dot(dv), nu[i], task_.control_cost[i].curvature(),
                        [&](double z) { return task_.control_cost[i].greedy(z); }));
       for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
-        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(
-                               with_noise(-gains_.dfdw.col(j).dot(dv), nw[j], task_.disturbance_cost[j].curvature(),
-                                          [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
-                         : 0.0;
+        (*w)[j] =
+            robust ? task_.disturbance_cost[j].admissible(with_noise(
+                         -gains_.dfdw.col(j).dot(dv), nw[j], task_.disturbance_cost[j].curvature(),
+                         [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
+                   : 0.0;
     } else {
       actor_->features(x.data(), &psi_u_);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
@@ -538,8 +539,9 @@ class Learner {
   LazyTdTrace trace_;
   Features phi_, phi_next_, psi_u_, psi_w_, chi_;
   PlantJacobians<Plant> gains_;
-  Control u_greedy_ = Control::Zero();          // value gradient: the action without noise
-  Disturbance w_greedy_ = Disturbance::Zero();  // the plant's gains at the current state (value gradient)
+  Control u_greedy_ = Control::Zero();  // value gradient: the action without noise
+  Disturbance w_greedy_ =
+      Disturbance::Zero();  // the plant's gains at the current state (value gradient)
 };
 
 }  // namespace rrl

@@ -78,7 +78,8 @@ struct AcquisitionTest {
 /// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
 /// the learning runs made. A learner that diverges (DivergenceError) has not acquired the task.
 template <class Task>
-TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma, int* learner_runs) {
+TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma,
+                     int* learner_runs) {
   Task task = nominal;
   task.set_gamma(gamma);
   std::vector<int> success(a.controllers, 0);
