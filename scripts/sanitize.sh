@@ -18,6 +18,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # InstallConsumer.* is excluded: it installs the (sanitized) library and builds a separate cmake
 # project against it without the sanitizer flags, which tests packaging, not memory safety, and
-# is already run by scripts/test.sh on the normal build.
+# is already run by scripts/test.sh on the normal build. (OwnPlantExample.*, the other installed-
+# package test, is not even registered when RRL_SANITIZE is on: tests/CMakeLists.txt.)
 ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -E '^InstallConsumer\.'
 echo "rrl: sanitizer tests done in $(( $(date +%s) - built )) s"
