@@ -7,10 +7,14 @@
 #include "rrl/io/controller.h"
 #include "rrl/learn/linear_case.h"
 #include "rrl/learn/swing_up.h"
+#include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
 
 namespace rrl {
 namespace {
+
+// The feature-gradient input gain and the Jet one sum the same products in another order.
+constexpr double kGainAgreement = 1e-12;
 
 double MeanAbsTd(LinearLearner& learner, const LinearBalance& task, int trials) {
   double s = 0.0;
@@ -92,12 +96,34 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
   for (double theta = -kPi; theta < kPi; theta += kPi / 4)
     for (double rate : {-3.0, -1.0, 0.0, 1.0, 3.0}) {
       const auto gain = learner.model_input_gain(Eigen::Vector2d(theta, rate));
+      const auto fast = learner.model_input_gain_from_features(Eigen::Vector2d(theta, rate));
+      EXPECT_NEAR(fast(0, 0), gain(0, 0), kGainAgreement);
+      EXPECT_NEAR(fast(1, 0), gain(1, 0), kGainAgreement);
       EXPECT_NEAR(gain(1, 0), 1 / 1.5, 0.25 / 1.5) << "at " << theta << ", " << rate;
       EXPECT_NEAR(gain(0, 0), 0.0, 0.05) << "at " << theta << ", " << rate;
       sum += gain(1, 0);
       ++count;
     }
   EXPECT_NEAR(sum / count, 1 / 1.5, 0.10 / 1.5);
+}
+
+TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {
+  // The loop's input gain (the model's double feature gradient) against the Jet derivative of
+  // the model (D.9) on the cart-pole's 5-D model with random weights, at random states.
+  CartPoleSwingUp task;
+  auto learner =
+      make_ngnet_learner(task, CartPoleSwingUp::paper_settings(Scheme::kValueGradientRobust), 3);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto& w = learner.model()->weights();
+  for (int o = 0; o < w.rows(); ++o)
+    for (int k = 0; k < w.cols(); ++k) w(o, k) = normal(rng);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector4d x(2 * normal(rng), 2 * normal(rng), 3 * normal(rng), 5 * normal(rng));
+    const auto jet = learner.model_input_gain(x);
+    const auto fast = learner.model_input_gain_from_features(x);
+    for (int o = 0; o < 4; ++o) EXPECT_NEAR(fast(o, 0), jet(o, 0), kGainAgreement) << o;
+  }
 }
 
 TEST(ControllerFile, ReloadsToTheSameActions) {
@@ -136,6 +162,50 @@ TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
       NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
                                     std::nullopt, NGnet(PendulumSwingUp::value_grid(), 2), 1),
       std::invalid_argument);  // a model over (x) instead of (x, u)
+}
+
+TEST(Learner, RejectsSettingsBeforeUsingThem) {
+  // Settings are validated before the trace and the noise are built from them: κ = 0 would
+  // make the trace's decay -∞ (its epoch length a float-to-int overflow), τ_n = 0 the noise's.
+  PendulumSwingUp task;
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.kappa = 1e-300;
+  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
+  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.tau_n = 0.0;
+  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
+  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.state_bound = 0.0;
+  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
+  EXPECT_THROW(LazyTdTrace(10, 1.0, 0.01), std::invalid_argument);
+  EXPECT_THROW(LazyTdTrace(10, 0.5, 0.0), std::invalid_argument);
+}
+
+TEST(Learner, RejectsTrialsTooLongToCount) {
+  // trial_duration / Δt beyond an int's range is an error, not a wrapped step count.
+  PendulumSwingUp task;
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.input_gain = InputGain::kExact;
+  auto learner = make_ngnet_learner(task, s, 1);
+  learner.task().trial_duration = 1e12;
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), Mode::kGreedy), std::invalid_argument);
+  learner.task().trial_duration = std::nan("");
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), Mode::kGreedy), std::invalid_argument);
+}
+
+TEST(Learner, StateBeyondTheBoundIsDivergence) {
+  // A state that leaves ±state_bound stops the run as NaN would: with the bound at 1, the
+  // untrained pendulum falls from θ = 0.9 rad past θ = 1 within a few steps. A start outside
+  // the bound is bad input.
+  PendulumSwingUp task;
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.input_gain = InputGain::kExact;
+  s.state_bound = 1.0;
+  auto learner = make_ngnet_learner(task, s, 1);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), Mode::kLearn), DivergenceError);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), Mode::kGreedy), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), Mode::kGreedy),
+               std::invalid_argument);
 }
 
 TEST(Learner, DivergenceStopsWithTrialAndStep) {

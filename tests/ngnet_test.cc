@@ -213,7 +213,7 @@ TEST(NGnet, StaysFiniteFarOutsideTheBox) {
     NGnet net(PendulumValueGrid(), 1, radius);
     for (int k = 0; k < net.size(); ++k) net.weights()(0, k) = k % 7;
     auto f = net.make_features();
-    for (double rate : {-1e3, -60.0, 45.0, 1e6}) {
+    for (double rate : {-1e3, -60.0, 45.0, 1e6, 1e12, -1e300}) {
       const double x[2] = {0.3, rate};
       net.features(x, &f);
       double sum = 0.0;
@@ -225,6 +225,35 @@ TEST(NGnet, StaysFiniteFarOutsideTheBox) {
           << rate;
       EXPECT_NEAR(g[1], 0.0, 1e-9) << rate;
     }
+  }
+}
+
+TEST(NGnet, HugeAnglesWrapWithoutOverflow) {
+  // A periodic axis reduces x modulo the period in double before any int cast: angles far
+  // beyond an int's range of grid cells still give a finite partition of unity, and an angle
+  // of whole periods (exact in double) gives the same features as its representative.
+  NGnet net(PendulumValueGrid(), 1, 4);
+  auto f = net.make_features();
+  for (double angle : {4e10, -3e15, 1e200, -1e300}) {
+    const double x[2] = {angle, 0.5};
+    net.features(x, &f);
+    double sum = 0.0;
+    for (int j = 0; j < f.active; ++j) sum += f.b[j];
+    EXPECT_NEAR(sum, 1.0, 1e-12) << angle;
+    for (int j = 0; j < f.active; ++j) {
+      EXPECT_GE(f.index[j], 0) << angle;
+      EXPECT_LT(f.index[j], net.size()) << angle;
+    }
+  }
+  const double period = 2 * M_PI;
+  auto g = net.make_features();
+  const double base[2] = {0.7, 0.5}, shifted[2] = {0.7 + 1024 * period, 0.5};
+  net.features(base, &f);
+  net.features(shifted, &g);
+  ASSERT_EQ(f.active, g.active);
+  for (int j = 0; j < f.active; ++j) {
+    EXPECT_EQ(f.index[j], g.index[j]);
+    EXPECT_NEAR(f.b[j], g.b[j], 1e-9);  // 0.7 + 1024·2π carries ~1e-12 rad of rounding
   }
 }
 

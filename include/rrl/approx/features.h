@@ -11,7 +11,10 @@
 ///   - `int outputs() const;`  the number of outputs
 ///   - `Eigen::MatrixXd& weights();`  W, outputs × K
 ///   - `Features make_features() const;`  storage sized for it (allocated once)
-///   - `void features(const double* x, Features* f) const;`  φ(x) and ∂φ/∂x, no allocation
+///   - `void features(const double* x, Features* f, bool with_gradient = true,
+///     int keep_axes = 0) const;`  φ(x) and (unless with_gradient is false) ∂φ/∂x, no
+///     allocation. keep_axes = a promises that x_0..x_{a-1} equal those of the previous call on
+///     f, so that an approximator may reuse what it computed for them; ignoring it is correct.
 ///   - `double value(const Features&, int o) const;`, `void gradient(const Features&, double*
 ///     grad, int o) const;`  out_o and ∂out_o/∂x from the features
 ///   - `template <class T> void evaluate(const T* x, T* out) const;`  for double and ceres::Jet,

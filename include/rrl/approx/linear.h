@@ -55,7 +55,7 @@ class QuadraticForm {
     f.db.resize(static_cast<size_t>(size()) * dims_);
     return f;
   }
-  void features(const double* x, Features* f, bool = true) const {
+  void features(const double* x, Features* f, bool = true, int /*keep_axes*/ = 0) const {
     int k = 0;
     for (int i = 0; i < dims_; ++i)
       for (int j = i; j < dims_; ++j, ++k) {
@@ -127,7 +127,7 @@ class LinearMap {
     for (int k = 0; k < dims_; ++k) f.db[static_cast<size_t>(k) * dims_ + k] = 1.0;
     return f;
   }
-  void features(const double* x, Features* f, bool = true) const {
+  void features(const double* x, Features* f, bool = true, int /*keep_axes*/ = 0) const {
     for (int k = 0; k < dims_; ++k) {
       f->index[k] = k;
       f->b[k] = x[k];

@@ -88,8 +88,22 @@ class NGnet {
     size_ = 1;
     max_window_ = 0;
     stride_.assign(axes_.size(), 1);
+    geometry_.resize(axes_.size());
     for (int d = static_cast<int>(axes_.size()) - 1; d >= 0; --d) {
       axes_[d].validate();
+      const Axis& ax = axes_[d];
+      Geometry g;
+      g.lo = ax.lo;
+      g.center0 = ax.center(0);
+      g.sigma = ax.spacing();
+      g.inv_sigma = 1.0 / g.sigma;
+      g.period = ax.hi - ax.lo;
+      g.inv_period = 1.0 / g.period;
+      g.count = ax.count;
+      g.inv_count = 1.0 / ax.count;
+      g.len = window_length(d);
+      g.image_shift = 0.5 - (g.len - 1) / (2.0 * ax.count);
+      geometry_[d] = g;
       stride_[d] = size_;
       size_ *= axes_[d].count;
       max_window_ = std::max(max_window_, window_length(d));
@@ -125,10 +139,13 @@ class NGnet {
 
   /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
   /// `with_gradient = false` skips ∂b/∂x (f->db is left as it was): the model update needs
-  /// only the values.
-  void features(const double* x, Features* f, bool with_gradient = true) const {
+  /// only the values. `keep_axes` = a > 0 reuses the per-axis activations of axes 0..a-1 that
+  /// f holds from the previous call, which must have been at a point with the same x_0..x_{a-1}:
+  /// the dynamics model evaluates (x, 0) for its input gain and then (x, u) to learn, and only
+  /// the control axes differ.
+  void features(const double* x, Features* f, bool with_gradient = true, int keep_axes = 0) const {
     const int D = dims();
-    for (int d = 0; d < D; ++d) {
+    for (int d = keep_axes; d < D; ++d) {
       double dsum = 0.0;
       double* beta = &f->beta[static_cast<size_t>(d) * max_window_];
       double* dbeta = &f->dbeta[static_cast<size_t>(d) * max_window_];
@@ -139,45 +156,25 @@ class NGnet {
       int* offset = &f->offset[static_cast<size_t>(d) * max_window_];
       for (int j = 0; j < len; ++j) offset[j] = wrap_index(d, f->first[d] + j) * stride_[d];
     }
-    // Odometer over the windows of the outer axes (the first slowest, as in evaluate()), with
-    // the products of their β (and of β with one β' in place, for the gradient) carried along;
-    // the innermost axis runs in a tight loop. b_k = (((β_0 β_1) β_2) ...) β_last.
-    const int last = D - 1;
-    const int inner = f->length[last];
-    const double* beta_last = &f->beta[static_cast<size_t>(last) * max_window_];
-    const double* dbeta_last = &f->dbeta[static_cast<size_t>(last) * max_window_];
-    const int* offset_last = &f->offset[static_cast<size_t>(last) * max_window_];
-    int counter[kMaxDims] = {0};
-    double partial[kMaxDims];
-    int active = 0;
-    while (true) {
-      double prefix = 1.0;
-      int base = 0;
-      for (int d = 0; d < last; ++d) {
-        const size_t at = static_cast<size_t>(d) * max_window_ + counter[d];
-        const double bd = f->beta[at];
-        for (int e = 0; e < d; ++e) partial[e] *= bd;
-        partial[d] = prefix * f->dbeta[at];
-        prefix = prefix * bd;
-        base += f->offset[at];
-      }
-      for (int j = 0; j < inner; ++j) {
-        f->index[active + j] = base + offset_last[j];
-        f->b[active + j] = prefix * beta_last[j];
-      }
-      if (with_gradient) {
-        for (int j = 0; j < inner; ++j) {
-          double* g = &f->db[static_cast<size_t>(active + j) * D];
-          for (int d = 0; d < last; ++d) g[d] = partial[d] * beta_last[j];
-          g[last] = prefix * dbeta_last[j];
-        }
-      }
-      active += inner;
-      int d = last - 1;
-      while (d >= 0 && ++counter[d] == f->length[d]) counter[d--] = 0;
-      if (d < 0) break;
+    switch (D) {  // the expansion with the dimension known at compile time, when it is small
+      case 1:
+        expand<1>(f, with_gradient);
+        break;
+      case 2:
+        expand<2>(f, with_gradient);
+        break;
+      case 3:
+        expand<3>(f, with_gradient);
+        break;
+      case 4:
+        expand<4>(f, with_gradient);
+        break;
+      case 5:
+        expand<5>(f, with_gradient);
+        break;
+      default:
+        expand<0>(f, with_gradient);
     }
-    f->active = active;
   }
 
   /// Output o at the point whose features are `f`. Same arithmetic, in the same order, as
@@ -249,14 +246,88 @@ class NGnet {
   static constexpr int kMaxOutputs = 16;
 
  private:
+  // b_k = (((β_0 β_1) β_2) ...) β_{D-1} over the window, built as the Kronecker product of the
+  // per-axis windows, axis by axis (the first axis slowest, as in evaluate(), and with the same
+  // association of the products, so that value() equals evaluate<double>() exactly). Each level
+  // expands the previous one in place, from the back, so no scratch storage is needed; the
+  // gradient ∂b_k/∂x_e = (β_0 ... β'_e ... ) β_{D-1} is carried along the same way. kD is the
+  // dimension when known at compile time, 0 otherwise.
+  template <int kD>
+  void expand(Features* f, bool with_gradient) const {
+    if (with_gradient)
+      expand_axes<kD, true>(f);
+    else
+      expand_axes<kD, false>(f);
+  }
+  template <int kD, bool kGradient>
+  void expand_axes(Features* f) const {
+    const int D = kD > 0 ? kD : dims();
+    int count = f->length[0];
+    for (int i = 0; i < count; ++i) {
+      f->index[i] = f->offset[i];
+      f->b[i] = f->beta[i];
+      if (kGradient) f->db[static_cast<size_t>(i) * D] = f->dbeta[i];
+    }
+    if constexpr (kD > 0) {
+      count = expand_levels<kD, kGradient, 1>(f, count);
+    } else {
+      for (int d = 1; d < D; ++d) count = expand_level<0, kGradient, 0>(f, d, count);
+    }
+    f->active = count;
+  }
+  template <int kD, bool kGradient, int kLevel>
+  int expand_levels(Features* f, int count) const {
+    if constexpr (kLevel < kD) {
+      count = expand_level<kD, kGradient, kLevel>(f, kLevel, count);
+      return expand_levels<kD, kGradient, kLevel + 1>(f, count);
+    } else {
+      return count;
+    }
+  }
+  // Expands the first `count` entries by axis d (= kLevel when kLevel > 0); returns the count.
+  template <int kD, bool kGradient, int kLevel>
+  int expand_level(Features* f, int level, int count) const {
+    const int D = kD > 0 ? kD : dims();
+    const int d = kLevel > 0 ? kLevel : level;
+    const size_t w = static_cast<size_t>(max_window_);
+    int* index = f->index.data();
+    double* b = f->b.data();
+    double* db = f->db.data();
+    const int len = f->length[d];
+    const double* beta = &f->beta[d * w];
+    const double* dbeta = &f->dbeta[d * w];
+    const int* offset = &f->offset[d * w];
+    for (int j = count - 1; j >= 0; --j) {
+      const int base = index[j];
+      const double p = b[j];
+      double g[kD > 0 ? kD : kMaxDims];
+      if (kGradient)
+        for (int e = 0; e < d; ++e) g[e] = db[static_cast<size_t>(j) * D + e];
+      for (int i = len - 1; i >= 0; --i) {
+        const size_t at = static_cast<size_t>(j) * len + i;
+        index[at] = base + offset[i];
+        b[at] = p * beta[i];
+        if (kGradient) {
+          double* out = &db[at * D];
+          for (int e = 0; e < d; ++e) out[e] = g[e] * beta[i];
+          out[d] = p * dbeta[i];
+        }
+      }
+    }
+    return count * len;
+  }
+
   // Number of centres evaluated on axis d.
   int window_length(int d) const {
     const int c = axes_[d].count;
     return (radius_ == kDense || radius_ >= (c - 1) / 2) ? c : 2 * radius_ + 1;  // no overflow
   }
+  // Centre index i of axis d wrapped into [0, count) on a periodic axis. Window indices lie in
+  // [-count, 2 count): first ∈ [-count/2, count) and a window is at most count long.
   int wrap_index(int d, int i) const {
+    if (!axes_[d].periodic) return i;
     const int c = axes_[d].count;
-    return axes_[d].periodic ? ((i % c) + c) % c : i;
+    return i < 0 ? i + c : (i >= c ? i - c : i);
   }
 
   // Normalised per-axis activations β of the window on axis d at x_d (written to beta), the
@@ -265,14 +336,22 @@ class NGnet {
   template <class T>
   int axis_activations(int d, const T& x, T* beta, int* first, T* dalpha, T* dsum) const {
     const Axis& ax = axes_[d];
-    const double sigma = ax.spacing();
-    const double inv_sigma = 1.0 / sigma;
-    const double period = ax.hi - ax.lo;
-    const int len = window_length(d);
+    const Geometry& geo = geometry_[d];  // the axis's constants, divisions done once
+    const double inv_sigma = geo.inv_sigma;
+    const double period = geo.period;
+    const int len = geo.len;
     // Window placement compares values only (piecewise-constant in x: no derivative). A dense
     // periodic axis is centred on the nearest centre too, so that on every axis the window's
     // distances are consecutive: z_j = z_0 - j (in units of σ).
-    const int nearest = static_cast<int>(std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5));
+    // The grid position is reduced (periodic) or clamped (otherwise) in double before the cast,
+    // so that a huge x cannot overflow the int.
+    double position = std::floor((scalar_value(x) - geo.lo) * inv_sigma + 0.5);
+    if (ax.periodic)
+      position = std::clamp(position - geo.count * std::floor(position * geo.inv_count), 0.0,
+                            geo.count - 1.0);  // [0, count), also when rounding is coarse
+    else
+      position = std::clamp(position, -1.0, static_cast<double>(ax.count));
+    const int nearest = static_cast<int>(position);
     int start = 0;
     if (len < ax.count) {
       start = nearest - radius_;
@@ -281,24 +360,24 @@ class NGnet {
       start = nearest - ax.count / 2;
     }
     *first = start;
-    T diff0 = x - ax.center(wrap_index(d, start));
+    T diff0 = x - (geo.center0 + wrap_index(d, start) * geo.sigma);
     if (ax.periodic) {
       // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
       // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
       // The window runs from diff0 down to diff0 - (len - 1)σ: centre that run on 0.
-      diff0 = diff0 - period * std::floor(scalar_value(diff0) / period + 0.5 -
-                                          (len - 1) / (2.0 * ax.count));
+      diff0 = diff0 - period * std::floor(scalar_value(diff0) * geo.inv_period + geo.image_shift);
     }
-    const T z0 = diff0 * inv_sigma;
+    T z0 = diff0 * inv_sigma;
+    // More than 1e6 spacings from the window β is one-hot to double precision and its derivative
+    // 0; clamping there keeps z² finite for any finite x (it overflows beyond |z| ≈ 1e154).
+    constexpr double kFar = 1e6;
+    if (!(std::abs(scalar_value(z0)) <= kFar)) z0 = T(std::copysign(kFar, scalar_value(z0)));
     // β is unchanged when every α on the axis is multiplied by one constant: scale them by
     // exp(z_near²), z_near the distance (in σ) to the nearest centre, so that the nearest α is
     // exp(0) = 1 and nothing underflows far outside the box (exp(-z²) is 0 in double beyond
     // z ≈ 27). The constant is a double: it carries no derivative, and needs none.
-    double z_near2 = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < len; ++j) {
-      const double dz = scalar_value(z0) - j;
-      z_near2 = std::min(z_near2, dz * dz);
-    }
+    const double near = std::clamp(std::floor(scalar_value(z0) + 0.5), 0.0, len - 1.0);
+    const double z_near2 = (scalar_value(z0) - near) * (scalar_value(z0) - near);
     // α_j = exp(z_near² - z_j²) by the recurrence α_{j+1} = α_j ρ_j, ρ_j = exp(2 z_j - 1),
     // ρ_{j+1} = ρ_j e^{-2}: two exponentials per axis instead of one per centre. Far outside the
     // box (|z_0| > 32, where ρ could overflow) each α is computed directly.
@@ -344,6 +423,12 @@ class NGnet {
   }
 
   std::vector<Axis> axes_;
+  // Per-axis constants of axis_activations.
+  struct Geometry {
+    double lo, center0, sigma, inv_sigma, period, inv_period, inv_count, image_shift;
+    int count, len;
+  };
+  std::vector<Geometry> geometry_;
   std::vector<int> stride_;
   int outputs_ = 1;
   int radius_ = kDense;

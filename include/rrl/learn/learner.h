@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -133,6 +134,9 @@ struct LearnerSettings {
   bool charge_noise = true;
   double v0 = -2.0;  ///< V0, minimal level of expected reward
   double v1 = 0.0;   ///< V1, maximal level
+  /// A state component beyond ±state_bound counts as divergence (DivergenceError), like NaN:
+  /// the plant's model is meaningless there and the features' window arithmetic would overflow.
+  double state_bound = 1e6;
 
   /// Throws std::invalid_argument naming the first bad setting.
   void validate() const {
@@ -156,6 +160,7 @@ struct LearnerSettings {
     nonnegative(sigma_u, "sigma_u");
     nonnegative(sigma_w, "sigma_w");
     if (modulate_noise && !(v1 > v0)) throw std::invalid_argument("setting v1 must be > v0");
+    positive(state_bound, "state_bound");
   }
 };
 
@@ -199,16 +204,15 @@ class Learner {
           std::optional<Actor> disturber, std::optional<Model> model, std::uint64_t seed)
       : task_(std::move(task)),
         environment_(task_.plant),
-        s_(settings),
+        s_(validated(settings)),
         critic_(std::move(critic)),
         actor_(std::move(actor)),
         disturber_(std::move(disturber)),
         model_(std::move(model)),
         rng_(seed),
-        noise_u_(settings.dt, settings.tau_n),
-        noise_w_(settings.dt, settings.tau_n),
-        trace_(critic_.size(), 1.0 - settings.dt / settings.kappa, settings.dt) {
-    s_.validate();
+        noise_u_(s_.dt, s_.tau_n),
+        noise_w_(s_.dt, s_.tau_n),
+        trace_(critic_.size(), 1.0 - s_.dt / s_.kappa, s_.dt) {
     if (critic_.dims() != n || critic_.outputs() != 1)
       throw std::invalid_argument("critic must take the state and have one output");
     const bool model_free = !is_value_gradient(s_.scheme);
@@ -253,7 +257,10 @@ class Learner {
     return model_input_gain(x);
   }
 
-  /// ∂f̂/∂u at (x, u = 0) of the learned model, through Jets (D.9).
+  /// ∂f̂/∂u at (x, u = 0) of the learned model, through Jets (D.9). The learning loop gets the
+  /// same derivative from the model's feature gradient (model_input_gain_from_features), which
+  /// shares the state axes' activations with the model update; tests/learner_test.cc checks that
+  /// the two agree.
   Eigen::Matrix<double, n, m> model_input_gain(const State& x) const {
     Eigen::Matrix<double, n, m> gain;
     const double zero[m > 0 ? m : 1] = {};
@@ -261,10 +268,34 @@ class Learner {
     return gain;
   }
 
+  /// ∂f̂/∂u at (x, u = 0) as Σ_k W_k ∂b_k/∂u from the model's double feature gradient (D.9):
+  /// what the learning loop uses. The features at (x, 0) stay in the learner for the model
+  /// update of the same step, which then recomputes only the control axes.
+  Eigen::Matrix<double, n, m> model_input_gain_from_features(const State& x) {
+    double in[n + m];
+    for (int i = 0; i < n; ++i) in[i] = x[i];
+    for (int i = 0; i < m; ++i) in[n + i] = 0.0;
+    model_->features(in, &chi_, true);
+    chi_state_ = x;
+    double gain[n][m] = {};
+    const double* weights = model_->weights().data();  // n × K column-major
+    for (int j = 0; j < chi_.active; ++j) {
+      const double* g = &chi_.db[static_cast<size_t>(j) * (n + m) + n];
+      const double* wk = weights + static_cast<size_t>(chi_.index[j]) * n;
+      for (int o = 0; o < n; ++o)
+        for (int i = 0; i < m; ++i) gain[o][i] += wk[o] * g[i];
+    }
+    Eigen::Matrix<double, n, m> out;
+    for (int o = 0; o < n; ++o)
+      for (int i = 0; i < m; ++i) out(o, i) = gain[o][i];
+    return out;
+  }
+
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
   /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
   std::pair<Control, Disturbance> greedy_action(const State& x) {
     critic_.features(x.data(), &phi_);
+    critic_at(phi_, grad_);
     Control u;
     Disturbance w;
     act(x, true, &u, &w, Eigen::Matrix<double, m, 1>::Zero(), Eigen::Matrix<double, l, 1>::Zero());
@@ -280,18 +311,21 @@ class Learner {
   TrialResult run_trial(const State& x0, Mode mode, int trial = 0, const Observer& observer = {}) {
     const bool learn = mode == Mode::kLearn;
     const double dt = s_.dt;
-    const int steps = static_cast<int>(std::lround(task_.trial_duration / dt));
+    const int steps = step_count(task_.trial_duration, "trial_duration");
+    if (!(x0.cwiseAbs().maxCoeff() <= s_.state_bound))
+      throw std::invalid_argument("initial state must be finite and within ±state_bound");
     trace_.reset();
     noise_u_.reset();
     noise_w_.reset();
     State x = x0;
     critic_.features(x.data(), &phi_);
-    double v = critic_value(phi_);
     TrialResult result;
     double sum_abs_td = 0.0;
     int learn_steps = 0;
     int up_steps = 0;
     for (int k = 0; k < steps; ++k) {
+      // V(x_k), and ∂V/∂x for the value-gradient policy, with the weights as updated so far.
+      const double v = critic_at(phi_, is_value_gradient(s_.scheme) ? grad_ : nullptr);
       Control u;
       Disturbance w;
       Eigen::Matrix<double, m, 1> nu;
@@ -318,14 +352,15 @@ class Learner {
       if (learn && is_robust(s_.scheme))
         for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w_cost[j]);
       const State next = rk4_step(environment_, x, u, w, dt);
-      if (!next.allFinite() || !std::isfinite(q)) diverged(trial, k, "the state or the reward");
+      if (!(next.cwiseAbs().maxCoeff() <= s_.state_bound) || !std::isfinite(q))
+        diverged(trial, k, "the state left ±state_bound or the reward became non-finite");
       if (observer) observer((k + 1) * dt, next, u, w);
       if (learn) {
         if (model_ && is_value_gradient(s_.scheme)) learn_model(x, next, u, w);
         critic_.features(next.data(), &phi_next_);
         const double v_next = critic_value(phi_next_);
         const double td = q - v_next / s_.tau + (v_next - v) / dt;  // (3.7)
-        if (!std::isfinite(td)) diverged(trial, k, "the TD error");
+        if (!std::isfinite(td)) diverged(trial, k, "the TD error became non-finite");
         sum_abs_td += std::abs(td);
         ++learn_steps;
         update_critic(phi_, td);
@@ -345,7 +380,6 @@ class Learner {
         critic_.features(next.data(), &phi_);
       }
       x = next;
-      v = critic_value(phi_);
       result.duration = (k + 1) * dt;
       if (task_.up(x)) ++up_steps;
       result.t_up = up_steps * dt;
@@ -353,19 +387,21 @@ class Learner {
         result.failed = true;
         if (learn) {
           // Terminal phase: x frozen, q = terminal reward, V̇ = 0.
-          const int terminal = static_cast<int>(std::lround(task_.terminal_duration / dt));
+          const int terminal = step_count(task_.terminal_duration, "terminal_duration");
           for (int t = 0; t < terminal; ++t) {
             const double td = task_.terminal_reward - critic_value(phi_) / s_.tau;
             update_critic(phi_, td);
           }
           trace_.fold(critic_.weights());
-          if (!critic_.weights().allFinite()) diverged(trial, k, "the critic weights");
+          if (!critic_.weights().allFinite())
+            diverged(trial, k, "the critic weights became non-finite");
         }
         break;
       }
     }
     trace_.fold(critic_.weights());
-    if (learn && !critic_.weights().allFinite()) diverged(trial, steps, "the critic weights");
+    if (learn && !critic_.weights().allFinite())
+      diverged(trial, steps, "the critic weights became non-finite");
     result.mean_abs_td = learn_steps ? sum_abs_td / learn_steps : 0.0;
     return result;
   }
@@ -391,14 +427,32 @@ class Learner {
     return plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
   }
 
+  static LearnerSettings validated(const LearnerSettings& settings) {
+    settings.validate();
+    return settings;
+  }
+
+  // round(duration / Δt) steps; throws std::invalid_argument when the duration is negative,
+  // not finite, or more than kMaxSteps steps long (an int would overflow).
+  int step_count(double duration, const char* name) const {
+    const double steps = std::round(duration / s_.dt);
+    if (!(std::isfinite(duration) && duration >= 0.0 && steps <= kMaxSteps))
+      throw std::invalid_argument(std::string("task ") + name +
+                                  " must be finite, >= 0 and at most " + std::to_string(kMaxSteps) +
+                                  " steps of dt");
+    return static_cast<int>(steps);
+  }
+  static constexpr int kMaxSteps = 1000000000;
+
   [[noreturn]] void diverged(int trial, int step, const char* what) const {
     std::ostringstream msg;
-    msg << "learning diverged: " << what << " became non-finite in trial " << trial << " at step "
-        << step << " (t = " << step * s_.dt << " s)";
+    msg << "learning diverged: " << what << " in trial " << trial << " at step " << step
+        << " (t = " << step * s_.dt << " s)";
     throw DivergenceError(msg.str());
   }
 
-  // The control and disturbance at x, whose critic features are in phi_, with noise nu, nw
+  // The control and disturbance at x, whose critic features are in phi_ and value gradient in
+  // grad_, with noise nu, nw
   // (zero in greedy mode). `disturb`: whether the scheme's disturber acts. Fills gains_ with
   // the plant's gains at x when the scheme needs them.
   void act(const State& x, bool disturb, Control* u, Disturbance* w,
@@ -406,11 +460,10 @@ class Learner {
     const bool robust = disturb && is_robust(s_.scheme);
     if (is_value_gradient(s_.scheme)) {
       gains_ = plant_gains(x);
-      double grad[n];
-      critic_gradient(phi_, grad);
-      const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad);
-      const Eigen::Matrix<double, n, m> gu =
-          (s_.input_gain == InputGain::kExact || !model_) ? gains_.dfdu : model_input_gain(x);
+      const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad_);
+      const Eigen::Matrix<double, n, m> gu = (s_.input_gain == InputGain::kExact || !model_)
+                                                 ? gains_.dfdu
+                                                 : model_input_gain_from_features(x);
       for (int i = 0; i < m; ++i) u_greedy_[i] = task_.control_cost[i].greedy(gu.col(i).dot(dv));
       for (int j = 0; j < l; ++j)
         w_greedy_[j] = robust ? task_.disturbance_cost[j].greedy(-gains_.dfdw.col(j).dot(dv)) : 0.0;
@@ -473,18 +526,25 @@ class Learner {
     trace_.step(phi, s_.dt * s_.eta * td, critic_.weights());
   }
 
-  // V and ∂V/∂x with the weights as updated so far in this trial (rows = 1: contiguous).
+  // V, and ∂V/∂x into grad unless it is null, with the weights as updated so far in this trial
+  // (rows = 1: contiguous). One pass: each effective weight is read once for both.
   double critic_value(const Features& f) const {
     return trace_.dot(critic_.weights().data(), f, f.b.data(), 1);
   }
-  void critic_gradient(const Features& f, double* grad) const {
+  double critic_at(const Features& f, double* grad) const {
+    if (!grad) return critic_value(f);
     const double* folded = critic_.weights().data();
-    for (int d = 0; d < n; ++d) grad[d] = 0.0;
-    for (int j = 0; j < f.active; ++j) {  // one pass: each effective weight read once
+    double v = 0.0;
+    double g[n];
+    for (int d = 0; d < n; ++d) g[d] = 0.0;
+    for (int j = 0; j < f.active; ++j) {
       const double wk = trace_.weight_of(folded, f.index[j]);
-      const double* g = &f.db[static_cast<size_t>(j) * n];
-      for (int d = 0; d < n; ++d) grad[d] += wk * g[d];
+      v += wk * f.b[j];
+      const double* db = &f.db[static_cast<size_t>(j) * n];
+      for (int d = 0; d < n; ++d) g[d] += wk * db[d];
     }
+    for (int d = 0; d < n; ++d) grad[d] = g[d];
+    return v;
   }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.
@@ -508,7 +568,10 @@ class Learner {
     double in[n + m];
     for (int i = 0; i < n; ++i) in[i] = x[i];
     for (int i = 0; i < m; ++i) in[n + i] = u[i];
-    model_->features(in, &chi_, false);
+    // act() left the features at (x, 0) in chi_ when it used the model's gain: only the
+    // control axes change.
+    const bool same_state = s_.input_gain == InputGain::kLearnedModel && chi_state_ == x;
+    model_->features(in, &chi_, false, same_state ? n : 0);
     const State measured = (next - x) / s_.dt;
     const State target = measured - gains_.dfdw * w;  // ẋ - ∂f/∂w w   (4.3, D.7)
     // (D.8) integrated exactly over the step with the features held: along φ the error decays
@@ -520,10 +583,19 @@ class Learner {
     for (int j = 0; j < chi_.active; ++j) norm2 += chi_.b[j] * chi_.b[j];
     const double a = s_.eta_model * s_.dt * norm2;
     const double step = a > 1e-12 ? -std::expm1(-a) / norm2 : s_.eta_model * s_.dt;
-    for (int o = 0; o < n; ++o) {
-      const double err = target[o] - model_->value(chi_, o);
-      const double gain = step * err;
-      for (int j = 0; j < chi_.active; ++j) model_->weights()(o, chi_.index[j]) += gain * chi_.b[j];
+    // All n outputs in one pass for the values and one for the update: the weights are
+    // n × K column-major, so the n weights of a feature are adjacent.
+    double* weights = model_->weights().data();
+    double predicted[n] = {};
+    for (int j = 0; j < chi_.active; ++j) {
+      const double* wk = weights + static_cast<size_t>(chi_.index[j]) * n;
+      for (int o = 0; o < n; ++o) predicted[o] += wk[o] * chi_.b[j];
+    }
+    double gain[n];
+    for (int o = 0; o < n; ++o) gain[o] = step * (target[o] - predicted[o]);
+    for (int j = 0; j < chi_.active; ++j) {
+      double* wk = weights + static_cast<size_t>(chi_.index[j]) * n;
+      for (int o = 0; o < n; ++o) wk[o] += gain[o] * chi_.b[j];
     }
   }
 
@@ -539,6 +611,8 @@ class Learner {
   LazyTdTrace trace_;
   Features phi_, phi_next_, psi_u_, psi_w_, chi_;
   PlantJacobians<Plant> gains_;
+  double grad_[n] = {};  // ∂V/∂x at the current state (value gradient)
+  State chi_state_ = State::Constant(std::numeric_limits<double>::quiet_NaN());
   Control u_greedy_ = Control::Zero();  // value gradient: the action without noise
   Disturbance w_greedy_ =
       Disturbance::Zero();  // the plant's gains at the current state (value gradient)

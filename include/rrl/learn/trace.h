@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "rrl/approx/features.h"
 
@@ -27,11 +28,15 @@ namespace rrl {
 class LazyTdTrace {
  public:
   /// A trace for `size` weights with per-step decay λ = 1 - dt/κ (0 < λ < 1) and step dt.
+  /// Throws std::invalid_argument unless 0 < λ < 1, dt > 0 and size >= 0.
   LazyTdTrace(int size, double decay, double dt) : decay_(decay), dt_(dt) {
+    if (!(decay > 0.0 && decay < 1.0) || !(dt > 0.0 && std::isfinite(dt)) || size < 0)
+      throw std::invalid_argument("LazyTdTrace: needs 0 < decay < 1, finite dt > 0, size >= 0");
     a_ = Eigen::VectorXd::Zero(size);
     b_ = Eigen::VectorXd::Zero(size);
-    // Fold before λ^{-r} exceeds 1e4: keeps S Ã - B free of cancellation beyond ~1e-12.
-    epoch_ = std::clamp(static_cast<int>(std::log(1e4) / -std::log(decay)), 1, 1024);
+    // Fold before λ^{-r} exceeds 1e4: keeps S Ã - B free of cancellation beyond ~1e-12. The
+    // clamp is done in double: for λ near 1 the quotient exceeds every int.
+    epoch_ = static_cast<int>(std::clamp(std::log(1e4) / -std::log(decay), 1.0, 1024.0));
   }
 
   /// Zero trace (start of a trial). `weights` must already hold every earlier update (fold()).
