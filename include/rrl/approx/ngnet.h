@@ -31,6 +31,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "rrl/approx/features.h"
@@ -378,29 +379,44 @@ class NGnet {
     // z ≈ 27). The constant is a double: it carries no derivative, and needs none.
     const double near = std::clamp(std::floor(scalar_value(z0) + 0.5), 0.0, len - 1.0);
     const double z_near2 = (scalar_value(z0) - near) * (scalar_value(z0) - near);
-    // α_j = exp(z_near² - z_j²) by the recurrence α_{j+1} = α_j ρ_j, ρ_j = exp(2 z_j - 1),
-    // ρ_{j+1} = ρ_j e^{-2}: two exponentials per axis instead of one per centre. Far outside the
-    // box (|z_0| > 32, where ρ could overflow) each α is computed directly.
-    const bool recurrence = std::abs(scalar_value(z0)) <= 32.0;
+    // α_j = exp(z_near² - z_j²) by recurrences that start at the nearest centre n, where
+    // α_n = exp(0) = 1 (for Jets it carries the derivative, so there it is computed):
+    // forward α_{j+1} = α_j ρ_j with ρ_j = exp(2 z_j - 1), ρ_{j+1} = ρ_j e^{-2}, and backward
+    // α_{j-1} = α_j ρ'_j with ρ'_j = exp(-2 z_j - 1), ρ'_{j-1} = ρ'_j e^{-2}. Every ratio is at
+    // most 1 (forward only runs when z_n <= 1/2, backward when z_n >= -1/2), so nothing
+    // overflows for any x, and one exponential per axis serves the whole window: when both
+    // directions run, |z_n| <= 1/2 and ρ'_n = e^{-2} / ρ_n.
     constexpr double kExpMinus2 = 0.1353352832366127;  // e^{-2}
-    T a = exp(z_near2 - z0 * z0);
-    T ratio = recurrence ? exp(2.0 * z0 - 1.0) : T(0.0);
+    const int n_near = static_cast<int>(near);
+    const T zn = z0 - near;
+    T a_near;
+    if constexpr (std::is_same_v<T, double>)
+      a_near = 1.0;  // = exp(z_near2 - zn * zn) exactly: the two are the same double
+    else
+      a_near = exp(z_near2 - zn * zn);
+    beta[n_near] = a_near;
+    const bool forward = n_near<len - 1, backward = n_near> 0;
+    T rho = forward ? exp(2.0 * zn - 1.0) : T(0.0);
+    T rho_back =
+        backward ? (forward ? kExpMinus2 * reciprocal_of(rho) : exp(-2.0 * zn - 1.0)) : T(0.0);
+    T a = a_near;
+    for (int j = n_near + 1; j < len; ++j) {
+      a = a * rho;
+      rho = rho * kExpMinus2;
+      beta[j] = a;
+    }
+    a = a_near;
+    for (int j = n_near - 1; j >= 0; --j) {
+      a = a * rho_back;
+      rho_back = rho_back * kExpMinus2;
+      beta[j] = a;
+    }
     T sum(0.0);
     T dsum_raw(0.0);
     for (int j = 0; j < len; ++j) {
-      const T z = z0 - static_cast<double>(j);
-      if (j > 0) {
-        if (recurrence) {
-          a = a * ratio;
-          ratio = ratio * kExpMinus2;
-        } else {
-          a = exp(z_near2 - z * z);
-        }
-      }
-      beta[j] = a;
-      sum = sum + a;
+      sum = sum + beta[j];
       if (dalpha) {
-        dalpha[j] = (-2.0 * inv_sigma) * z * a;  // dα/dx
+        dalpha[j] = (-2.0 * inv_sigma) * (z0 - static_cast<double>(j)) * beta[j];  // dα/dx
         dsum_raw = dsum_raw + dalpha[j];
       }
     }
