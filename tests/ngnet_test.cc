@@ -257,6 +257,28 @@ TEST(NGnet, HugeAnglesWrapWithoutOverflow) {
   }
 }
 
+TEST(NGnet, SharesFeaturesOnlyWithTheSameGridAndWindow) {
+  // The learner lets an actor read the critic's features when this says they are the same.
+  const NGnet a(PendulumValueGrid(), 1, 4), b(PendulumValueGrid(), 2, 4);
+  EXPECT_TRUE(shares_features(a, b));  // the number of outputs does not matter
+  EXPECT_FALSE(shares_features(a, NGnet(PendulumValueGrid(), 1, 3)));
+  auto axes = PendulumValueGrid();
+  axes[1].count = 19;
+  EXPECT_FALSE(shares_features(a, NGnet(axes, 1, 4)));
+  axes = PendulumValueGrid();
+  axes[0].periodic = !axes[0].periodic;
+  EXPECT_FALSE(shares_features(a, NGnet(axes, 1, 4)));
+  auto fa = a.make_features(), fb = b.make_features();
+  const double x[2] = {1.2, -0.7};
+  a.features(x, &fa);
+  b.features(x, &fb);
+  ASSERT_EQ(fa.active, fb.active);
+  for (int j = 0; j < fa.active; ++j) {
+    EXPECT_EQ(fa.index[j], fb.index[j]);
+    EXPECT_EQ(fa.b[j], fb.b[j]);
+  }
+}
+
 TEST(NGnet, RejectsBadGrids) {
   EXPECT_THROW(NGnet({{0.0, 1.0, 0, false}}), std::invalid_argument);
   EXPECT_THROW(NGnet({{1.0, 1.0, 3, false}}), std::invalid_argument);

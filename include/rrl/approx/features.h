@@ -24,6 +24,14 @@
 
 namespace rrl {
 
+/// Whether two approximators compute the same features at every x (same index and value), so
+/// that one's features can serve the other. False unless an overload for the pair says so
+/// (NGnet: same axes and window, approx/ngnet.h).
+template <class A, class B>
+bool shares_features(const A&, const B&) {
+  return false;
+}
+
 /// The features of an approximator at one point: the active (non-negligible) features, their
 /// values φ_k(x) and their gradients ∂φ_k/∂x.
 struct Features {

@@ -453,4 +453,15 @@ class NGnet {
   Eigen::MatrixXd weights_;
 };
 
+/// Two networks with the same axes and window compute the same features.
+inline bool shares_features(const NGnet& a, const NGnet& b) {
+  if (a.window_radius() != b.window_radius() || a.dims() != b.dims()) return false;
+  for (int d = 0; d < a.dims(); ++d) {
+    const Axis &p = a.axes()[d], &q = b.axes()[d];
+    if (p.lo != q.lo || p.hi != q.hi || p.count != q.count || p.periodic != q.periodic)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace rrl

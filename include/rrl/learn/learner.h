@@ -227,6 +227,10 @@ class Learner {
       throw std::invalid_argument("model must take (x, u) and predict every state derivative");
     phi_ = critic_.make_features();
     phi_next_ = critic_.make_features();
+    // An actor or disturber on the critic's grid and window reads the critic's features at x
+    // instead of computing its own (every task here).
+    actor_shares_ = actor_ && shares_features(critic_, *actor_);
+    disturber_shares_ = disturber_ && shares_features(critic_, *disturber_);
     if (actor_) psi_u_ = actor_->make_features();
     if (disturber_) psi_w_ = disturber_->make_features();
     if (model_) chi_ = model_->make_features();
@@ -368,10 +372,11 @@ class Learner {
           // (3.13, 3.14) correlate δ with the perturbation of the actor's output A(x) before
           // s_u. With the noise on the action that is s_u⁻¹(u) - A(x), not the action noise.
           if (s_.noise == NoisePlacement::kOnAction) {
-            for (int i = 0; i < m; ++i) nu[i] = actor_input_u(i, u[i]) - actor_->value(psi_u_, i);
+            for (int i = 0; i < m; ++i)
+              nu[i] = actor_input_u(i, u[i]) - actor_->value(actor_features(), i);
             if (s_.scheme == Scheme::kActorDisturberCritic)
               for (int j = 0; j < l; ++j)
-                nw[j] = actor_input_w(j, w[j]) - disturber_->value(psi_w_, j);
+                nw[j] = actor_input_w(j, w[j]) - disturber_->value(disturber_features(), j);
           }
           update_actors(td, nu, nw);
         }
@@ -478,17 +483,18 @@ class Learner {
                          [&](double z) { return task_.disturbance_cost[j].greedy(z); }))
                    : 0.0;
     } else {
-      actor_->features(x.data(), &psi_u_);
+      if (!actor_shares_) actor_->features(x.data(), &psi_u_, false);
       for (int i = 0; i < m; ++i)  // (3.11, D.3)
         (*u)[i] = task_.control_cost[i].admissible(
-            with_noise(actor_->value(psi_u_, i), nu[i], actor_curvature_u(i),
+            with_noise(actor_->value(actor_features(), i), nu[i], actor_curvature_u(i),
                        [&](double z) { return actor_output_u(i, z); }));
-      if (robust) disturber_->features(x.data(), &psi_w_);
+      if (robust && !disturber_shares_) disturber_->features(x.data(), &psi_w_, false);
       for (int j = 0; j < l; ++j)  // (3.12, D.4)
-        (*w)[j] = robust ? task_.disturbance_cost[j].admissible(
-                               with_noise(disturber_->value(psi_w_, j), nw[j], actor_curvature_w(j),
-                                          [&](double z) { return actor_output_w(j, z); }))
-                         : 0.0;
+        (*w)[j] = robust
+                      ? task_.disturbance_cost[j].admissible(with_noise(
+                            disturber_->value(disturber_features(), j), nw[j], actor_curvature_w(j),
+                            [&](double z) { return actor_output_w(j, z); }))
+                      : 0.0;
     }
   }
 
@@ -552,14 +558,15 @@ class Learner {
                      const Eigen::Matrix<double, l, 1>& nw) {
     for (int i = 0; i < m; ++i) {
       const double gain = s_.dt * s_.eta_u * td * nu[i];
-      for (int j = 0; j < psi_u_.active; ++j)
-        actor_->weights()(i, psi_u_.index[j]) += gain * psi_u_.b[j];
+      const Features& psi = actor_features();
+      for (int j = 0; j < psi.active; ++j) actor_->weights()(i, psi.index[j]) += gain * psi.b[j];
     }
     if (s_.scheme == Scheme::kActorDisturberCritic) {
       for (int k = 0; k < l; ++k) {
         const double gain = -s_.dt * s_.eta_w * td * nw[k];
-        for (int j = 0; j < psi_w_.active; ++j)
-          disturber_->weights()(k, psi_w_.index[j]) += gain * psi_w_.b[j];
+        const Features& psi = disturber_features();
+        for (int j = 0; j < psi.active; ++j)
+          disturber_->weights()(k, psi.index[j]) += gain * psi.b[j];
       }
     }
   }
@@ -610,6 +617,10 @@ class Learner {
   FilteredNoise<l> noise_w_;
   LazyTdTrace trace_;
   Features phi_, phi_next_, psi_u_, psi_w_, chi_;
+  bool actor_shares_ = false, disturber_shares_ = false;
+  // The actor's and disturber's features at the current state x (phi_ holds the critic's).
+  const Features& actor_features() const { return actor_shares_ ? phi_ : psi_u_; }
+  const Features& disturber_features() const { return disturber_shares_ ? phi_ : psi_w_; }
   PlantJacobians<Plant> gains_;
   double grad_[n] = {};  // ∂V/∂x at the current state (value gradient)
   State chi_state_ = State::Constant(std::numeric_limits<double>::quiet_NaN());
