@@ -20,6 +20,7 @@ add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
                  ${CMAKE_BINARY_DIR}/install_consumer)
 rrl_add_test(learner_test)
 rrl_add_test(trace_test)
+rrl_add_test(allocation_test)
 
 # The experiment programs as a user runs them.
 foreach(seed 1 2 3 4 5)

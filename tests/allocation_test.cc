@@ -1,0 +1,86 @@
+// A learning step allocates nothing (issue 9): global operator new is counted in this binary,
+// and every scheme's trials, after a first trial that may size what it needs, must add none.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "rrl/learn/linear_case.h"
+#include "rrl/learn/swing_up.h"
+#include "rrl/task/cart_pole_swing_up.h"
+#include "rrl/task/pendulum_swing_up.h"
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rrl {
+namespace {
+
+// Allocations made by `trials` learning trials and one greedy trial after a warm-up trial.
+template <class Learner, class Task>
+long AllocationsInTrials(Learner& learner, const Task& task, int trials) {
+  learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, 0);
+  const long before = allocations.load();
+  for (int t = 1; t <= trials; ++t)
+    learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
+  learner.run_trial(task.initial_state(learner.rng()), Mode::kGreedy, 0);
+  return allocations.load() - before;
+}
+
+TEST(Allocation, CounterSeesAllocations) {
+  // A direct call (a new-expression could be elided), and the library's own containers.
+  long before = allocations.load();
+  void* volatile p = ::operator new(16);
+  ::operator delete(p);
+  EXPECT_EQ(allocations.load() - before, 1);
+  before = allocations.load();
+  PendulumSwingUp task;
+  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorCritic), 1);
+  EXPECT_GT(allocations.load() - before, 10);  // weights, traces, feature buffers
+}
+
+TEST(Allocation, NoneInPendulumLearningSteps) {
+  for (Scheme scheme : {Scheme::kActorDisturberCritic, Scheme::kActorCritic,
+                        Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
+    for (InputGain gain : {InputGain::kLearnedModel, InputGain::kExact}) {
+      PendulumSwingUp task;
+      task.set_gamma(is_robust(scheme) ? PendulumSwingUp::paper_gamma(scheme)
+                                       : std::numeric_limits<double>::infinity());
+      LearnerSettings s = PendulumSwingUp::paper_settings(scheme);
+      s.input_gain = gain;
+      auto learner = make_ngnet_learner(task, s, 1);
+      EXPECT_EQ(AllocationsInTrials(learner, task, 3), 0) << scheme_name(scheme);
+    }
+  }
+}
+
+TEST(Allocation, NoneInCartPoleLearningSteps) {
+  for (Scheme scheme : {Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
+    CartPoleSwingUp task;
+    auto learner = make_ngnet_learner(task, CartPoleSwingUp::paper_settings(scheme), 1);
+    EXPECT_EQ(AllocationsInTrials(learner, task, 2), 0) << scheme_name(scheme);
+  }
+}
+
+TEST(Allocation, NoneInLinearLearningSteps) {
+  LinearBalance task;
+  LinearCaseOptions options;
+  auto adc = make_linear_adc(task, options, 1);
+  EXPECT_EQ(AllocationsInTrials(adc, task, 5), 0);
+  auto vg = make_linear_value_gradient(task, options, 1);
+  EXPECT_EQ(AllocationsInTrials(vg, task, 5), 0);
+}
+
+}  // namespace
+}  // namespace rrl
