@@ -19,6 +19,8 @@ namespace rrl::cli {
 inline constexpr int kBadInput = 2;
 inline constexpr int kDiverged = 3;
 inline constexpr int kInterrupted = 130;
+/// The most controllers one run may learn (each is a file; all are held in memory).
+inline constexpr int kMaxControllers = 100'000;
 
 /// Set by SIGINT and SIGTERM once install_stop_handlers() ran: long runs poll it between trials,
 /// stop, keep what they finished and say so.

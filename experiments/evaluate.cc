@@ -28,7 +28,10 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
   Task& task = learner.task();
   rrl::cli::apply_sets(learner.environment(), o.set);
-  if (o.duration > 0) task.trial_duration = o.duration;
+  if (o.duration > 0) {
+    rrl::io::check_trial_steps(o.duration, learner.settings().dt, "--duration");
+    task.trial_duration = o.duration;
+  }
   const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
   std::string csv;
   typename rrl::NGnetLearner<Task>::Observer observer;

@@ -85,6 +85,13 @@ int max_param(const json& file, const Options& o) {
   rrl::set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
   rrl::set_parameter(controller.environment(), o.param, s.upper);
   rrl::set_parameter(controller.environment(), o.param, nominal);
+  if (o.grid_step > 0) {  // a grid too fine is bad input: say so before the search runs
+    try {
+      rrl::search::grid_points(s.lower, s.upper, o.grid_step);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--grid-step: ") + e.what());
+    }
+  }
   const BoundarySearchResult r = rrl::search::max_parameter(controller, o.param, theta0, s);
   json out = {{"param", o.param},
               {"value", r.found ? json(r.value) : json(nullptr)},
@@ -239,7 +246,7 @@ int main(int argc, char** argv) {
   app.add_option("--method", o.method, "nlopt, sweep or both (min-gamma)")
       ->check(CLI::IsMember({"nlopt", "sweep", "both"}));
   app.add_option("--controllers", o.controllers, "learners per setting")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, rrl::cli::kMaxControllers));
   app.add_option("--trials", o.trials, "learning trials per learner")->check(CLI::PositiveNumber);
   app.add_option("--required", o.required, "learners that must swing up (min-gamma)")
       ->check(CLI::PositiveNumber);

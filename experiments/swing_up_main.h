@@ -84,7 +84,7 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--trials", o.trials, "learning trials per controller")
       ->check(CLI::PositiveNumber);
   app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxControllers));
   app.add_option("--seed", o.seed, "seed of the first controller")->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);

@@ -20,6 +20,12 @@ programs=("$@")
 work=$(mktemp -d "$build/cli_errors.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT
 failures=0 cases=0 n=0
+# memory_limit_mb, when set, caps what one case may allocate (a corrupt file of a few bytes
+# must not make a program allocate gigabytes). Under the sanitizers through ASan's
+# max_allocation_size_mb, otherwise through ulimit -v.
+memory_limit_mb=""
+sanitized=0
+grep -q '^RRL_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" 2> /dev/null && sanitized=1
 
 fail() {
   echo "FAIL: $*"
@@ -41,7 +47,17 @@ expect_error() {
   for a in "$@"; do args+=("${a//@OUT@/$dir/out}"); done
   printf -v shown '%q ' "$prog" "$@"
   shown=${shown% }
-  (cd "$dir/cwd" && exec timeout 60 "$bin/$prog" "${args[@]}") > "$dir/stdout" 2> "$dir/stderr"
+  (
+    cd "$dir/cwd" || exit 99
+    if [ -n "$memory_limit_mb" ]; then  # the case must not allocate more than this
+      if [ "$sanitized" = 1 ]; then     # ASan reserves terabytes of address space: no ulimit -v
+        export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=$memory_limit_mb"
+      else
+        ulimit -v $((memory_limit_mb * 1024)) || exit 99
+      fi
+    fi
+    exec timeout 60 "$bin/$prog" "${args[@]}"
+  ) > "$dir/stdout" 2> "$dir/stderr"
   local rc=$? err="" out=""
   IFS= read -r -d '' err < "$dir/stderr"
   IFS= read -r -d '' -n 200 out < "$dir/stdout"
@@ -186,6 +202,25 @@ edited("no_critic.json", lambda k: k.pop("critic"))
 edited("bad_version.json", lambda k: k.__setitem__("version", 99))
 edited("bad_mass.json", lambda k: k["parameters"].__setitem__("m", -1.0))
 edited("window_radius_huge.json", lambda k: k["critic"].__setitem__("window_radius", 2**30))
+edited("seed_negative.json", lambda k: k.__setitem__("seed", -1))
+edited("seed_fraction.json", lambda k: k.__setitem__("seed", 1.5))
+edited("seed_too_large.json", lambda k: k.__setitem__("seed", 2**64))
+def grid(counts, rows):
+    def change(k):
+        for a, c in zip(k["critic"]["axes"], counts):
+            a["count"] = c
+        k["critic"]["weights"] = [[0.5] for _ in range(rows)]
+    return change
+# 49 million bases (under the limit) with 16 one-number rows: 6.3 GB of weights if the network
+# were built before the rows are checked.
+edited("grid_huge.json", grid([7000, 7000], 16))
+edited("grid_over_limit.json", grid([100000, 100000], 1))
+edited("grid_overflow.json", grid([2**31 - 1, 2**31 - 1], 1))
+def setting(name, value):
+    return lambda k: k["settings"].__setitem__(name, value)
+edited("dt_tiny.json", setting("dt", 1e-300))
+edited("dt_fine.json", setting("dt", 1e-9))
+edited("kappa_huge.json", setting("kappa", 1e300))
 EOF
 }
 
@@ -222,7 +257,21 @@ no_critic.json no_critic\.json.*critic
 bad_version.json bad_version\.json.*version
 bad_mass.json bad_mass\.json.*(parameter m|m = -1)
 window_radius_huge.json window_radius_huge\.json
+seed_negative.json seed_negative\.json.*seed
+seed_fraction.json seed_fraction\.json.*seed
+seed_too_large.json seed_too_large\.json.*seed
+grid_over_limit.json grid_over_limit\.json.*grid too large
+grid_overflow.json grid_overflow\.json.*grid too large
+dt_tiny.json dt_tiny\.json.*dt.*steps
+dt_fine.json dt_fine\.json.*dt.*steps
+kappa_huge.json kappa_huge\.json.*kappa
 EOF
+  # Not even briefly: at most 1 GB for a file of a few kB.
+  memory_limit_mb=1024
+  local args=() a
+  for a in "$@"; do args+=("${a//@FILE@/$F/grid_huge.json}"); done
+  expect_error "grid_huge\.json.*weight row 0 must hold 49000000" "$prog" "${args[@]}"
+  memory_limit_mb=""
 }
 
 # ---- the programs ----
@@ -252,6 +301,7 @@ swing_up_common() {
   expect_error "--out|folder" $p --controllers 1 --trials 1 --quiet --out ""
   bad_numbers integer+ --trials $p --out @OUT@ --controllers 1 --threads 1 --quiet
   bad_numbers integer --controllers $p --out @OUT@ --trials 1 --threads 1 --quiet
+  expect_error "--controllers" $p --out @OUT@ --trials 1 --threads 1 --quiet --controllers 99999999
   expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads -1
   expect_error "--threads" $p --out @OUT@ --controllers 1 --trials 1 --quiet --threads abc
   expect_error "--seed" $p "${base[@]}" --seed abc
@@ -290,6 +340,8 @@ test_evaluate() {
   expect_error "--controller|''|file|read" $p --controller "" --trace @OUT@/trace.csv
   bad_numbers number --duration $p "${base[@]}"
   expect_error "--duration" $p "${base[@]}" --duration ""
+  expect_error "--duration.*steps" $p "${base[@]}" --duration 1e300
+  expect_error "--duration.*steps" $p "${base[@]}" --duration 1e9
   expect_error "--theta0" $p "${base[@]}" --theta0 abc
   expect_error "--theta0" $p "${base[@]}" --theta0 nan
   expect_error "--theta0" $p "${base[@]}" --theta0 inf
@@ -316,6 +368,8 @@ test_robustness_search() {
   expect_error "--param|''|parameter" $p --search max-param --controller "$REAL" --param "" "${small[@]}"
   bad_numbers number --xtol $p "${mp[@]}"
   bad_numbers number --grid-step $p "${mp[@]}"
+  expect_error "--grid-step.*points" $p "${mp[@]}" --grid-step 1e-300
+  expect_error "--grid-step.*points" $p "${mp[@]}" --grid-step 1e-9
   bad_numbers integer --max-evaluations $p --search max-param --controller "$REAL" --param m --global-evaluations 1
   bad_numbers integer --global-evaluations $p --search max-param --controller "$REAL" --param m --max-evaluations 2
   expect_error "--lower" $p "${mp[@]}" --lower abc
@@ -338,6 +392,7 @@ test_robustness_search() {
   bad_numbers integer --trials $p --search min-gamma --controllers 1 --required 1 --threads 1 --quiet --out @OUT@
   bad_numbers integer --required $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@
   expect_error "--required" $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@ --required 2
+  expect_error "--controllers" $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --out @OUT@ --controllers 99999999
   bad_numbers number --gamma-lo $p "${mg[@]}"
   bad_numbers number --gamma-hi $p "${mg[@]}"
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1

@@ -5,6 +5,8 @@
 /// The reader checks every field and rejects a file for another task, or a truncated or corrupt
 /// one, with a one-line std::invalid_argument.
 
+#include <algorithm>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -16,6 +18,36 @@ namespace rrl::io {
 
 inline constexpr const char* kControllerFormat = "rrl-controller";
 inline constexpr int kControllerVersion = 1;
+/// The most steps a trial of a loaded controller may take (the learner counts them in an int):
+/// 10 million, 2e5 s at the paper's dt = 0.02 s.
+inline constexpr long kMaxTrialSteps = 10'000'000;
+
+/// The longest eligibility trace a controller file may ask for, in steps: κ ≤ 1e6 dt (the
+/// paper's is κ = 0.1 s = 5 steps). The trace decays by λ = 1 - dt/κ per step (trace.h): for
+/// κ/dt beyond ~1e15 λ rounds to 1, and well before that its fold interval overflows an int.
+inline constexpr long kMaxKappaSteps = 1'000'000;
+
+/// Throws std::invalid_argument("<where>: ...") unless a trial of `duration` seconds takes at
+/// most kMaxTrialSteps steps of `dt`.
+inline void check_trial_steps(double duration, double dt, const std::string& where) {
+  if (duration / dt <= static_cast<double>(kMaxTrialSteps)) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "a trial of %g s takes more than %ld steps of dt = %g s",
+                duration, kMaxTrialSteps, dt);
+  bad(where, text);
+}
+
+/// The checks of loaded settings beyond LearnerSettings::validate(): the step counts of the
+/// task's trials and the length of the eligibility trace (both counted in int by the learner).
+template <class Task>
+void check_step_counts(const Task& task, const LearnerSettings& s, const std::string& where) {
+  check_trial_steps(std::max(task.trial_duration, task.terminal_duration), s.dt, where + ".dt");
+  if (s.kappa <= static_cast<double>(kMaxKappaSteps) * s.dt) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "\"kappa\" = %g s is more than %ld steps of dt = %g s", s.kappa,
+                kMaxKappaSteps, s.dt);
+  bad(where, text);
+}
 
 template <class Task>
 json controller_to_json(const NGnetLearner<Task>& learner, std::uint64_t seed) {
@@ -82,8 +114,11 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
     from_json_checked(dc[i], &task.disturbance_cost[i], where + ".disturbance_cost");
   const LearnerSettings settings =
       settings_from_json(member(j, "settings", where), where + ".settings");
+  check_step_counts(task, settings, where + ".settings");
+  // A seed is an unsigned 64-bit integer: -1 must not wrap to 2^64 - 1 (the parser keeps
+  // non-negative integers unsigned, negative ones signed, too large ones as doubles).
   const json& seed_json = member(j, "seed", where);
-  if (!seed_json.is_number_unsigned() && !seed_json.is_number_integer()) bad(where, "bad \"seed\"");
+  if (!seed_json.is_number_unsigned()) bad(where, "\"seed\" must be an integer >= 0");
   auto optional_net = [&](const char* key) -> std::optional<NGnet> {
     const json& v = member(j, key, where);
     if (v.is_null()) return std::nullopt;

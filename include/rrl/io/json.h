@@ -66,6 +66,10 @@ inline bool boolean(const json& j, const char* key, const std::string& where) {
 }
 
 // ---- NGnet ----
+/// The largest NGnet a file may describe, in bases (the product of the axis counts; the
+/// cart-pole's is 21,609): its weights take 400 MB per output.
+inline constexpr long long kMaxNGnetBases = 50'000'000;
+
 inline json to_json(const NGnet& net) {
   json axes = json::array();
   for (const Axis& a : net.axes())
@@ -92,18 +96,25 @@ inline NGnet ngnet_from_json(const json& j, const std::string& where) {
     axes.push_back(a);
   }
   if (axes.size() > static_cast<size_t>(NGnet::kMaxDims)) bad(where, "too many axes");
-  double bases = 1;
-  for (const Axis& a : axes) bases *= a.count;
-  if (bases > 5e7) bad(where, "grid too large");
+  // The number of bases, overflow-safe (every count is in [1, 2^31)), checked against the limit
+  // and against every stored row before the network (rows × bases weights) is allocated: a file
+  // of a few bytes must not make the reader allocate gigabytes.
+  long long bases = 1;
+  for (const Axis& a : axes) {
+    if (a.count > kMaxNGnetBases / bases)
+      bad(where, "grid too large (more than " + std::to_string(kMaxNGnetBases) + " bases)");
+    bases *= a.count;
+  }
   const int radius = integer(j, "window_radius", where);
   if (radius < 0 || radius > 10000) bad(where, "\"window_radius\" must be between 0 and 10000");
   const json& w = member(j, "weights", where);
   if (!w.is_array() || w.empty()) bad(where, "\"weights\" must be a non-empty array of rows");
+  for (size_t o = 0; o < w.size(); ++o)
+    if (!w[o].is_array() || w[o].size() != static_cast<size_t>(bases))
+      bad(where, "weight row " + std::to_string(o) + " must hold " + std::to_string(bases) +
+                     " numbers (the product of the axis counts)");
   NGnet net(axes, static_cast<int>(w.size()), radius);
   for (size_t o = 0; o < w.size(); ++o) {
-    if (!w[o].is_array() || static_cast<int>(w[o].size()) != net.size())
-      bad(where, "weight row " + std::to_string(o) + " must hold " + std::to_string(net.size()) +
-                     " numbers");
     for (int k = 0; k < net.size(); ++k) {
       if (!w[o][k].is_number()) bad(where, "weights must be numbers");
       const double v = w[o][k].get<double>();

@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,13 +43,33 @@ BoundarySearchResult max_parameter(const NGnetLearner<Task>& controller, const s
                          options);
 }
 
+/// The most points a grid scan may have (each is a greedy trial).
+inline constexpr int kMaxGridPoints = 100'000;
+
+/// The number of grid points lower, lower + step, ... <= upper; throws std::invalid_argument
+/// unless lower <= upper, step > 0 and the number is at most kMaxGridPoints (checked in double,
+/// before any conversion to int).
+inline int grid_points(double lower, double upper, double step) {
+  if (!(std::isfinite(lower) && std::isfinite(upper) && lower <= upper))
+    throw std::invalid_argument("grid needs finite lower <= upper");
+  if (!(std::isfinite(step) && step > 0)) throw std::invalid_argument("grid step must be > 0");
+  const double intervals = std::floor((upper - lower) / step + 1e-9);
+  if (!(intervals < kMaxGridPoints)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "a grid from %g to %g in steps of %g has more than %d points",
+                  lower, upper, step, kMaxGridPoints);
+    throw std::invalid_argument(text);
+  }
+  return static_cast<int>(intervals) + 1;
+}
+
 /// The same by a scan of every `step` from lower to upper: the largest passing grid value.
 template <class Task>
 BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
                                         const std::string& name, double theta0, double lower,
                                         double upper, double step) {
   BoundarySearchResult r;
-  const int points = static_cast<int>(std::floor((upper - lower) / step + 1e-9)) + 1;
+  const int points = grid_points(lower, upper, step);
   for (int i = 0; i < points; ++i) {
     const double v = lower + i * step;
     const bool passed = test_controller(controller, name, v, theta0).passed;

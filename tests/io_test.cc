@@ -1,0 +1,131 @@
+// Result files (rrl/io/files.h): written whole or not at all, replacing an existing file, leaving
+// nothing else in the folder; and the NGnet reader's size checks come before any allocation.
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rrl/io/files.h"
+#include "rrl/io/json.h"
+
+namespace rrl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ResultFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "rrl_io_test.XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // Every entry of the folder, hidden ones included.
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  fs::path dir_;
+};
+
+TEST_F(ResultFiles, WritesAFreshFileAndNothingElse) {
+  const std::string path = (dir_ / "a.json").string();
+  write_file_atomically(path, "{\"x\": 1}\n");
+  EXPECT_EQ(read_file(path), "{\"x\": 1}\n");
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.json"});
+}
+
+TEST_F(ResultFiles, ReplacesAnExistingFileWhole) {
+  const std::string path = (dir_ / "a.csv").string();
+  write_file_atomically(path, std::string(100000, 'x'));
+  write_file_atomically(path, "short\n");
+  EXPECT_EQ(read_file(path), "short\n");
+  write_file_atomically(path, "");
+  EXPECT_EQ(read_file(path), "");
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.csv"});
+}
+
+TEST_F(ResultFiles, FailsWithTheNameForAMissingFolderAndLeavesNothing) {
+  const std::string path = (dir_ / "missing" / "a.json").string();
+  try {
+    write_file_atomically(path, "x");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(ResultFiles, BareNamesGoToTheWorkingFolder) {
+  const fs::path before = fs::current_path();
+  fs::current_path(dir_);
+  write_file_atomically("b.txt", "b");
+  write_file_atomically("b.txt", "bb");
+  fs::current_path(before);
+  EXPECT_EQ(read_file((dir_ / "b.txt").string()), "bb");
+  EXPECT_EQ(entries(), std::vector<std::string>{"b.txt"});
+}
+
+// Peak resident memory of this process so far [MB].
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kB on Linux
+}
+
+// A network of 49 million bases with short weight rows is rejected by the row check, before the
+// 2 × 49e6 weights (784 MB, zero-filled) would be allocated; counts whose product overflows are
+// too large. kAllowedGrowthMb: far below the 784 MB the weights would take, far above what
+// parsing a few rows needs.
+TEST(NGnetReader, ChecksRowLengthsBeforeAllocating) {
+  constexpr double kAllowedGrowthMb = 200;
+  const double rss_before = peak_rss_mb();
+  io::json j = {{"axes",
+                 {{{"lo", 0.0}, {"hi", 1.0}, {"count", 7000}, {"periodic", false}},
+                  {{"lo", 0.0}, {"hi", 1.0}, {"count", 7000}, {"periodic", false}}}},
+                {"window_radius", 4},
+                {"weights", io::json::array()}};
+  for (int o = 0; o < 2; ++o) j["weights"].push_back({0.5});
+  try {
+    io::ngnet_from_json(j, "net");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("weight row 0 must hold 49000000"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(peak_rss_mb() - rss_before, kAllowedGrowthMb) << "the reader allocated the weights";
+  for (int count : {2147483647, 100000}) {
+    j["axes"][0]["count"] = count;
+    j["axes"][1]["count"] = count;
+    try {
+      io::ngnet_from_json(j, "net");
+      FAIL() << "accepted " << count;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("grid too large"), std::string::npos) << e.what();
+    }
+  }
+  // The limit itself: exactly kMaxNGnetBases bases pass the size check (and fail on the rows).
+  j["axes"][0]["count"] = 5000;
+  j["axes"][1]["count"] = 10000;
+  ASSERT_EQ(5000LL * 10000, io::kMaxNGnetBases);
+  try {
+    io::ngnet_from_json(j, "net");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("weight row 0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rrl
