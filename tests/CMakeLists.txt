@@ -43,6 +43,20 @@ if(RRL_BUILD_EXPERIMENTS)
   endforeach()
 endif()
 
+# Interrupting a learning run: SIGINT/SIGTERM keep the finished controllers and say so, SIGKILL
+# leaves only complete files (tests/interrupt_test.sh).
+if(RRL_BUILD_EXPERIMENTS)
+  foreach(entry Sigint:sigint Sigterm:sigterm Sigkill:sigkill)
+    string(REPLACE ":" ";" entry "${entry}")
+    list(GET entry 0 test_name)
+    list(GET entry 1 which)
+    add_test(NAME Interrupt.${test_name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh ${CMAKE_BINARY_DIR}/bin
+                     ${which})
+    set_tests_properties(Interrupt.${test_name} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()
+
 # examples/own_plant (docs/TUTORIAL.md): a plant and task defined outside the library, built
 # against an installed copy; learns robust (γ = 0.5) and standard value-gradient controllers
 # (seeds 1-3, 200 trials) and searches the largest mass each swings up. --expect-robust-wins makes

@@ -1,7 +1,9 @@
 #pragma once
 /// \file
-/// Writing result files so that a reader never sees half of one: every file is written to a
-/// temporary name in the same folder and renamed over the target (rename is atomic on POSIX).
+/// Writing result files so that a reader never sees half of one, even after SIGKILL: on Linux
+/// the content is written to an unnamed file in the target's folder (O_TMPFILE) that is linked
+/// under its name only once complete and on disk; elsewhere it is written to a hidden temporary
+/// name (.NAME.tmp.PID) in the same folder and renamed over the target (atomic on POSIX).
 
 #include <string>
 
