@@ -13,8 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "rrl/io/controller.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
+#include "rrl/task/pendulum_swing_up.h"
 
 namespace rrl {
 namespace {
@@ -124,6 +126,31 @@ TEST(NGnetReader, ChecksRowLengthsBeforeAllocating) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("weight row 0"), std::string::npos) << e.what();
+  }
+}
+
+// Found by scripts/fuzz.sh: a controller file whose critic weights are huge (but finite) is
+// valid, and a greedy trial with it drives the state to ~1e13 within a step. The trial must end
+// (failed, or with a DivergenceError) without undefined behaviour: the NGnet must not convert
+// the far-away input to an int that cannot hold it (ngnet.h, axis_activations). In a Release
+// build this passes either way; under UBSan (scripts/sanitize.sh) it fails while the NGnet does.
+TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
+  PendulumSwingUp task;
+  task.set_gamma(PendulumSwingUp::paper_gamma(Scheme::kValueGradientRobust));
+  auto learner =
+      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust), 1);
+  LearnedController<PendulumSwingUp> record;
+  learn_trials(learner, 3, &record);  // a model with a non-zero input gain
+  io::json file = io::controller_to_json(learner, 1);
+  auto& weights = file["critic"]["weights"][0];
+  for (size_t k = 0; k < weights.size(); ++k) weights[k] = (k % 2 ? 1.0 : -1.0) * 2.1e18;
+  auto loaded = io::controller_from_json<PendulumSwingUp>(file, "huge-weights");
+  loaded.task().trial_duration = 0.2;
+  try {
+    const TrialResult r =
+        loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), Mode::kGreedy);
+    EXPECT_TRUE(r.failed);
+  } catch (const DivergenceError&) {
   }
 }
 
