@@ -2,6 +2,8 @@
 # The test suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer in ./build-sanitize
 # (RelWithDebInfo, so reports carry file:line). Any sanitizer report fails the test it occurs in.
 # Run scripts/setup.sh (or scripts/test.sh) first: it installs the Debian packages this needs.
+# Every test of the suite runs here, the long learning ones included: on a 2-core machine the
+# sanitized build takes about 16 min and the sanitized suite about 4 min (.ci/run runs this).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
