@@ -37,9 +37,8 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& s
                                       int window_radius = kDefaultWindowRadius) {
   using Plant = typename Task::Plant;
   task.validate();
-  // Before the Learner is built: its constructor derives the trace decay 1 - dt/κ and the
-  // noise filters from the settings before it validates them (a κ of 0 made the trace convert
-  // NaN to int, undefined behaviour found by UBSan).
+  // Before the networks are built (the Learner validates them again, before it derives the
+  // trace decay 1 - dt/κ and the noise filters from them).
   settings.validate();
   NGnet critic(Task::value_grid(), 1, window_radius);
   std::optional<NGnet> actor, disturber, model;
