@@ -174,6 +174,7 @@ int table1(const Options& o) {
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());
     rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {
+      if (!learned[k].divergence.empty()) return;  // learned nothing usable: 0 kg, flagged
       BoundarySearchOptions s;
       s.lower = task.plant.m;
       s.upper = 10 * task.plant.m;
@@ -188,9 +189,11 @@ int table1(const Options& o) {
     for (double m : masses) mean += m / masses.size();
     for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
     json per = json::array();
-    for (size_t k = 0; k < masses.size(); ++k)
+    for (size_t k = 0; k < masses.size(); ++k) {
       per.push_back(
           {{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
+      if (!learned[k].divergence.empty()) per.back()["diverged"] = learned[k].divergence;
+    }
     rows.push_back({{"gamma", rrl::io::inf_or_number(gamma)},
                     {"scheme", rrl::scheme_name(scheme)},
                     {"mean_max_m", mean},

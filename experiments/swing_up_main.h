@@ -146,11 +146,19 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   auto controllers = learn_controllers(
       task, settings, o.trials, o.controllers, o.seed, threads, [&](int, int) { progress.tick(); },
       kDefaultWindowRadius, &stop_requested());
-  // Interrupted: keep the controllers that finished all their trials, and say so.
-  std::vector<int> finished;
-  for (int k = 0; k < o.controllers; ++k)
-    if (controllers[k].complete) finished.push_back(k);
-  const bool interrupted = static_cast<int>(finished.size()) < o.controllers;
+  // Interrupted: keep the controllers that finished all their trials, and say so. A controller
+  // whose learning diverged is reported (summary "diverged", a line on stderr) and left out of
+  // the learning curves, the means and the controller files.
+  std::vector<int> finished, diverged;
+  bool interrupted = false;
+  for (int k = 0; k < o.controllers; ++k) {
+    if (controllers[k].complete)
+      finished.push_back(k);
+    else if (!controllers[k].divergence.empty())
+      diverged.push_back(k);
+    else
+      interrupted = true;
+  }
 
   nlohmann::json summary;
   summary["program"] = program;
@@ -195,6 +203,13 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   const double mean_last = finished.empty() ? 0.0 : sum_last / finished.size();
   summary["mean_t_up_last_100"] = mean_last;
   summary["per_controller"] = per;
+  nlohmann::json gone = nlohmann::json::array();
+  for (int k : diverged)
+    gone.push_back({{"index", k},
+                    {"seed", controllers[k].seed},
+                    {"trials_learned", controllers[k].t_up.size()},
+                    {"message", controllers[k].divergence}});
+  summary["diverged"] = gone;
   summary["interrupted"] = interrupted;
   // Everything is computed before anything is written; each file is written atomically.
   for (int k : finished)
@@ -203,16 +218,27 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
         io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
   if (!finished.empty()) {
     write_file_atomically(o.out + "/learning_curves.csv", csv);
-    if (!interrupted) extra(controllers, o.out);
-    write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+    if (!interrupted) {
+      std::vector<LearnedController<Task>> kept;  // the task's own files use these
+      for (int k : finished) kept.push_back(std::move(controllers[k]));
+      extra(kept, o.out);
+    }
   }
+  if (!finished.empty() || !interrupted)
+    write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+  for (int k : diverged)
+    std::fprintf(stderr, "%s: controller %d (seed %llu) diverged and is left out: %s\n",
+                 program.c_str(), k, static_cast<unsigned long long>(controllers[k].seed),
+                 controllers[k].divergence.c_str());
   if (interrupted) {
     std::fprintf(stderr, "%s: interrupted: kept the %zu of %d controllers that finished, in %s\n",
                  program.c_str(), finished.size(), o.controllers, o.out.c_str());
     return kInterrupted;
   }
-  std::printf("%s %s: mean t_up over the last 100 trials %.2f s (%d controllers, %d trials)\n",
-              program.c_str(), o.scheme.c_str(), mean_last, o.controllers, o.trials);
+  std::printf("%s %s: mean t_up over the last 100 trials %.2f s (%zu of %d controllers, %d "
+              "trials%s)\n",
+              program.c_str(), o.scheme.c_str(), mean_last, finished.size(), o.controllers,
+              o.trials, diverged.empty() ? "" : "; the others diverged");
   return 0;
 }
 

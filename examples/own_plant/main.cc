@@ -337,6 +337,8 @@ std::vector<Row> learn_and_search(const LinkageSwingUp& nominal, rrl::Scheme sch
                                      : rrl::InputGain::kLearnedModel;  // the model's (D.9)
   const auto learned =
       rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed, o.threads);
+  for (const auto& c : learned)  // a diverged learner has no usable controller to test
+    if (!c.divergence.empty()) throw rrl::DivergenceError(c.divergence);
 
   std::vector<Row> rows(learned.size());
   rrl::parallel_for(static_cast<int>(learned.size()), o.threads, [&](int k) {

@@ -15,6 +15,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -59,22 +60,34 @@ struct LearnedController {
   std::uint64_t seed = 0;
   std::vector<double> t_up;  ///< t_up of every learning trial [s]
   std::vector<bool> failed;  ///< whether each trial ended by failure
-  bool complete = false;     ///< all trials ran (false when stopped early)
+  bool complete = false;     ///< all trials ran (false when stopped early or diverged)
+  /// The DivergenceError message when learning diverged (empty otherwise). The learning curve
+  /// then holds the trials before the one that diverged, and the weights are unusable.
+  std::string divergence;
   std::optional<NGnetLearner<Task>> learner;
 };
 
 /// Runs `trials` learning trials from the task's initial-state distribution.
 /// `on_trial(trial)` is called after each one (from the learning thread).
-/// Stops early, leaving out->complete false, when `*stop` becomes true.
+/// Stops early, leaving out->complete false, when `*stop` becomes true. A trial that diverges
+/// (DivergenceError) ends the run too: its message goes to out->divergence, and the other
+/// controllers of learn_controllers go on (a learner that diverges is a result, not an error).
 template <class Task>
 void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Task>* out,
                   const std::function<void(int)>& on_trial = {},
                   const std::atomic<bool>* stop = nullptr) {
   out->complete = false;
+  out->divergence.clear();
   for (int t = 0; t < trials; ++t) {
     if (stop && stop->load()) return;
     const auto x0 = learner.task().initial_state(learner.rng());
-    const TrialResult r = learner.run_trial(x0, Mode::kLearn, t);
+    TrialResult r;
+    try {
+      r = learner.run_trial(x0, Mode::kLearn, t);
+    } catch (const DivergenceError& e) {
+      out->divergence = e.what();
+      return;
+    }
     out->t_up.push_back(r.t_up);
     out->failed.push_back(r.failed);
     if (on_trial) on_trial(t);

@@ -108,11 +108,8 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
   parallel_for(a.controllers, a.threads, [&](int k) {
     auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
     LearnedController<Task> record;
-    try {
-      learn_trials(learner, a.trials, &record);
-    } catch (const DivergenceError&) {
-      return;  // diverged: not acquired
-    }
+    learn_trials(learner, a.trials, &record);
+    if (!record.divergence.empty()) return;  // diverged: not acquired
     const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
     success[k] = r.t_up > task.success_time;
   });
