@@ -270,6 +270,9 @@ def learning_stats(folder):
         "first_above_smoothed": first_above(trials, smooth(mean)),
         "first_above_raw": first_above(trials, mean),
         "failures": [int(c.get("failures", 0)) for c in s["per_controller"]],
+        # learners whose learning diverged: left out of the curves and the means above
+        "diverged": [{"seed": int(d["seed"]), "trials_learned": int(d["trials_learned"])}
+                     for d in s.get("diverged", [])],
     }
 
 

@@ -589,6 +589,12 @@ def pendulum_notes(exp_dir):
                      "comparable with the paper.")
     quick = trials < 1000
     weak = [] if quick else [x for x in PENDULUM_SCHEMES if f4[x]["mean_last_100"] < 15.0]
+    for x in PENDULUM_SCHEMES:
+        for d in f4[x].get("diverged", []):
+            diffs.append(f"{PENDULUM_NAMES[x]}: the learner of seed {d['seed']} diverged (the "
+                         f"state or the weights blew up) after {d['trials_learned']} trials; "
+                         "it is left out of the curves and the means, which are over the "
+                         f"other {f4[x]['controllers']} controllers.")
     for x in weak:
         per = f4[x]["per_controller_last_100"]
         good = sum(1 for v in per if v >= 15.0)
