@@ -228,5 +228,29 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
   }
 }
 
+TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
+  // learn_controllers does not throw for a learner that diverges: it records the message and
+  // stops that learner (complete = false); a learner that does not diverge finishes.
+  PendulumSwingUp task;
+  task.set_gamma(std::numeric_limits<double>::infinity());
+  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  s.input_gain = InputGain::kExact;
+  s.eta = 1e9;
+  std::vector<LearnedController<PendulumSwingUp>> out;
+  ASSERT_NO_THROW(out = learn_controllers(task, s, 20, 2, 1, 2));
+  for (const auto& c : out) {
+    EXPECT_FALSE(c.complete);
+    EXPECT_NE(c.divergence.find("trial "), std::string::npos) << c.divergence;
+    EXPECT_LT(c.t_up.size(), 20u);
+  }
+  s.eta = 10.0;
+  out = learn_controllers(task, s, 3, 2, 1, 2);
+  for (const auto& c : out) {
+    EXPECT_TRUE(c.complete);
+    EXPECT_TRUE(c.divergence.empty());
+    EXPECT_EQ(c.t_up.size(), 3u);
+  }
+}
+
 }  // namespace
 }  // namespace rrl
