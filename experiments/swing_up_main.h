@@ -74,6 +74,7 @@ struct SwingUpOptions {
   bool quiet = false;
   bool greedy_cost = false;
   std::vector<std::string> set;
+  std::vector<std::string> setting;
 };
 
 inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
@@ -91,6 +92,9 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--input-gain", o.input_gain, "value-gradient input gain: model (D.9) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
+  app.add_option("--setting", o.setting,
+                 "learner setting NAME=VALUE instead of the paper's (repeatable; numeric settings "
+                 "of summary.json \"settings\", e.g. eta=100)");
   app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   app.add_flag(
@@ -119,6 +123,37 @@ void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
   }
 }
 
+/// Applies NAME=VALUE assignments to the numeric learner settings (those of io::to_json, e.g.
+/// eta, tau, kappa, sigma_u); the result is validated. std::invalid_argument on a bad one.
+inline LearnerSettings apply_settings(const LearnerSettings& settings,
+                                      const std::vector<std::string>& assignments) {
+  nlohmann::json j = io::to_json(settings);
+  for (const std::string& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--setting expects NAME=VALUE, got '" + a + "'");
+    const std::string name = a.substr(0, eq), text = a.substr(eq + 1);
+    if (!j.contains(name) || !j[name].is_number()) {
+      std::string known;
+      for (auto it = j.begin(); it != j.end(); ++it)
+        if (it->is_number()) known += (known.empty() ? "" : ", ") + it.key();
+      throw std::invalid_argument("--setting: unknown numeric setting '" + name +
+                                  "' (known: " + known + ")");
+    }
+    double value = 0.0;
+    size_t used = 0;
+    try {
+      value = std::stod(text, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value))
+      throw std::invalid_argument("--setting " + name + ": '" + text + "' is not a finite number");
+    j[name] = value;
+  }
+  return io::settings_from_json(j, "--setting");  // validates
+}
+
 /// Learns and writes everything; `extra(controllers, out)` may add task-specific files.
 template <class Task, class Extra>
 int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
@@ -137,6 +172,7 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   LearnerSettings settings = Task::paper_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   settings.charge_noise = !o.greedy_cost;
+  settings = apply_settings(settings, o.setting);
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -235,10 +271,11 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
                  program.c_str(), finished.size(), o.controllers, o.out.c_str());
     return kInterrupted;
   }
-  std::printf("%s %s: mean t_up over the last 100 trials %.2f s (%zu of %d controllers, %d "
-              "trials%s)\n",
-              program.c_str(), o.scheme.c_str(), mean_last, finished.size(), o.controllers,
-              o.trials, diverged.empty() ? "" : "; the others diverged");
+  std::printf(
+      "%s %s: mean t_up over the last 100 trials %.2f s (%zu of %d controllers, %d "
+      "trials%s)\n",
+      program.c_str(), o.scheme.c_str(), mean_last, finished.size(), o.controllers, o.trials,
+      diverged.empty() ? "" : "; the others diverged");
   return 0;
 }
 

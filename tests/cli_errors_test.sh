@@ -310,6 +310,13 @@ swing_up_common() {
   expect_error "--scheme" $p "${base[@]}" --scheme ""
   expect_error "--input-gain" $p "${base[@]}" --input-gain bogus
   bad_sets "$mass" l $p "${base[@]}"
+  expect_error "--setting.*unknown.*bogus" $p "${base[@]}" --setting bogus=1
+  expect_error "--setting.*unknown.*scheme" $p "${base[@]}" --setting scheme=1
+  expect_error "--setting.*NAME=VALUE" $p "${base[@]}" --setting eta
+  expect_error "--setting eta.*not a finite" $p "${base[@]}" --setting eta=abc
+  expect_error "--setting eta.*not a finite" $p "${base[@]}" --setting eta=inf
+  expect_error "kappa" $p "${base[@]}" --setting kappa=0
+  expect_error "eta" $p "${base[@]}" --setting eta=-1
 }
 
 test_pendulum_swingup() {
