@@ -102,24 +102,36 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
       "value gradient: charge the reward for the greedy actions, not their exploration noise");
 }
 
+/// One NAME=VALUE assignment of option `flag` (e.g. "--set").
+struct Assignment {
+  std::string name, text;
+};
+inline Assignment split_assignment(const std::string& s, const std::string& flag) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument(flag + " expects NAME=VALUE, got '" + s + "'");
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+/// The assignment's value; std::invalid_argument unless it is one whole finite number.
+inline double assignment_value(const Assignment& a, const std::string& flag) {
+  double value = 0.0;
+  size_t used = 0;
+  try {
+    value = std::stod(a.text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != a.text.size() || !std::isfinite(value))
+    throw std::invalid_argument(flag + " " + a.name + ": '" + a.text + "' is not a finite number");
+  return value;
+}
+
 /// Applies NAME=VALUE assignments to a plant (std::invalid_argument on a bad one).
 template <class Plant>
 void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
   for (const std::string& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("--set expects NAME=VALUE, got '" + s + "'");
-    const std::string name = s.substr(0, eq), text = s.substr(eq + 1);
-    double value = 0.0;
-    size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(value))
-      throw std::invalid_argument("--set " + name + ": '" + text + "' is not a finite number");
-    set_parameter(plant, name, value);
+    const Assignment a = split_assignment(s, "--set");
+    set_parameter(plant, a.name, assignment_value(a, "--set"));
   }
 }
 
@@ -128,28 +140,16 @@ void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
 inline LearnerSettings apply_settings(const LearnerSettings& settings,
                                       const std::vector<std::string>& assignments) {
   nlohmann::json j = io::to_json(settings);
-  for (const std::string& a : assignments) {
-    const auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("--setting expects NAME=VALUE, got '" + a + "'");
-    const std::string name = a.substr(0, eq), text = a.substr(eq + 1);
-    if (!j.contains(name) || !j[name].is_number()) {
+  for (const std::string& s : assignments) {
+    const Assignment a = split_assignment(s, "--setting");
+    if (!j.contains(a.name) || !j[a.name].is_number()) {
       std::string known;
       for (auto it = j.begin(); it != j.end(); ++it)
         if (it->is_number()) known += (known.empty() ? "" : ", ") + it.key();
-      throw std::invalid_argument("--setting: unknown numeric setting '" + name +
+      throw std::invalid_argument("--setting: unknown numeric setting '" + a.name +
                                   "' (known: " + known + ")");
     }
-    double value = 0.0;
-    size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(value))
-      throw std::invalid_argument("--setting " + name + ": '" + text + "' is not a finite number");
-    j[name] = value;
+    j[a.name] = assignment_value(a, "--setting");
   }
   return io::settings_from_json(j, "--setting");  // validates
 }

@@ -94,20 +94,18 @@ class NGnet {
       axes_[d].validate();
       const Axis& ax = axes_[d];
       Geometry g;
-      g.lo = ax.lo;
       g.center0 = ax.center(0);
       g.sigma = ax.spacing();
       g.inv_sigma = 1.0 / g.sigma;
       g.period = ax.hi - ax.lo;
       g.inv_period = 1.0 / g.period;
-      g.count = ax.count;
       g.inv_count = 1.0 / ax.count;
       g.len = window_length(d);
       g.image_shift = 0.5 - (g.len - 1) / (2.0 * ax.count);
       geometry_[d] = g;
       stride_[d] = size_;
       size_ *= axes_[d].count;
-      max_window_ = std::max(max_window_, window_length(d));
+      max_window_ = std::max(max_window_, g.len);
     }
     weights_ = Eigen::MatrixXd::Zero(outputs_, size_);
   }
@@ -346,10 +344,10 @@ class NGnet {
     // distances are consecutive: z_j = z_0 - j (in units of σ).
     // The grid position is reduced (periodic) or clamped (otherwise) in double before the cast,
     // so that a huge x cannot overflow the int.
-    double position = std::floor((scalar_value(x) - geo.lo) * inv_sigma + 0.5);
+    double position = std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5);
     if (ax.periodic)
-      position = std::clamp(position - geo.count * std::floor(position * geo.inv_count), 0.0,
-                            geo.count - 1.0);  // [0, count), also when rounding is coarse
+      position = std::clamp(position - ax.count * std::floor(position * geo.inv_count), 0.0,
+                            ax.count - 1.0);  // [0, count), also when rounding is coarse
     else
       position = std::clamp(position, -1.0, static_cast<double>(ax.count));
     const int nearest = static_cast<int>(position);
@@ -395,7 +393,8 @@ class NGnet {
     else
       a_near = exp(z_near2 - zn * zn);
     beta[n_near] = a_near;
-    const bool forward = n_near<len - 1, backward = n_near> 0;
+    const bool forward = n_near < len - 1;
+    const bool backward = n_near > 0;
     T rho = forward ? exp(2.0 * zn - 1.0) : T(0.0);
     T rho_back =
         backward ? (forward ? kExpMinus2 * reciprocal_of(rho) : exp(-2.0 * zn - 1.0)) : T(0.0);
@@ -441,8 +440,8 @@ class NGnet {
   std::vector<Axis> axes_;
   // Per-axis constants of axis_activations.
   struct Geometry {
-    double lo, center0, sigma, inv_sigma, period, inv_period, inv_count, image_shift;
-    int count, len;
+    double center0, sigma, inv_sigma, period, inv_period, inv_count, image_shift;
+    int len;
   };
   std::vector<Geometry> geometry_;
   std::vector<int> stride_;

@@ -281,18 +281,15 @@ class Learner {
     for (int i = 0; i < m; ++i) in[n + i] = 0.0;
     model_->features(in, &chi_, true);
     chi_state_ = x;
-    double gain[n][m] = {};
+    Eigen::Matrix<double, n, m> gain = Eigen::Matrix<double, n, m>::Zero();
     const double* weights = model_->weights().data();  // n × K column-major
     for (int j = 0; j < chi_.active; ++j) {
       const double* g = &chi_.db[static_cast<size_t>(j) * (n + m) + n];
       const double* wk = weights + static_cast<size_t>(chi_.index[j]) * n;
       for (int o = 0; o < n; ++o)
-        for (int i = 0; i < m; ++i) gain[o][i] += wk[o] * g[i];
+        for (int i = 0; i < m; ++i) gain(o, i) += wk[o] * g[i];
     }
-    Eigen::Matrix<double, n, m> out;
-    for (int o = 0; o < n; ++o)
-      for (int i = 0; i < m; ++i) out(o, i) = gain[o][i];
-    return out;
+    return gain;
   }
 
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
@@ -457,9 +454,8 @@ class Learner {
   }
 
   // The control and disturbance at x, whose critic features are in phi_ and value gradient in
-  // grad_, with noise nu, nw
-  // (zero in greedy mode). `disturb`: whether the scheme's disturber acts. Fills gains_ with
-  // the plant's gains at x when the scheme needs them.
+  // grad_, with noise nu, nw (zero in greedy mode). `disturb`: whether the scheme's disturber
+  // acts. Fills gains_ with the plant's gains at x when the scheme needs them.
   void act(const State& x, bool disturb, Control* u, Disturbance* w,
            const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
     const bool robust = disturb && is_robust(s_.scheme);
@@ -532,11 +528,12 @@ class Learner {
     trace_.step(phi, s_.dt * s_.eta * td, critic_.weights());
   }
 
-  // V, and ∂V/∂x into grad unless it is null, with the weights as updated so far in this trial
-  // (rows = 1: contiguous). One pass: each effective weight is read once for both.
+  // V with the weights as updated so far in this trial (rows = 1: contiguous).
   double critic_value(const Features& f) const {
     return trace_.dot(critic_.weights().data(), f, f.b.data(), 1);
   }
+  // V, and ∂V/∂x into grad unless it is null, the same way. One pass: each effective weight is
+  // read once for both.
   double critic_at(const Features& f, double* grad) const {
     if (!grad) return critic_value(f);
     const double* folded = critic_.weights().data();
@@ -621,12 +618,11 @@ class Learner {
   // The actor's and disturber's features at the current state x (phi_ holds the critic's).
   const Features& actor_features() const { return actor_shares_ ? phi_ : psi_u_; }
   const Features& disturber_features() const { return disturber_shares_ ? phi_ : psi_w_; }
-  PlantJacobians<Plant> gains_;
-  double grad_[n] = {};  // ∂V/∂x at the current state (value gradient)
+  PlantJacobians<Plant> gains_;  // the plant's gains at the current state (value gradient)
+  double grad_[n] = {};          // ∂V/∂x at the current state (value gradient)
   State chi_state_ = State::Constant(std::numeric_limits<double>::quiet_NaN());
   Control u_greedy_ = Control::Zero();  // value gradient: the action without noise
-  Disturbance w_greedy_ =
-      Disturbance::Zero();  // the plant's gains at the current state (value gradient)
+  Disturbance w_greedy_ = Disturbance::Zero();
 };
 
 }  // namespace rrl

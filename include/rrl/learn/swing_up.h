@@ -38,9 +38,6 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& s
                                       int window_radius = kDefaultWindowRadius) {
   using Plant = typename Task::Plant;
   task.validate();
-  // Before the networks are built (the Learner validates them again, before it derives the
-  // trace decay 1 - dt/κ and the noise filters from them).
-  settings.validate();
   NGnet critic(Task::value_grid(), 1, window_radius);
   std::optional<NGnet> actor, disturber, model;
   if (!is_value_gradient(settings.scheme)) {
