@@ -1,6 +1,6 @@
-"""Shared helpers of the pendulum swing-up figures (Figs. 4-7 of Morimoto & Doya, 2005).
+"""Shared helpers of the swing-up figures (Figs. 4-9 of Morimoto & Doya, 2005).
 
-Reads the output folders of build/bin/pendulum_swingup (summary.json, learning_curves.csv,
+Reads the output folders of build/bin/pendulum_swingup and cartpole_swingup (summary.json, learning_curves.csv,
 surface.csv), computes the statistics that the plot scripts draw and that reproduce.py reports,
 and writes files atomically. Standard library and numpy only (matplotlib is imported by the
 plot scripts themselves).
@@ -13,6 +13,7 @@ import csv
 import json
 import math
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -113,6 +114,59 @@ def run_main(program, body):
         return 1
 
 
+class ToolError(Exception):
+    """A program the script runs failed (exit status 1)."""
+
+
+def run_evaluate(evaluate, controller, params, options=(), trace=None):
+    """Run build/bin/evaluate on `controller` with --set NAME=VALUE for each of `params` and the
+    extra `options`; with `trace`, --trace is written atomically to that path. Returns the JSON
+    result line, with "command" added."""
+    tmp = None
+    argv = [evaluate, "--controller", controller] + list(options)
+    for name, value in params.items():
+        argv += ["--set", f"{name}={value!r}"]
+    if trace:
+        folder = os.path.dirname(os.path.abspath(trace))
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(trace) + ".", suffix=".tmp",
+                                   dir=folder)
+        os.close(fd)
+        argv += ["--trace", tmp]
+    try:
+        try:
+            proc = subprocess.run(argv, capture_output=True, text=True, errors="replace")
+        except OSError as e:
+            raise ToolError(f"cannot run {evaluate}: {e}")
+        if proc.returncode != 0:
+            last = (proc.stderr.strip() or proc.stdout.strip()).splitlines()
+            raise ToolError(f"'{' '.join(argv)}' failed with exit code {proc.returncode}"
+                            + (f": {last[-1]}" if last else ""))
+        try:
+            result = json.loads(proc.stdout.strip().splitlines()[-1])
+            result["t_up"]
+        except (ValueError, IndexError, KeyError, TypeError):
+            raise ToolError(f"'{' '.join(argv)}' printed no JSON result line with t_up")
+        if tmp:
+            _replace_into(tmp, trace)
+            tmp = None
+    finally:
+        if tmp and os.path.exists(tmp):
+            os.unlink(tmp)
+    result["command"] = " ".join(argv[:-2] + ["--trace", trace] if trace else argv)
+    return result
+
+
+def controller_files(folder, summary):
+    """(per_controller entry, controller file) of every controller a run kept, checked to exist."""
+    out = []
+    for c in summary["per_controller"]:
+        path = os.path.join(folder, f"controller-{int(c.get('index', len(out)))}.json")
+        if not os.path.isfile(path):
+            raise InputError(f"missing file {path}")
+        out.append((c, path))
+    return out
+
+
 # --------------------------------------------------------------------------------------------
 # readers
 
@@ -122,7 +176,7 @@ def _is_num(x):
 
 
 def read_summary(folder):
-    """summary.json of a pendulum_swingup folder, checked for the keys the figures use."""
+    """summary.json of a pendulum_swingup or cartpole_swingup folder, checked for the keys the figures use."""
     if not os.path.isdir(folder):
         raise InputError(f"no such folder {folder}")
     path = os.path.join(folder, "summary.json")

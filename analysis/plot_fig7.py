@@ -32,9 +32,7 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
@@ -47,43 +45,6 @@ THETA0 = 5 * math.pi / 6
 DURATION = 20.0
 SUCCESS_T_UP = 5.0
 UP_ANGLE = math.pi / 4  # "up": |θ wrapped| < π/4, as for t_up
-
-
-class ToolError(Exception):
-    """evaluate failed (exit status 1)."""
-
-
-def run_evaluate(evaluate, controller, params, trace):
-    """Run evaluate with --trace written atomically; return its JSON result."""
-    folder = os.path.dirname(os.path.abspath(trace))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(trace) + ".", suffix=".tmp",
-                               dir=folder)
-    os.close(fd)
-    argv = [evaluate, "--controller", controller, "--theta0", repr(THETA0),
-            "--duration", repr(DURATION), "--trace", tmp]
-    for name, value in params.items():
-        argv += ["--set", f"{name}={value!r}"]
-    try:
-        try:
-            proc = subprocess.run(argv, capture_output=True, text=True, errors="replace")
-        except OSError as e:
-            raise ToolError(f"cannot run {evaluate}: {e}")
-        if proc.returncode != 0:
-            last = (proc.stderr.strip() or proc.stdout.strip()).splitlines()
-            raise ToolError(f"'{' '.join(argv)}' failed with exit code {proc.returncode}"
-                            + (f": {last[-1]}" if last else ""))
-        try:
-            result = json.loads(proc.stdout.strip().splitlines()[-1])
-            float(result["t_up"])
-        except (ValueError, IndexError, KeyError, TypeError):
-            raise ToolError(f"'{' '.join(argv)}' printed no JSON result line with t_up")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, trace)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    result["command"] = " ".join(argv[:-2] + ["--trace", trace])
-    return result
 
 
 def read_trace(path):
@@ -213,10 +174,9 @@ def main(argv=None):
                 for scheme, d in dirs.items():
                     controller = os.path.join(d, f"controller-{k}.json")
                     trace = os.path.join(trace_dir, f"{scheme}-{k}-{cond}.csv")
-                    try:
-                        r = run_evaluate(args.evaluate, controller, params, trace)
-                    except ToolError as e:
-                        raise ToolError(str(e))
+                    r = pc.run_evaluate(args.evaluate, controller, params,
+                                        ["--theta0", repr(THETA0), "--duration", repr(DURATION)],
+                                        trace)
                     r["success"] = bool(r.get("success", float(r["t_up"]) > SUCCESS_T_UP))
                     r["seed"] = summaries[scheme]["per_controller"][k]["seed"]
                     r["trace"] = trace
@@ -271,7 +231,7 @@ def main(argv=None):
     def guarded():
         try:
             return body()
-        except ToolError as e:
+        except pc.ToolError as e:
             print(f"{PROGRAM}: error: {e}", file=sys.stderr)
             return 1
 

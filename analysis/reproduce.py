@@ -15,7 +15,7 @@ Adding an experiment (Figs. 4-9, Table 1, gamma search) = appending an Experimen
   title     heading in the report
   commands  function(ctx, exp_dir) -> list of argv lists, binaries from build/bin/
   plot      plot script in analysis/, run as `python3 analysis/<plot> EXP_DIR [plot_args]`
-  plots     optional function(exp_dir) -> list of [script, arg, ...]: several plot scripts of
+  plots     optional function(ctx, exp_dir) -> list of [script, arg, ...]: several plot scripts of
             analysis/ with their own arguments (replaces plot/plot_args when given)
   images    PNG files (relative to EXP_DIR) that the plot script writes, shown in the report
   columns   header of the paper-vs-ours table
@@ -31,10 +31,12 @@ import datetime
 import json
 import math
 import os
+import re
 import shlex
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Callable, List, Optional
@@ -42,6 +44,11 @@ from typing import Callable, List, Optional
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(REPO, "build", "bin")
 ANALYSIS = os.path.join(REPO, "analysis")
+
+
+# A learning program's progress line (experiments/swing_up_main.h, Progress).
+PROGRESS_LINE = re.compile(r"^\S.*: \d+/\d+ trials, \d+ s elapsed, ~\d+ s left$")
+PROGRESS_INTERVAL = 10.0  # s between progress lines shown
 
 
 class Failure(Exception):
@@ -140,11 +147,33 @@ def run_command(argv, log_path, log):
     log(f"  $ {command_text(argv)}")
     t0 = time.monotonic()
     try:
-        proc = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, errors="replace")
+        proc = subprocess.Popen(argv, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                text=True, errors="replace")
     except OSError as e:
         raise Failure(f"command '{command_text(argv)}' cannot run: {e}")
-    output = (f"$ {command_text(argv)}\n--- stdout ---\n{proc.stdout}"
-              f"--- stderr ---\n{proc.stderr}--- exit code {proc.returncode} ---\n")
+    # stdout is read by a thread so that neither pipe can fill up and block the program; the
+    # programs' progress lines on stderr ("NAME: done/total trials, E s elapsed, ~L s left") are
+    # passed on to the terminal and run.log, at most one every PROGRESS_INTERVAL seconds.
+    stdout_parts = []
+    reader = threading.Thread(target=lambda: stdout_parts.append(proc.stdout.read()))
+    reader.start()
+    stderr_lines, shown_at = [], t0
+    try:
+        for line in proc.stderr:
+            stderr_lines.append(line)
+            if PROGRESS_LINE.match(line) and time.monotonic() - shown_at >= PROGRESS_INTERVAL:
+                shown_at = time.monotonic()
+                log(f"    {line.strip()}")
+        proc.wait()
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
+    finally:
+        reader.join()
+    proc.stdout_text, proc.stderr_text = "".join(stdout_parts), "".join(stderr_lines)
+    output = (f"$ {command_text(argv)}\n--- stdout ---\n{proc.stdout_text}"
+              f"--- stderr ---\n{proc.stderr_text}--- exit code {proc.returncode} ---\n")
     try:
         write_atomically(log_path, output)
         saved = f"output in {shown(log_path)}"
@@ -155,7 +184,7 @@ def run_command(argv, log_path, log):
     if proc.returncode != 0:
         how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
                else f"failed with exit code {proc.returncode}")
-        last = (proc.stderr.strip() or proc.stdout.strip()).splitlines()
+        last = (proc.stderr_text.strip() or proc.stdout_text.strip()).splitlines()
         tail = f": {last[-1].strip()}" if last else ""
         raise Failure(f"command '{command_text(argv)}' {how}{tail} ({saved})")
     log(f"    ok in {format_seconds(time.monotonic() - t0)} (output in {shown(log_path)})")
@@ -231,7 +260,10 @@ class Experiment:
     rows: Callable[[str], List[list]]
     notes: Optional[Callable[[str], List[str]]] = None
     plot_args: List[str] = field(default_factory=list)
-    plots: Optional[Callable[[str], List[List[str]]]] = None
+    plots: Optional[Callable[[Context, str], List[List[str]]]] = None
+    # Run time measured on the 2-core development machine, (full, quick) in seconds: the basis
+    # of the estimate of the time left that the run prints.
+    expected: tuple = (60.0, 10.0)
 
 
 # --- Fig. 3: linear H-infinity control learned online (section 4.1) ---------------------------
@@ -387,7 +419,7 @@ def pendulum_commands(ctx, exp_dir):
             for s in PENDULUM_SCHEMES]
 
 
-def pendulum_plots(exp_dir):
+def pendulum_plots(ctx, exp_dir):
     d = {s: shown(os.path.join(exp_dir, s)) for s in PENDULUM_SCHEMES}
 
     def png(name):
@@ -413,7 +445,7 @@ def pendulum_regenerate(exp_dir, schemes, plot):
         cmds.append(pendulum_run_argv(scheme, exp_dir, get(s, "trials", where=where),
                                       get(s, "controllers", where=where),
                                       get(s, "seed", where=where)))
-    for p in pendulum_plots(exp_dir):
+    for p in pendulum_plots(None, exp_dir):
         if p[0] == plot:
             cmds.append([sys.executable, shown(os.path.join(ANALYSIS, p[0]))] + p[1:])
     return "; then ".join(f"`{command_text(c)}`" for c in cmds)
@@ -970,6 +1002,136 @@ def gamma_search_notes(exp_dir):
     return lines
 
 
+# --- Figs. 8-9: cart-pole swing-up (section 4.3) ----------------------------------------------
+
+CARTPOLE_SCHEMES = ("vg-robust", "vg-standard")
+CARTPOLE_DEFAULTS = {"trials": 1000, "controllers": 10, "seed": 1}
+CARTPOLE_QUICK = {"trials": 100, "controllers": 2, "seed": 1}
+CARTPOLE_TESTS = {"full": 100, "quick": 10}  # test trials per controller and pole mass (Fig. 8)
+# The paper's learning parameters of 4.3 (None: not given).
+CARTPOLE_PAPER_SETTINGS = {"eta": 20.0, "tau": 1.0, "kappa": 0.3, "eta_model": 10.0,
+                           "tau_n": 0.2, "sigma_u": 2.0, "sigma_w": 2.0, "v0": -1.0, "v1": 0.0,
+                           "charge_noise": True}
+
+
+def cartpole_run_argv(scheme, exp_dir, n):
+    argv = [shown(os.path.join(BIN, "cartpole_swingup")), "--scheme", scheme]
+    for key, value in n.items():
+        if value != CARTPOLE_DEFAULTS[key]:
+            argv += [f"--{key}", str(value)]
+    return argv + ["--out", shown(os.path.join(exp_dir, scheme))]
+
+
+def cartpole_commands(ctx, exp_dir):
+    n = CARTPOLE_QUICK if ctx.quick else CARTPOLE_DEFAULTS
+    return [cartpole_run_argv(s, exp_dir, n) for s in CARTPOLE_SCHEMES]
+
+
+def cartpole_plots(ctx, exp_dir, tests=None):
+    d = [shown(os.path.join(exp_dir, s)) for s in CARTPOLE_SCHEMES]
+    if tests is None:
+        tests = CARTPOLE_TESTS["quick" if ctx.quick else "full"]
+    ev = ["--evaluate", shown(os.path.join(BIN, "evaluate"))]
+    tests_arg = [] if tests == CARTPOLE_TESTS["full"] else ["--tests", str(tests)]
+    return [["plot_fig8.py"] + d + ev + tests_arg + ["--png", shown(os.path.join(exp_dir, "fig8.png"))],
+            ["plot_fig9.py"] + d + ev + ["--png", shown(os.path.join(exp_dir, "fig9.png"))]]
+
+
+def cartpole_regenerate(exp_dir, plot):
+    cmds = []
+    for scheme in CARTPOLE_SCHEMES:
+        path = os.path.join(exp_dir, scheme, "summary.json")
+        su = load_json(path)
+        cmds.append(cartpole_run_argv(scheme, exp_dir, {
+            k: get(su, k, where=shown(path)) for k in ("trials", "controllers", "seed")}))
+    tests = get(load_json(os.path.join(exp_dir, "fig8_rates.json")), "tests",
+                where="fig8_rates.json")
+    for p in cartpole_plots(None, exp_dir, tests):
+        if p[0] == plot:
+            cmds.append([sys.executable, shown(os.path.join(ANALYSIS, p[0]))] + p[1:])
+    return "; then ".join(f"`{command_text(c)}`" for c in cmds)
+
+
+def cartpole_rows(exp_dir):
+    f8 = load_json(os.path.join(exp_dir, "fig8_rates.json"))
+    where8 = shown(os.path.join(exp_dir, "fig8_rates.json"))
+    st = get(f8, "schemes", where=where8)
+    masses = get(f8, "masses", where=where8)
+    r, n = st["vg-robust"], st["vg-standard"]
+    seeds = (f"robust: {r['controllers']} controllers ({r['seeds']}); standard: "
+             f"{n['controllers']} ({n['seeds']}); {f8['tests']} tests each from θ(0) ~ U(-π, π), "
+             f"test seed {f8['seed']}, after {f8['trials']} trials")
+    regen8 = cartpole_regenerate(exp_dir, "plot_fig8.py")
+    rows = []
+    for k, m in enumerate(masses):
+        paper = {0.35: "robust about 80 %, standard about 30 %"}.get(round(m, 2),
+                                                                       "drawn only (Fig. 8)")
+        ahead = "robust ≥ standard" if r["mean"][k] >= n["mean"][k] else "**robust < standard**"
+        rows.append(["8", f"success rate at m_p = {m:g} kg (mean over controllers; "
+                     f"range)", paper,
+                     f"robust {100 * r['mean'][k]:.1f} % "
+                     f"({100 * min(x[k] for x in r['rates']):.0f}-"
+                     f"{100 * max(x[k] for x in r['rates']):.0f}), standard "
+                     f"{100 * n['mean'][k]:.1f} % ({100 * min(x[k] for x in n['rates']):.0f}-"
+                     f"{100 * max(x[k] for x in n['rates']):.0f}): {ahead}", seeds, regen8])
+    c = f8["checks"]
+    target = []
+    target.append("robust ≥ standard at every mass: "
+                  + ("met" if c["robust_at_least_standard_everywhere"] else "not met"))
+    if "robust_at_0.35" in c:
+        target.append(f"robust ≥ 70 % at 0.35 kg: {100 * c['robust_at_0.35']:.1f} %, "
+                      + ("met" if c["robust_at_least_70_percent_at_0.35"] else "not met"))
+    rows.append(["8", "targets (issue 6)", "robust above standard; 80 % vs 30 % at 0.35 kg",
+                 "; ".join(target), seeds, regen8])
+    f9 = load_json(os.path.join(exp_dir, "fig9_pairs.json"))
+    where9 = shown(os.path.join(exp_dir, "fig9_pairs.json"))
+    c9 = get(f9, "counts", where=where9)
+    k0 = get(f9, "shown_pair", where=where9)
+    p0 = get(f9, "pairs", k0, where=where9)
+    rows.append(["9", "m_p = 0.35 kg, μ_p = 0.005, m_c = 1.5 kg, θ(0) = π: pairs in which robust "
+                 "succeeds and standard fails",
+                 "robust swings up, standard fails (Fig. 9, one pair)",
+                 f"{c9['robust_only']} of {c9['pairs']} (robust {c9['vg-robust_success']}, "
+                 f"standard {c9['vg-standard_success']} successes); pair {k0} drawn: t_up robust "
+                 f"{p0['vg-robust']['t_up']:.2f} s, standard {p0['vg-standard']['t_up']:.2f} s",
+                 f"pairs controller-k of both folders, k = 0..{c9['pairs'] - 1}",
+                 cartpole_regenerate(exp_dir, "plot_fig9.py")])
+    return rows
+
+
+def cartpole_notes(exp_dir):
+    path = os.path.join(exp_dir, "vg-robust", "summary.json")
+    s = load_json(path)
+    settings = get(s, "settings", where=shown(path))
+    lines = ["Learning settings of the robust learner (the standard one differs only in σ_w and "
+             "charge_noise, which it does not use):", ""]
+    rows = []
+    for key, paper in CARTPOLE_PAPER_SETTINGS.items():
+        ours = settings.get(key)
+        rows.append([key, fmt(paper), fmt(ours), "**differs**" if ours != paper else ""])
+    lines += [md_table(["setting", "paper", "ours", ""], rows), ""]
+    lines += [
+        "**Where ours differs from the paper, and why** (include/rrl/task/cart_pole_swing_up.h, "
+        "`default_settings`; docs/CARTPOLE.md has the runs):",
+        "",
+        "- η = 100, not 20: with our basis widths (the grid spacing; the paper gives none) the "
+        "4-D critic's mean |φ|² is 0.029 against the pendulum's 0.162, so a TD step moves V "
+        "about 3× less than the pendulum's η = 10 does. With η = 20 the learners do not swing up "
+        "within 1000 trials (the cart runs into the track ends); ctest "
+        "`NGnet.CartPoleCriticHasLessFeatureEnergyThanThePendulums` checks the numbers.",
+        "- σ_w = 0.5, not 2, and the reward charges the greedy disturbance, not its noise: with "
+        "the noise on the action σ_w = 2 is twice w1^max, and its credit Ω(w) > 0 lifts V near "
+        "upright above 0. Over σ_w = 0, 0.5, 1, 2 the robust controllers did best with 0.5.",
+        "- The learning curves of the robust learner (vg-robust/learning_curves.csv) are t_up "
+        "under its own worst-case disturber and exploration noise, so they stay low (a few "
+        "seconds) although the greedy controller, tested without disturbance as in Fig. 8, swings "
+        "up. The paper shows no cart-pole learning curve.",
+        "- The paper's Fig. 8 is a plot; only its two values at 0.35 kg are printed, so the other "
+        "masses are compared by shape only.",
+    ]
+    return lines
+
+
 EXPERIMENTS = [
     Experiment(
         name="fig3",
@@ -1020,6 +1182,19 @@ EXPERIMENTS = [
         rows=gamma_search_rows,
         notes=gamma_search_notes,
     ),
+    Experiment(
+        name="cartpole",
+        title="Figs. 8-9 — cart-pole swing-up: success rate against pole mass, and a changed "
+              "cart-pole (section 4.3)",
+        commands=cartpole_commands,
+        plot="plot_fig8.py",
+        plots=cartpole_plots,
+        images=["fig8.png", "fig9.png"],
+        columns=["fig.", "quantity", "paper", "ours", "controllers (seeds)",
+                 "regenerate (from the repository root)"],
+        rows=cartpole_rows,
+        notes=cartpole_notes,
+    ),
 ]
 
 
@@ -1033,7 +1208,7 @@ def experiment_commands(exp, ctx):
     runs = exp.commands(ctx, exp_dir)
     if exp.plots:
         plots = [[sys.executable, shown(os.path.join(ANALYSIS, p[0]))] + list(p[1:])
-                 for p in exp.plots(exp_dir)]
+                 for p in exp.plots(ctx, exp_dir)]
     else:
         plots = [[sys.executable, shown(os.path.join(ANALYSIS, exp.plot)), shown(exp_dir)]
                  + exp.plot_args]
@@ -1132,9 +1307,16 @@ def main(argv=None):
             f"mode, results in {shown(ctx.out)}, commit {git_revision()}, "
             f"started {started.strftime('%Y-%m-%d %H:%M:%S %Z')}")
         durations = {}
+        slot = 1 if ctx.quick else 0
         for k, exp in enumerate(selected, start=1):
             t0 = time.monotonic()
-            log(f"[{k}/{len(selected)}] {exp.name}: {exp.title}")
+            # the remaining experiments' measured run times, scaled by how fast this machine
+            # ran the finished ones
+            done_expected = sum(e.expected[slot] for e in selected[:k - 1])
+            pace = sum(durations.values()) / done_expected if done_expected else 1.0
+            left = pace * sum(e.expected[slot] for e in selected[k - 1:])
+            log(f"[{k}/{len(selected)}] {exp.name}: {exp.title} (whole run: ~{format_seconds(left)} "
+                "left)")
             exp_dir, runs, plots = experiment_commands(exp, ctx)
             for argv, name in zip(runs, log_names(runs)):
                 run_command(argv, os.path.join(exp_dir, name), log)

@@ -1,8 +1,13 @@
 // evaluate: runs a saved controller greedily (no exploration noise, no disturber, no learning)
 // on its plant with parameters changed by --set, from rest at --theta0, and prints one JSON
 // object: t_up, success (t_up > the task's success time), and what was run.
+// With --tests N it runs N trials instead, from the task's random initial states (those of
+// learning: θ(0) ~ U(-π, π), the rest zero) drawn with --seed, and reports the success rate
+// (Fig. 8), how many trials ended by the task's failure condition, and every trial's θ(0) and
+// t_up.
 //
 //   evaluate --controller FILE [--set NAME=VALUE]... [--theta0 RAD] [--duration S] [--trace F.csv]
+//   evaluate --controller FILE [--set NAME=VALUE]... --tests N [--seed S] [--duration S]
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -10,6 +15,7 @@
 
 #include "cli.h"
 #include "rrl/io/controller.h"
+#include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
 #include "swing_up_main.h"
 
@@ -21,6 +27,8 @@ struct EvaluateOptions {
   double theta0 = std::nan("");
   double duration = 0.0;
   std::string trace;
+  int tests = 0;  // 0: one trial from --theta0
+  std::uint64_t seed = 1;
 };
 
 template <class Task>
@@ -31,6 +39,33 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   if (o.duration > 0) {
     rrl::io::check_trial_steps(o.duration, learner.settings().dt, "--duration");
     task.trial_duration = o.duration;
+  }
+  nlohmann::json out = {{"controller", o.controller},
+                        {"task", Task::kName},
+                        {"scheme", rrl::scheme_name(learner.settings().scheme)},
+                        {"parameters", rrl::io::parameters_to_json(learner.environment())},
+                        {"duration", task.trial_duration}};
+  if (o.tests > 0) {
+    std::mt19937_64 rng(o.seed);
+    nlohmann::json theta0s = nlohmann::json::array(), t_ups = nlohmann::json::array();
+    int successes = 0, failures = 0;
+    for (int i = 0; i < o.tests; ++i) {
+      const auto x0 = task.initial_state(rng);
+      const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kGreedy, 0);
+      successes += r.t_up > task.success_time;
+      failures += r.failed;
+      theta0s.push_back(x0[Task::kAngle]);
+      t_ups.push_back(r.t_up);
+    }
+    out["tests"] = o.tests;
+    out["seed"] = o.seed;
+    out["successes"] = successes;
+    out["success_rate"] = static_cast<double>(successes) / o.tests;
+    out["failures"] = failures;  // trials ended by the task's failure (track end, over-rotation)
+    out["theta0"] = theta0s;
+    out["t_up"] = t_ups;
+    std::printf("%s\n", out.dump().c_str());
+    return 0;
   }
   const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
   std::string csv;
@@ -55,15 +90,10 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   const rrl::TrialResult r =
       learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
   if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
-  nlohmann::json out = {{"controller", o.controller},
-                        {"task", Task::kName},
-                        {"scheme", rrl::scheme_name(learner.settings().scheme)},
-                        {"parameters", rrl::io::parameters_to_json(learner.environment())},
-                        {"theta0", theta0},
-                        {"duration", task.trial_duration},
-                        {"t_up", r.t_up},
-                        {"failed", r.failed},
-                        {"success", r.t_up > task.success_time}};
+  out["theta0"] = theta0;
+  out["t_up"] = r.t_up;
+  out["failed"] = r.failed;
+  out["success"] = r.t_up > task.success_time;
   std::printf("%s\n", out.dump().c_str());
   return 0;
 }
@@ -83,11 +113,20 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::positive_number());
   app.add_option("--trace", o.trace, "write t, the state and u of every step to this CSV")
       ->check(rrl::cli::non_empty());
+  auto* tests = app.add_option("--tests", o.tests,
+                               "run this many trials from the task's random initial states and "
+                               "report the success rate")
+                    ->check(CLI::Range(1, 1'000'000));
+  app.add_option("--seed", o.seed, "seed of the initial states drawn by --tests")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(tests);
+  tests->excludes("--theta0")->excludes("--trace");
   return rrl::cli::run(app, argc, argv, [&] {
     const nlohmann::json file =
         rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
     const std::string task = rrl::io::controller_task(file, o.controller);
     if (task == rrl::PendulumSwingUp::kName) return evaluate<rrl::PendulumSwingUp>(file, o);
+    if (task == rrl::CartPoleSwingUp::kName) return evaluate<rrl::CartPoleSwingUp>(file, o);
     throw std::invalid_argument(o.controller + ": unknown task " + task);
   });
 }

@@ -124,7 +124,7 @@ int min_gamma(const Options& o) {
   rrl::cli::apply_sets(task.plant, o.set);
   rrl::search::AcquisitionTest a;
   a.scheme = scheme;
-  a.settings = rrl::PendulumSwingUp::paper_settings(scheme);
+  a.settings = rrl::PendulumSwingUp::default_settings(scheme);
   a.trials = o.trials;
   a.controllers = o.controllers;
   a.required = o.required;
@@ -169,7 +169,7 @@ int table1(const Options& o) {
         std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
-    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::paper_settings(scheme),
+    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::default_settings(scheme),
                                                 o.trials, o.controllers, o.seed, threads_of(o));
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());

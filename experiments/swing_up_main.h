@@ -93,13 +93,15 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
       ->check(CLI::IsMember({"model", "exact"}));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   app.add_option("--setting", o.setting,
-                 "learner setting NAME=VALUE instead of the paper's (repeatable; numeric settings "
-                 "of summary.json \"settings\", e.g. eta=100)");
+                 "learner setting NAME=VALUE instead of the task's default (repeatable; the "
+                 "numeric and true/false settings of summary.json \"settings\", e.g. eta=100, "
+                 "charge_noise=true)");
   app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   app.add_flag(
       "--greedy-cost", o.greedy_cost,
-      "value gradient: charge the reward for the greedy actions, not their exploration noise");
+      "value gradient: charge the reward for the greedy actions, not their exploration noise "
+      "(the same as --setting charge_noise=false)");
 }
 
 /// One NAME=VALUE assignment of option `flag` (e.g. "--set").
@@ -142,14 +144,21 @@ inline LearnerSettings apply_settings(const LearnerSettings& settings,
   nlohmann::json j = io::to_json(settings);
   for (const std::string& s : assignments) {
     const Assignment a = split_assignment(s, "--setting");
-    if (!j.contains(a.name) || !j[a.name].is_number()) {
+    if (!j.contains(a.name) || !(j[a.name].is_number() || j[a.name].is_boolean())) {
       std::string known;
       for (auto it = j.begin(); it != j.end(); ++it)
-        if (it->is_number()) known += (known.empty() ? "" : ", ") + it.key();
-      throw std::invalid_argument("--setting: unknown numeric setting '" + a.name +
+        if (it->is_number() || it->is_boolean()) known += (known.empty() ? "" : ", ") + it.key();
+      throw std::invalid_argument("--setting: unknown numeric or true/false setting '" + a.name +
                                   "' (known: " + known + ")");
     }
-    j[a.name] = assignment_value(a, "--setting");
+    if (j[a.name].is_boolean()) {
+      if (a.text != "true" && a.text != "false")
+        throw std::invalid_argument("--setting " + a.name + "=" + a.text +
+                                    ": the value must be true or false");
+      j[a.name] = a.text == "true";
+    } else {
+      j[a.name] = assignment_value(a, "--setting");
+    }
   }
   return io::settings_from_json(j, "--setting");  // validates
 }
@@ -169,9 +178,9 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
                                 " has no gamma: its disturbance costs set the robustness");
   }
   task.validate();
-  LearnerSettings settings = Task::paper_settings(scheme);
+  LearnerSettings settings = Task::default_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
-  settings.charge_noise = !o.greedy_cost;
+  if (o.greedy_cost) settings.charge_noise = false;
   settings = apply_settings(settings, o.setting);
   const int threads = o.threads > 0
                           ? o.threads

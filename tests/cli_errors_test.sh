@@ -317,6 +317,8 @@ swing_up_common() {
   expect_error "--setting eta.*not a finite" $p "${base[@]}" --setting eta=inf
   expect_error "kappa" $p "${base[@]}" --setting kappa=0
   expect_error "eta" $p "${base[@]}" --setting eta=-1
+  expect_error "--setting charge_noise.*true or false" $p "${base[@]}" --setting charge_noise=1
+  expect_error "--setting modulate_noise.*true or false" $p "${base[@]}" --setting modulate_noise=yes
 }
 
 test_pendulum_swingup() {
@@ -355,6 +357,14 @@ test_evaluate() {
   expect_error "--theta0" $p "${base[@]}" --theta0 1e9
   bad_sets m l $p "${base[@]}"
   bad_controller_files $p --controller @FILE@ --trace @OUT@/trace.csv
+  # --tests: success rate over random starts
+  bad_numbers integer+ --tests $p --controller "$REAL"
+  expect_error "--tests" $p --controller "$REAL" --tests 10000000
+  expect_error "--seed.*--tests|--tests" $p --controller "$REAL" --seed 3
+  expect_error "--seed" $p --controller "$REAL" --tests 2 --seed -1
+  expect_error "--seed" $p --controller "$REAL" --tests 2 --seed abc
+  expect_error "--tests.*--theta0|--theta0.*--tests|excludes" $p --controller "$REAL" --tests 2 --theta0 1
+  expect_error "--tests.*--trace|--trace.*--tests|excludes" $p --controller "$REAL" --tests 2 --trace @OUT@/t.csv
 }
 
 test_robustness_search() {

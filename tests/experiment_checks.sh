@@ -2,6 +2,7 @@
 # Checks of the experiment programs as a user runs them.
 #   experiment_checks.sh BIN_DIR linear-targets SEED   Fig. 3 targets (issue 3, item 4) with the defaults
 #   experiment_checks.sh BIN_DIR thread-determinism    byte-identical results for any --threads
+#   experiment_checks.sh BIN_DIR evaluate-tests        evaluate --tests agrees with single trials
 set -euo pipefail
 bin=$1 check=$2
 work=$(mktemp -d)
@@ -50,6 +51,36 @@ PY
     "$bin/pendulum_swingup" --scheme vg-robust --controllers 3 --trials 15 --threads 2 --out "$work/again" --quiet > /dev/null
     diff -r "$work/t1" "$work/again" > /dev/null || { echo "a rerun with the same seed differs"; exit 1; }
     echo "identical for --threads 1 and 2, and on a rerun"
+    ;;
+  evaluate-tests)
+    # evaluate --tests N: N greedy trials from the task's random starts. Each reported trial must
+    # equal a single evaluate run from its θ(0); the rate must count t_up > 5 s; the same seed
+    # must give the same starts, another seed others. Both plants, learned briefly.
+    "$bin/pendulum_swingup" --scheme vg-standard --controllers 1 --trials 30 --threads 1 --out "$work/p" --quiet > /dev/null
+    "$bin/cartpole_swingup" --scheme vg-robust --controllers 1 --trials 3 --threads 1 --out "$work/c" --quiet > /dev/null
+    for c in "$work/p/controller-0.json" "$work/c/controller-0.json"; do
+      "$bin/evaluate" --controller "$c" --tests 4 --seed 5 --set "$( [[ $c == */p/* ]] && echo m=1.2 || echo mp=0.2 )" > "$work/a.json"
+      "$bin/evaluate" --controller "$c" --tests 4 --seed 5 --set "$( [[ $c == */p/* ]] && echo m=1.2 || echo mp=0.2 )" > "$work/b.json"
+      "$bin/evaluate" --controller "$c" --tests 4 --seed 6 > "$work/other.json"
+      cmp -s "$work/a.json" "$work/b.json" || { echo "$c: the same --seed gave different results"; exit 1; }
+      /usr/bin/python3 - "$bin/evaluate" "$c" "$work/a.json" "$work/other.json" <<'PY'
+import json, subprocess, sys
+evaluate, controller, a, other = sys.argv[1:]
+r, o = json.load(open(a)), json.load(open(other))
+assert r["tests"] == 4 and len(r["t_up"]) == 4 and len(r["theta0"]) == 4, r
+assert all(-3.1416 <= t <= 3.1416 for t in r["theta0"]), r["theta0"]
+assert o["theta0"] != r["theta0"], "another seed gave the same starts"
+succ = sum(t > 5.0 for t in r["t_up"])
+assert r["successes"] == succ and abs(r["success_rate"] - succ / 4) < 1e-15, r
+mass = "m=1.2" if "/p/" in controller else "mp=0.2"
+for theta0, t_up in zip(r["theta0"], r["t_up"]):
+    one = json.loads(subprocess.run([evaluate, "--controller", controller, "--theta0", repr(theta0),
+                                     "--set", mass], check=True, capture_output=True,
+                                    text=True).stdout)
+    assert one["t_up"] == t_up, (theta0, one["t_up"], t_up)
+print(controller, "rate", r["success_rate"], "t_up", r["t_up"])
+PY
+    done
     ;;
   *) echo "unknown check $check"; exit 2 ;;
 esac

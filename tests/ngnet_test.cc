@@ -10,6 +10,8 @@
 
 #include "rrl/autodiff.h"
 #include "rrl/reward/costs.h"
+#include "rrl/task/cart_pole_swing_up.h"
+#include "rrl/task/pendulum_swing_up.h"
 
 namespace rrl {
 namespace {
@@ -277,6 +279,36 @@ TEST(NGnet, SharesFeaturesOnlyWithTheSameGridAndWindow) {
     EXPECT_EQ(fa.index[j], fb.index[j]);
     EXPECT_EQ(fa.b[j], fb.b[j]);
   }
+}
+
+TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
+  // The reason the cart-pole learns with η = 100 (CartPoleSwingUp::default_settings): a TD step
+  // moves V(x) by η κ δ |φ(x)|², and the mean |φ|² over the box is 0.162 for the pendulum's
+  // 21×21 critic but 0.029 for the cart-pole's 7×7×21×21 (each axis contributes Σ_j β_j² ≈ 0.4
+  // with widths equal to the spacing). 4000 uniform points in each box; the sampling error of
+  // the means is below 0.002.
+  constexpr double kTolerance = 0.004;
+  auto mean_energy = [](const std::vector<Axis>& axes) {
+    std::mt19937 rng(2);
+    NGnet net(axes, 1, 4);  // the learners' window (kDefaultWindowRadius)
+    auto f = net.make_features();
+    double sum = 0.0;
+    constexpr int kPoints = 4000;
+    for (int t = 0; t < kPoints; ++t) {
+      const Eigen::VectorXd x = RandomPoint(axes, rng, 0.0);
+      net.features(x.data(), &f, false);
+      for (int j = 0; j < f.active; ++j) sum += f.b[j] * f.b[j];
+    }
+    return sum / kPoints;
+  };
+  const double pendulum = mean_energy(PendulumSwingUp::value_grid());
+  const double cart_pole = mean_energy(CartPoleSwingUp::value_grid());
+  EXPECT_NEAR(pendulum, 0.162, kTolerance);
+  EXPECT_NEAR(cart_pole, 0.029, kTolerance);
+  // η|φ|²: pendulum 10 × 0.162 = 1.6; cart-pole 20 × 0.029 = 0.58 as printed, 100 × 0.029 = 2.9.
+  EXPECT_LT(20.0 * cart_pole, 0.5 * 10.0 * pendulum);
+  EXPECT_GT(CartPoleSwingUp::default_settings(Scheme::kValueGradientStandard).eta * cart_pole,
+            10.0 * pendulum);
 }
 
 TEST(NGnet, RejectsBadGrids) {

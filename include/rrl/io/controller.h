@@ -100,7 +100,9 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
   const std::string task_name = controller_task(j, where);
   if (task_name != Task::kName)
     bad(where, "controller is for task " + task_name + ", not " + Task::kName);
-  if (string(j, "plant", where) != Plant::kName) bad(where, "controller is for another plant");
+  if (const std::string plant = string(j, "plant", where); plant != Plant::kName)
+    bad(where, "controller is for plant " + plant + ", not " + Plant::kName + " of task " +
+                   Task::kName);
   Task task;
   parameters_from_json(member(j, "parameters", where), &task.plant, where + ".parameters");
   const json& cc = member(j, "control_cost", where);

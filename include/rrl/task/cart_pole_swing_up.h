@@ -54,6 +54,7 @@ struct CartPoleSwingUp {
     return Eigen::Vector4d(0.0, 0.0, u(rng), 0.0);
   }
   Eigen::Vector4d start_at(double theta0) const { return Eigen::Vector4d(0.0, 0.0, theta0, 0.0); }
+  static constexpr int kAngle = 2;  ///< θ's index in the state
 
   /// 7×7×21×21 = 21,609 bases over (x, v, θ, θ̇) (4.3): x over the track [-3.6, 3.6] m, v over
   /// [-3, 3] m/s, θ periodic with 21 centres over [-π, π), θ̇ over [-3π, 3π] rad/s. (The paper
@@ -72,9 +73,9 @@ struct CartPoleSwingUp {
             {-3 * kPi, 3 * kPi, 2, false},
             {-20.0, 20.0, 4, false}};
   }
-  /// The settings of 4.3 (value-gradient schemes only), noise of σ in action units at the centre
-  /// of the sigmoid (NoisePlacement::kOnAction): σ_u = 2 N on the force, σ_w = 2 on w1 and w2,
-  /// the actions staying inside ±u_max, ±w^max.
+  /// The settings of 4.3 as printed (value-gradient schemes only), with the noise of σ in action
+  /// units at the centre of the sigmoid (NoisePlacement::kOnAction): σ_u = 2 N on the force,
+  /// σ_w = 2 on w1 and w2, the actions staying inside ±u_max, ±w^max.
   static LearnerSettings paper_settings(Scheme scheme) {
     LearnerSettings s;
     s.scheme = scheme;
@@ -87,6 +88,27 @@ struct CartPoleSwingUp {
     s.sigma_w = 2.0;
     s.v0 = -1.0;
     s.v1 = 0.0;
+    return s;
+  }
+  /// What cartpole_swingup learns with: paper_settings with three changes, each measured
+  /// (docs/CARTPOLE.md has the runs; `--setting eta=20 --setting sigma_w=2 --setting
+  /// charge_noise=true` gives the printed settings back):
+  ///  - η = 100 instead of 20. A visited state's V moves by about η κ δ |φ(x)|²; with our basis
+  ///    widths (the grid spacing; the paper gives none) the 4-D critic has a mean |φ|² of 0.029
+  ///    against the pendulum's 0.162, so the printed η = 20 learns far more slowly than the
+  ///    pendulum's η = 10 (no swing-up in 1000 trials; with η = 100 all 10 standard learners).
+  ///  - σ_w = 0.5 instead of 2 (robust scheme): with the noise on the action, σ_w = 2 is twice
+  ///    w1^max = 1, so the cart disturbance is mostly saturated noise. Over σ_w = 0, 0.5, 1, 2 the
+  ///    learned robust controllers did best with 0.5 at every pole mass of Fig. 8.
+  ///  - charge_noise = false (robust scheme): the reward charges the greedy disturbance, not its
+  ///    noise, whose credit Ω(w) > 0 otherwise lifts V near upright above 0 (V(0) ≈ +0.26).
+  static LearnerSettings default_settings(Scheme scheme) {
+    LearnerSettings s = paper_settings(scheme);
+    s.eta = 100.0;
+    if (scheme == Scheme::kValueGradientRobust) {
+      s.sigma_w = 0.5;
+      s.charge_noise = false;
+    }
     return s;
   }
   void validate() const {

@@ -50,6 +50,7 @@ struct PendulumSwingUp {
   }
   /// The state at rest at angle theta0 (Fig. 7 and Table 1 start from 5π/6).
   Eigen::Vector2d start_at(double theta0) const { return Eigen::Vector2d(theta0, 0.0); }
+  static constexpr int kAngle = 0;  ///< θ's index in the state
 
   /// 21×21 bases over (θ, θ̇) (4.2): θ periodic, 21 centres over [-π, π); θ̇ over [-2π, 2π].
   /// (The paper gives the counts only; the θ̇ range covers the speeds of a swing-up, ~ 2√(g/l).)
@@ -69,6 +70,8 @@ struct PendulumSwingUp {
     s.scheme = scheme;
     return s;
   }
+  /// What pendulum_swingup learns with: the paper's settings.
+  static LearnerSettings default_settings(Scheme scheme) { return paper_settings(scheme); }
   /// γ of 4.2.1: 0.45 for the actor-disturber-critic, 0.25 for the value-gradient policy, ∞ for
   /// the standard schemes.
   static double paper_gamma(Scheme scheme) {

@@ -15,6 +15,12 @@
 ///       failure), `bool up(const StateOf<Plant>&) const;` (what counts towards t_up),
 ///       `template <class Rng> StateOf<Plant> initial_state(Rng&) const;`.
 ///   - `void validate() const;` throwing std::invalid_argument.
+/// A swing-up task (what `evaluate` and the robustness searches run) also has
+///   `double success_time;` (a test succeeds when t_up exceeds it), `double test_angle;`,
+///   `StateOf<Plant> start_at(double theta0) const;` (at rest with the angle at theta0) and
+///   `static constexpr int kAngle;` (the angle's index in the state), and
+///   `static LearnerSettings paper_settings(Scheme)` (as printed) and `default_settings(Scheme)`
+///   (what the swing-up programs learn with; each deviation documented beside it).
 /// Tasks of the paper: task/linear_balance.h (4.1), task/pendulum_swing_up.h (4.2),
 /// task/cart_pole_swing_up.h (4.3).
 
