@@ -11,7 +11,8 @@ paper's Fig. 9,
     m_p = 0.35 kg, μ_p = 0.005, m_c = 1.5 kg (trained with 0.1 kg, 2e-6, 1.0 kg), θ(0) = π,
 
 and counts the pairs in which the robust controller succeeds (t_up > 5 s, |θ| < 12°) and the
-standard one fails. The figure shows pair K (default: the first such pair, else 0; the paper
+standard one fails. On the same cart-pole it also runs every controller from --tests random starts
+θ(0) ~ U(-π, π) (evaluate --tests N --seed S, the starts of Fig. 8) and reports the success rates. The figure shows pair K (default: the first such pair, else 0; the paper
 shows one): θ(t), x(t) and the force F(t) of the robust (A) and the standard (B) controller, and
 θ(t) of all pairs below.
 
@@ -52,6 +53,7 @@ def draw(pairs, traces, counts, shown_k, trials, png):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    rs = counts["random_starts"]
     fig, axes = plt.subplots(4, 2, figsize=(12.5, 11), sharex=True,
                              gridspec_kw={"height_ratios": [1.2, 0.8, 0.8, 1.2]})
     all_theta = np.concatenate([tr["theta"] for tr in traces.values()])
@@ -97,9 +99,12 @@ def draw(pairs, traces, counts, shown_k, trials, png):
     fig.suptitle(f"Fig. 9 reproduction: m_p = {CONDITION['mp']} kg, μ_p = {CONDITION['mu_p']}, "
                  f"m_c = {CONDITION['mc']} kg, θ(0) = π; greedy controllers after {trials} trials"
                  f"\nrobust succeeds and standard fails in {counts['robust_only']} of "
-                 f"{counts['pairs']} pairs (dash-dot: upright θ = 2πk, dashed: track ends)",
+                 f"{counts['pairs']} pairs (dash-dot: upright θ = 2πk, dashed: track ends)\n"
+                 f"from {rs['tests']} random starts θ(0) ~ U(-π, π) the same cart-pole is swung up "
+                 f"in {100 * rs['vg-robust']['mean']:.0f} % (robust) and "
+                 f"{100 * rs['vg-standard']['mean']:.0f} % (standard) of the trials",
                  fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
     pc.save_png(fig, png)
     plt.close(fig)
 
@@ -117,11 +122,16 @@ def main(argv=None):
     parser.add_argument("--controller", type=int, metavar="K",
                         help="pair drawn in the top rows (default: the first pair in which only "
                              "the robust controller succeeds, else 0)")
+    parser.add_argument("--tests", type=int, default=50,
+                        help="random starts per controller on the changed cart-pole (default 50)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the random starts (default 1)")
     parser.add_argument("--png", metavar="PATH",
                         help="output PNG (default: fig9.png in the folder above ROBUST_DIR)")
     args = parser.parse_args(argv)
 
     def body():
+        if args.tests < 1 or args.seed < 0:
+            raise pc.InputError("--tests must be >= 1 and --seed >= 0")
         dirs = {"vg-robust": args.robust, "vg-standard": args.standard}
         files = {}
         for scheme, d in dirs.items():
@@ -166,6 +176,13 @@ def main(argv=None):
                                      for p in pairs),
                   "standard_only": sum(p["vg-standard"]["success"]
                                        and not p["vg-robust"]["success"] for p in pairs)}
+        random_starts = {}
+        for scheme in dirs:
+            rates = [pc.run_evaluate(args.evaluate, controller, CONDITION,
+                                     ["--tests", str(args.tests), "--seed", str(args.seed)])
+                     ["success_rate"] for _, controller in files[scheme][:n]]
+            random_starts[scheme] = {"rates": rates, "mean": float(np.mean(rates))}
+        counts["random_starts"] = {"tests": args.tests, "seed": args.seed, **random_starts}
         shown = args.controller
         if shown is None:
             shown = next((k for k, p in enumerate(pairs) if p["vg-robust"]["success"]

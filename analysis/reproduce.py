@@ -1096,6 +1096,17 @@ def cartpole_rows(exp_dir):
                  f"{p0['vg-robust']['t_up']:.2f} s, standard {p0['vg-standard']['t_up']:.2f} s",
                  f"pairs controller-k of both folders, k = 0..{c9['pairs'] - 1}",
                  cartpole_regenerate(exp_dir, "plot_fig9.py")])
+    rs = get(c9, "random_starts", where=where9)
+
+    def spread(x):
+        return (f"{100 * x['mean']:.0f} % ({100 * min(x['rates']):.0f}-"
+                f"{100 * max(x['rates']):.0f})")
+
+    rows.append(["9", "the same cart-pole from random starts θ(0) ~ U(-π, π): success rate "
+                 "(mean over controllers; range)", "not reported",
+                 f"robust {spread(rs['vg-robust'])}, standard {spread(rs['vg-standard'])}",
+                 f"all controllers of both folders; {rs['tests']} starts each, seed {rs['seed']}",
+                 cartpole_regenerate(exp_dir, "plot_fig9.py")])
     return rows
 
 
@@ -1128,6 +1139,15 @@ def cartpole_notes(exp_dir):
         "up. The paper shows no cart-pole learning curve.",
         "- The paper's Fig. 8 is a plot; only its two values at 0.35 kg are printed, so the other "
         "masses are compared by shape only.",
+        "- At the training mass the robust controllers swing up fewer starts than the standard "
+        "ones: many of their trials succeed (t_up > 5 s) and later end by failure, because "
+        "balancing at the nominal mass drifts. From 0.20 kg on they are far ahead.",
+        "- Fig. 9 starts at rest exactly at the bottom, θ(0) = π, where ∂V/∂θ = 0 by symmetry: "
+        "on the changed cart-pole our controllers of both kinds fail from there (the robust "
+        "ones barely push, the standard ones pump without reaching the top) "
+        "(and mostly fail from nearby starts too: from θ(0) = π - 0.2 one robust and no standard "
+        "controller of 10 succeeds). From random starts the robust ones "
+        "swing the Fig. 9 cart-pole up far more often than the standard ones (last row).",
     ]
     return lines
 
@@ -1143,6 +1163,7 @@ EXPERIMENTS = [
                  "rel. error"],
         rows=fig3_rows,
         notes=fig3_notes,
+        expected=(5.0, 2.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
     ),
     Experiment(
         name="pendulum",
@@ -1156,6 +1177,7 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=pendulum_rows,
         notes=pendulum_notes,
+        expected=(46.0, 6.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
     ),
     Experiment(
         name="table1",
@@ -1168,6 +1190,7 @@ EXPERIMENTS = [
                  "evaluations per search (mean)"],
         rows=table1_rows,
         notes=table1_notes,
+        expected=(46.0, 3.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
     ),
     Experiment(
         name="gamma_search",
@@ -1181,6 +1204,7 @@ EXPERIMENTS = [
                  "learner runs sweep vs NLopt (target: NLopt fewer)"],
         rows=gamma_search_rows,
         notes=gamma_search_notes,
+        expected=(147.0, 3.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
     ),
     Experiment(
         name="cartpole",
@@ -1194,6 +1218,7 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=cartpole_rows,
         notes=cartpole_notes,
+        expected=(363.0, 6.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
     ),
 ]
 
