@@ -5,7 +5,8 @@
 //       [--grid-step S]
 //     The largest value of NAME in [L, U] (default: the controller's value to 10 times it) at
 //     which the controller still succeeds (t_up > 5 s in a 20 s greedy trial) from θ(0); with
-//     --grid-step also a grid scan of the same controller for comparison.
+//     --grid-step also a grid scan of the same controller for comparison. Pendulum and cart-pole
+//     controllers alike (e.g. --param mp --theta0 2.5 for a cart-pole controller).
 //   robustness_search --search min-gamma --scheme {adc,vg-robust} [--controllers K] [--trials N]
 //       [--required R] [--seed S] [--threads J] [--method nlopt|sweep|both]
 //     The smallest γ with which the scheme still acquires the swing-up: at least R of K
@@ -26,6 +27,7 @@
 #include "cli.h"
 #include "rrl/io/controller.h"
 #include "rrl/search/robustness.h"
+#include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
 #include "swing_up_main.h"
 
@@ -270,6 +272,7 @@ int main(int argc, char** argv) {
       const json file = rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
       const std::string task = rrl::io::controller_task(file, o.controller);
       if (task == rrl::PendulumSwingUp::kName) return max_param<rrl::PendulumSwingUp>(file, o);
+      if (task == rrl::CartPoleSwingUp::kName) return max_param<rrl::CartPoleSwingUp>(file, o);
       throw std::invalid_argument(o.controller + ": unknown task " + task);
     }
     if (o.search == "min-gamma") return min_gamma(o);
