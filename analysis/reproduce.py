@@ -1218,7 +1218,7 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=cartpole_rows,
         notes=cartpole_notes,
-        expected=(363.0, 6.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
+        expected=(408.0, 6.0),  # measured: 6m03s at e0cf2d6 plus Fig. 9's random starts (25 s)
     ),
 ]
 
