@@ -75,6 +75,7 @@ struct SwingUpOptions {
   bool greedy_cost = false;
   std::vector<std::string> set;
   std::vector<std::string> setting;
+  std::vector<double> w_max;  // empty: the task's w_j^max
 };
 
 inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
@@ -96,6 +97,12 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
                  "learner setting NAME=VALUE instead of the task's default (repeatable; the "
                  "numeric and true/false settings of summary.json \"settings\", e.g. eta=100, "
                  "charge_noise=true)");
+  app.add_option("--w-max", o.w_max,
+                 "the disturbances' w_j^max, comma-separated, one per disturbance (cart-pole: "
+                 "default 1,10; C.9: with the d_j they set the robustness, as γ does for the "
+                 "pendulum)")
+      ->delimiter(',')
+      ->check(positive_number() & CLI::Range(0.0, 1e6));
   app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   app.add_flag(
@@ -177,6 +184,18 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     throw std::invalid_argument(std::string(Task::kName) +
                                 " has no gamma: its disturbance costs set the robustness");
   }
+  if (!o.w_max.empty()) {
+    if constexpr (Task::kHasGamma) {
+      throw std::invalid_argument(std::string(Task::kName) +
+                                  " has no --w-max: its robustness is set by --gamma");
+    } else {
+      if (o.w_max.size() != task.disturbance_cost.size())
+        throw std::invalid_argument("--w-max: give " +
+                                    std::to_string(task.disturbance_cost.size()) + " values, not " +
+                                    std::to_string(o.w_max.size()));
+      for (size_t j = 0; j < o.w_max.size(); ++j) task.disturbance_cost[j].maximum = o.w_max[j];
+    }
+  }
   task.validate();
   LearnerSettings settings = Task::default_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
@@ -218,6 +237,11 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["controllers"] = o.controllers;
   summary["seed"] = o.seed;
   summary["parameters"] = io::parameters_to_json(task.plant);
+  if constexpr (!Task::kHasGamma) {
+    nlohmann::json w_max = nlohmann::json::array();
+    for (const auto& d : task.disturbance_cost) w_max.push_back(d.maximum);
+    summary["w_max"] = w_max;
+  }
   summary["settings"] = io::to_json(settings);
   nlohmann::json per = nlohmann::json::array();
   double sum_last = 0.0;

@@ -31,6 +31,8 @@ add_test(NAME Reproducibility.IdenticalForAnyThreadCount
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin thread-determinism)
 add_test(NAME Evaluate.TestsAgreeWithSingleTrials
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin evaluate-tests)
+add_test(NAME CartpoleSwingup.DisturbanceMaximaReachTheLearner
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin w-max)
 
 # Bad input to every program: exit code 2, one "NAME: error: ..." line, no stdout, no files left.
 if(RRL_BUILD_EXPERIMENTS)

@@ -319,6 +319,17 @@ swing_up_common() {
   expect_error "eta" $p "${base[@]}" --setting eta=-1
   expect_error "--setting charge_noise.*true or false" $p "${base[@]}" --setting charge_noise=1
   expect_error "--setting modulate_noise.*true or false" $p "${base[@]}" --setting modulate_noise=yes
+  if [ "$p" = cartpole_swingup ]; then
+    expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1
+    expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1,2,3
+    expect_error "--w-max" $p "${base[@]}" --w-max 1,0
+    expect_error "--w-max" $p "${base[@]}" --w-max 1,-2
+    expect_error "--w-max" $p "${base[@]}" --w-max 1,nan
+    expect_error "--w-max" $p "${base[@]}" --w-max 1,1e9
+    expect_error "--w-max" $p "${base[@]}" --w-max 1,abc
+  else
+    expect_error "--w-max.*--gamma" $p "${base[@]}" --w-max 1
+  fi
 }
 
 test_pendulum_swingup() {

@@ -3,6 +3,7 @@
 #   experiment_checks.sh BIN_DIR linear-targets SEED   Fig. 3 targets (issue 3, item 4) with the defaults
 #   experiment_checks.sh BIN_DIR thread-determinism    byte-identical results for any --threads
 #   experiment_checks.sh BIN_DIR evaluate-tests        evaluate --tests agrees with single trials
+#   experiment_checks.sh BIN_DIR w-max                 cartpole_swingup --w-max reaches the learner
 set -euo pipefail
 bin=$1 check=$2
 work=$(mktemp -d)
@@ -81,6 +82,28 @@ for theta0, t_up in zip(r["theta0"], r["t_up"]):
 print(controller, "rate", r["success_rate"], "t_up", r["t_up"])
 PY
     done
+    ;;
+  w-max)
+    # cartpole_swingup --w-max: the disturbances' maxima reach the learner (the controller file
+    # and the summary record them) and change what is learned; the default is the paper's (1, 10).
+    for w in default 1,5; do
+      extra=(); [ "$w" = default ] || extra=(--w-max "$w")
+      "$bin/cartpole_swingup" --scheme vg-robust --controllers 1 --trials 3 --threads 1 --quiet "${extra[@]}" --out "$work/$w" > /dev/null
+    done
+    /usr/bin/python3 - "$work/default" "$work/1,5" <<'PY'
+import json, sys
+d, w = sys.argv[1:]
+def load(folder):
+    return (json.load(open(folder + "/summary.json")), json.load(open(folder + "/controller-0.json")))
+sd, cd = load(d)
+sw, cw = load(w)
+assert sd["w_max"] == [1.0, 10.0], sd["w_max"]
+assert sw["w_max"] == [1.0, 5.0], sw["w_max"]
+assert [c["maximum"] for c in cw["disturbance_cost"]] == [1.0, 5.0], cw["disturbance_cost"]
+assert [c["maximum"] for c in cd["disturbance_cost"]] == [1.0, 10.0], cd["disturbance_cost"]
+assert cd["critic"] != cw["critic"], "a weaker disturber left the critic unchanged"
+print("w_max recorded and used:", sw["w_max"])
+PY
     ;;
   *) echo "unknown check $check"; exit 2 ;;
 esac
