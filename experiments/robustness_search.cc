@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -125,6 +126,7 @@ int min_gamma(const Options& o) {
   rrl::PendulumSwingUp task;
   rrl::cli::apply_sets(task.plant, o.set);
   rrl::search::AcquisitionTest a;
+  int tested = 0;
   a.scheme = scheme;
   a.settings = rrl::PendulumSwingUp::default_settings(scheme);
   a.trials = o.trials;
@@ -133,6 +135,17 @@ int min_gamma(const Options& o) {
   a.seed = o.seed;
   a.threads = threads_of(o);
   a.theta0 = task.test_angle;
+  // One progress line per acquisition test (its learners' trials), on stderr.
+  std::unique_ptr<rrl::cli::Progress> progress;
+  a.on_test = [&](double gamma) {
+    char name[96];
+    std::snprintf(name, sizeof name, "min-gamma %s: γ = %.4g (learner runs so far %d)",
+                  o.scheme.c_str(), gamma, tested * o.controllers);
+    ++tested;
+    progress = std::make_unique<rrl::cli::Progress>(
+        name, static_cast<long>(o.trials) * o.controllers, o.quiet);
+  };
+  a.on_trial = [&] { progress->tick(); };
   json out = {{"search", "min-gamma"},  {"scheme", o.scheme},
               {"trials", o.trials},     {"controllers", o.controllers},
               {"required", o.required}, {"seed", o.seed},
@@ -166,13 +179,15 @@ int min_gamma(const Options& o) {
 int table1(const Options& o) {
   const double kInf = std::numeric_limits<double>::infinity();
   json rows = json::array();
+  rrl::cli::Progress progress("table1: learning", 4L * o.trials * o.controllers, o.quiet);
   for (double gamma : {0.25, 0.5, 1.0, kInf}) {
     const rrl::Scheme scheme =
         std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
     const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::default_settings(scheme),
-                                                o.trials, o.controllers, o.seed, threads_of(o));
+                                                o.trials, o.controllers, o.seed, threads_of(o),
+                                                [&](int, int) { progress.tick(); });
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());
     rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {

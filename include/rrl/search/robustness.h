@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -95,6 +96,10 @@ struct AcquisitionTest {
   std::uint64_t seed = 1;
   int threads = 1;
   double theta0 = 5 * 3.14159265358979323846 / 6;
+  /// Progress hooks (may be empty): on_test(γ) before each test's learners start, on_trial()
+  /// after every learning trial, from the learning threads.
+  std::function<void(double)> on_test;
+  std::function<void()> on_trial;
 };
 
 /// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
@@ -105,10 +110,14 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
   Task task = nominal;
   task.set_gamma(gamma);
   std::vector<int> success(a.controllers, 0);
+  if (a.on_test) a.on_test(gamma);
+  const std::function<void(int)> tick = [&](int) {
+    if (a.on_trial) a.on_trial();
+  };
   parallel_for(a.controllers, a.threads, [&](int k) {
     auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
     LearnedController<Task> record;
-    learn_trials(learner, a.trials, &record);
+    learn_trials(learner, a.trials, &record, tick);
     if (!record.divergence.empty()) return;  // diverged: not acquired
     const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
     success[k] = r.t_up > task.success_time;
