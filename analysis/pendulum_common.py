@@ -100,12 +100,16 @@ def check_png_folder(png):
 
 
 def run_main(program, body):
-    """Run body() -> exit status; InputError -> status 2, anything else -> status 1, one line."""
+    """Run body() -> exit status; InputError -> status 2, ToolError and anything else -> status 1,
+    one line."""
     try:
         return body()
     except InputError as e:
         print(f"{program}: error: {e}", file=sys.stderr)
         return 2
+    except ToolError as e:
+        print(f"{program}: error: {e}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print(f"{program}: interrupted", file=sys.stderr)
         return 130

@@ -228,14 +228,7 @@ def main(argv=None):
         print(png)
         return 0
 
-    def guarded():
-        try:
-            return body()
-        except pc.ToolError as e:
-            print(f"{PROGRAM}: error: {e}", file=sys.stderr)
-            return 1
-
-    return pc.run_main(PROGRAM, guarded)
+    return pc.run_main(PROGRAM, body)
 
 
 if __name__ == "__main__":
