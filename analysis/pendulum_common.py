@@ -160,6 +160,39 @@ def run_evaluate(evaluate, controller, params, options=(), trace=None):
     return result
 
 
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PAIR_SCHEMES = ("vg-robust", "vg-standard")  # robust and standard value-gradient (Figs. 5, 7-9)
+
+
+def add_pair_arguments(parser, program):
+    """ROBUST_DIR, STANDARD_DIR (output folders of `program`) and --evaluate."""
+    parser.add_argument("robust", metavar="ROBUST_DIR", help=f"{program} folder, vg-robust")
+    parser.add_argument("standard", metavar="STANDARD_DIR", help=f"{program} folder, vg-standard")
+    parser.add_argument("--evaluate", metavar="PATH",
+                        default=os.path.join(REPO, "build", "bin", "evaluate"),
+                        help="the evaluate program (default: build/bin/evaluate of this repository)")
+
+
+def read_pair(robust, standard, task=None):
+    """{scheme: (summary, controller_files)} of a vg-robust and a vg-standard folder, each checked
+    for its scheme and, when given, its task."""
+    out = {}
+    for scheme, d in zip(PAIR_SCHEMES, (robust, standard)):
+        s = read_summary(d)
+        if s["scheme"] != scheme:
+            raise InputError(f"{d} holds scheme {s['scheme']}, expected {scheme}")
+        if task is not None and s.get("task") != task:
+            raise InputError(f"{d} holds task {s.get('task')}, not {task}")
+        out[scheme] = (s, controller_files(d, s))
+    return out
+
+
+def check_evaluate(path):
+    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+        raise InputError(f"evaluate program {path} not found "
+                         "(build: cmake --build build --target evaluate)")
+
+
 def controller_files(folder, summary):
     """(per_controller entry, controller file) of every controller a run kept, checked to exist."""
     out = []

@@ -39,7 +39,6 @@ import numpy as np
 import pendulum_common as pc
 
 PROGRAM = "plot_fig7.py"
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONDITIONS = (("A", {"m": 1.0, "mu": 0.01}), ("B", {"m": 3.0, "mu": 0.5}))
 THETA0 = 5 * math.pi / 6
 DURATION = 20.0
@@ -129,12 +128,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description="Draw Fig. 7 (swing-up trajectories of the "
                                      "robust and the standard value-gradient controllers with "
                                      "a changed pendulum) and count the successful pairs.")
-    parser.add_argument("robust", metavar="ROBUST_DIR", help="pendulum_swingup folder, vg-robust")
-    parser.add_argument("standard", metavar="STANDARD_DIR",
-                        help="pendulum_swingup folder, vg-standard")
-    parser.add_argument("--evaluate", metavar="PATH",
-                        default=os.path.join(REPO, "build", "bin", "evaluate"),
-                        help="the evaluate program (default: build/bin/evaluate of this repository)")
+    pc.add_pair_arguments(parser, "pendulum_swingup")
     parser.add_argument("--controller", type=int, default=0, metavar="K",
                         help="pair drawn in the top row (default 0)")
     parser.add_argument("--png", metavar="PATH",
@@ -142,24 +136,13 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     def body():
-        summaries = {}
-        for d, want in ((args.robust, "vg-robust"), (args.standard, "vg-standard")):
-            s = pc.read_summary(d)
-            if s["scheme"] != want:
-                raise pc.InputError(f"{d} holds scheme {s['scheme']}, expected {want}")
-            summaries[want] = s
-        n = min(len(summaries[s]["per_controller"]) for s in summaries)
+        runs = pc.read_pair(args.robust, args.standard)
+        summaries = {scheme: s for scheme, (s, _) in runs.items()}
+        n = min(len(f) for _, f in runs.values())
         if not 0 <= args.controller < n:
             raise pc.InputError(f"--controller {args.controller}: there are {n} pairs")
         dirs = {"vg-robust": args.robust, "vg-standard": args.standard}
-        for k in range(n):
-            for scheme, d in dirs.items():
-                path = os.path.join(d, f"controller-{k}.json")
-                if not os.path.isfile(path):
-                    raise pc.InputError(f"missing file {path}")
-        if not (os.path.isfile(args.evaluate) and os.access(args.evaluate, os.X_OK)):
-            raise pc.InputError(f"evaluate program {args.evaluate} not found "
-                                "(build: cmake --build build --target evaluate)")
+        pc.check_evaluate(args.evaluate)
         png = args.png or os.path.join(os.path.dirname(os.path.abspath(args.robust)), "fig7.png")
         pc.check_png_folder(png)
         stem = os.path.splitext(png)[0]
@@ -171,14 +154,14 @@ def main(argv=None):
             pair = {}
             for cond, params in CONDITIONS:
                 pair[cond] = {}
-                for scheme, d in dirs.items():
-                    controller = os.path.join(d, f"controller-{k}.json")
+                for scheme in dirs:
+                    c, controller = runs[scheme][1][k]
                     trace = os.path.join(trace_dir, f"{scheme}-{k}-{cond}.csv")
                     r = pc.run_evaluate(args.evaluate, controller, params,
                                         ["--theta0", repr(THETA0), "--duration", repr(DURATION)],
                                         trace)
                     r["success"] = bool(r.get("success", float(r["t_up"]) > SUCCESS_T_UP))
-                    r["seed"] = summaries[scheme]["per_controller"][k]["seed"]
+                    r["seed"] = c["seed"]
                     r["trace"] = trace
                     pair[cond][scheme] = r
                     traces[(scheme, k, cond)] = read_trace(trace)

@@ -37,7 +37,6 @@ import numpy as np
 import pendulum_common as pc
 
 PROGRAM = "plot_fig8.py"
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MASSES = (0.10, 0.15, 0.20, 0.25, 0.30, 0.35)  # kg (4.3)
 TRAINING_MASS = 0.10
 PAPER_AT_035 = {"vg-robust": 0.80, "vg-standard": 0.30}  # "about 80 %" and "about 30 %" (4.3)
@@ -101,12 +100,7 @@ def draw(stats, masses, facts, png):
 def main(argv=None):
     parser = argparse.ArgumentParser(description="Draw Fig. 8 (cart-pole success rate against "
                                      "pole mass, robust against standard controllers).")
-    parser.add_argument("robust", metavar="ROBUST_DIR", help="cartpole_swingup folder, vg-robust")
-    parser.add_argument("standard", metavar="STANDARD_DIR",
-                        help="cartpole_swingup folder, vg-standard")
-    parser.add_argument("--evaluate", metavar="PATH",
-                        default=os.path.join(REPO, "build", "bin", "evaluate"),
-                        help="the evaluate program (default: build/bin/evaluate of this repository)")
+    pc.add_pair_arguments(parser, "cartpole_swingup")
     parser.add_argument("--masses", default=",".join(f"{m:g}" for m in MASSES),
                         help="pole masses [kg], comma-separated (default: 0.1 to 0.35 by 0.05)")
     parser.add_argument("--tests", type=int, default=100, help="test trials per controller and "
@@ -123,17 +117,8 @@ def main(argv=None):
         if args.tests < 1 or args.seed < 0 or args.jobs < 1:
             raise pc.InputError("--tests and --jobs must be >= 1, --seed >= 0")
         dirs = {"vg-robust": args.robust, "vg-standard": args.standard}
-        runs = {}
-        for scheme, d in dirs.items():
-            s = pc.read_summary(d)
-            if s["scheme"] != scheme:
-                raise pc.InputError(f"{d} holds scheme {s['scheme']}, expected {scheme}")
-            if s.get("task") != "cart_pole_swing_up":
-                raise pc.InputError(f"{d} holds task {s.get('task')}, not the cart-pole's")
-            runs[scheme] = (s, pc.controller_files(d, s))
-        if not (os.path.isfile(args.evaluate) and os.access(args.evaluate, os.X_OK)):
-            raise pc.InputError(f"evaluate program {args.evaluate} not found "
-                                "(build: cmake --build build --target evaluate)")
+        runs = pc.read_pair(args.robust, args.standard, "cart_pole_swing_up")
+        pc.check_evaluate(args.evaluate)
         png = args.png or os.path.join(os.path.dirname(os.path.abspath(args.robust)), "fig8.png")
         pc.check_png_folder(png)
         stem = os.path.splitext(png)[0]

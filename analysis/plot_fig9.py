@@ -34,7 +34,6 @@ import numpy as np
 import pendulum_common as pc
 
 PROGRAM = "plot_fig9.py"
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONDITION = {"mp": 0.35, "mu_p": 0.005, "mc": 1.5}
 THETA0 = math.pi
 DURATION = 20.0
@@ -113,12 +112,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description="Draw Fig. 9 (cart-pole swing-up trajectories "
                                      "of the robust and the standard controllers with a changed "
                                      "cart-pole) and count the pairs.")
-    parser.add_argument("robust", metavar="ROBUST_DIR", help="cartpole_swingup folder, vg-robust")
-    parser.add_argument("standard", metavar="STANDARD_DIR",
-                        help="cartpole_swingup folder, vg-standard")
-    parser.add_argument("--evaluate", metavar="PATH",
-                        default=os.path.join(REPO, "build", "bin", "evaluate"),
-                        help="the evaluate program (default: build/bin/evaluate of this repository)")
+    pc.add_pair_arguments(parser, "cartpole_swingup")
     parser.add_argument("--controller", type=int, metavar="K",
                         help="pair drawn in the top rows (default: the first pair in which only "
                              "the robust controller succeeds, else 0)")
@@ -133,21 +127,13 @@ def main(argv=None):
         if args.tests < 1 or args.seed < 0:
             raise pc.InputError("--tests must be >= 1 and --seed >= 0")
         dirs = {"vg-robust": args.robust, "vg-standard": args.standard}
-        files = {}
-        for scheme, d in dirs.items():
-            s = pc.read_summary(d)
-            if s["scheme"] != scheme:
-                raise pc.InputError(f"{d} holds scheme {s['scheme']}, expected {scheme}")
-            if s.get("task") != "cart_pole_swing_up":
-                raise pc.InputError(f"{d} holds task {s.get('task')}, not the cart-pole's")
-            files[scheme] = pc.controller_files(d, s)
-        trials = pc.read_summary(args.robust)["trials"]
+        runs = pc.read_pair(args.robust, args.standard, "cart_pole_swing_up")
+        files = {scheme: f for scheme, (_, f) in runs.items()}
+        trials = runs["vg-robust"][0]["trials"]
         n = min(len(f) for f in files.values())
         if args.controller is not None and not 0 <= args.controller < n:
             raise pc.InputError(f"--controller {args.controller}: there are {n} pairs")
-        if not (os.path.isfile(args.evaluate) and os.access(args.evaluate, os.X_OK)):
-            raise pc.InputError(f"evaluate program {args.evaluate} not found "
-                                "(build: cmake --build build --target evaluate)")
+        pc.check_evaluate(args.evaluate)
         png = args.png or os.path.join(os.path.dirname(os.path.abspath(args.robust)), "fig9.png")
         pc.check_png_folder(png)
         stem = os.path.splitext(png)[0]
