@@ -6,7 +6,7 @@
 Reads DIR/min_gamma_vg-robust.json and DIR/min_gamma_adc.json (output of
 `build/bin/robustness_search --search min-gamma --scheme S --method both --out DIR`; at least
 one of them must exist) and writes PATH (default DIR/gamma_search.png): one panel per scheme,
-the γ values tested by the paper's sweep (1.0, 0.95, ... until the first failure) and by the
+the γ values tested by the paper's sweep (1.0, 0.95, ... down to --gamma-lo) and by the
 NLopt search (numbered in the order tried) as pass/fail markers on two lanes, the two answers
 as vertical lines and the paper's γ as a broad orange line; on the right the same zoomed on the
 answers, where the bisection steps crowd. Writes PATH's stem +
@@ -58,7 +58,7 @@ def _method(data, key, path):
                "learner_runs": int(m["learner_runs"]), "tried": tried}
     except (KeyError, TypeError, ValueError) as e:
         raise pc.InputError(f"{path}: malformed {key} ({type(e).__name__}: {e})")
-    for k in ("bounds", "xtol", "start", "step"):
+    for k in ("bounds", "xtol", "start", "step", "floor", "last_before_first_failure"):
         if k in m:
             out[k] = m[k]
     return out
@@ -99,9 +99,13 @@ def stats_of(s):
         "paper": PAPER_GAMMA.get(s["scheme"]),
         "sweep": {"found": sw["found"], "value": sw["value"], "evaluations": sw["evaluations"],
                   "learner_runs": sw["learner_runs"], "tried": sw["tried"],
-                  # every γ tried passed: the sweep stopped at the floor, not at a failure
-                  "stopped_at_floor": bool(sw["tried"]) and all(p for _, p in sw["tried"]),
-                  "floor": lo, "lowest_tried": min(sweep_tried) if sweep_tried else None},
+                  # the smallest γ tried passed: the answer may lie below the sweep's floor
+                  "stopped_at_floor": sw["found"] and bool(sweep_tried)
+                  and abs(sw["value"] - min(sweep_tried)) < EPS,
+                  "floor": sw.get("floor", lo),
+                  "lowest_tried": min(sweep_tried) if sweep_tried else None,
+                  # where a sweep that stopped at its first failure would have ended
+                  "last_before_first_failure": sw.get("last_before_first_failure")},
         "nlopt": {"found": nl["found"], "value": nl["value"], "evaluations": nl["evaluations"],
                   "learner_runs": nl["learner_runs"], "tried": nl["tried"], "bounds": [lo, hi],
                   "xtol": nl.get("xtol"),

@@ -396,9 +396,14 @@ PENDULUM_QUICK = {"trials": 200, "controllers": 2, "seed": 1}
 PENDULUM_PAPER_SETTINGS = {
     "eta": 10.0, "eta_u": 5.0, "eta_w": 5.0, "eta_model": None, "tau": 1.5, "kappa": 0.1,
     "tau_n": 0.2, "sigma_u": 2.0, "sigma_w": 1.5, "v0": -2.0, "v1": 0.0, "dt": None,
-    "modulate_noise": True, "noise": "inside_output", "actor_output": "greedy_inverse"}
+    "modulate_noise": True, "noise": "inside_output", "actor_output": "greedy_inverse",
+    "charge_noise": True}
 PENDULUM_SETTING_NOTES = {
     "noise": "paper: u = s_u(z + n) (3.11, D.5); ours: u = s_u(z) + n (learner.h, NoisePlacement)",
+    "sigma_w": "robust schemes: the noise's credit γ² σ_w² stops learning at γ = 1 with 1.5 "
+               "(PendulumSwingUp::default_settings, docs/PENDULUM.md)",
+    "charge_noise": "value gradient: the critic is charged for the greedy actions, not their "
+                    "noise (the same docs)",
     "tau_n": "printed as τ_u = 0.2 in 4.2.1 (NOTES.md)",
     "dt": "not printed; Δt = 0.01 s as in Doya (2000)",
     "eta_model": "not printed",
@@ -600,17 +605,22 @@ def pendulum_notes(exp_dir):
              "and per-pair results in `fig7_traces/`, `fig7_pairs.csv`, `fig7_pairs.json`. "
              "ADC = actor-disturber-critic, AC = actor-critic, VG = value-gradient policy "
              f"(input gain: {s.get('input_gain')}).", ""]
-    settings = s.get("settings") or {}
+    per_scheme = {k: pendulum_summary(exp_dir, k)[0].get("settings") or {}
+                  for k in PENDULUM_SCHEMES}
     rows = []
     for key, paper in PENDULUM_PAPER_SETTINGS.items():
-        if key not in settings:
+        values = {k: v[key] for k, v in per_scheme.items() if key in v}
+        if not values:
             continue
-        ours = settings[key]
-        differs = paper is not None and ours != paper
-        rows.append([key, "not given" if paper is None else setting_text(paper),
-                     setting_text(ours), ("**differs**; " if differs else "") + PENDULUM_SETTING_NOTES.get(key, "")])
+        if len(set(map(json.dumps, values.values()))) == 1:
+            ours_text = setting_text(next(iter(values.values())))
+        else:  # differs between the schemes: name each
+            ours_text = ", ".join(f"{k} {setting_text(v)}" for k, v in values.items())
+        differs = paper is not None and any(v != paper for v in values.values())
+        rows.append([key, "not given" if paper is None else setting_text(paper), ours_text,
+                     ("**differs**; " if differs else "") + PENDULUM_SETTING_NOTES.get(key, "")])
     if rows:
-        lines += ["Learning settings (the same for all four schemes):", "",
+        lines += ["Learning settings of the four schemes (from their summary.json):", "",
                   md_table(["setting", "paper (4.2.1)", "ours", ""], rows), ""]
 
     diffs = []
@@ -653,8 +663,9 @@ def pendulum_notes(exp_dir):
                      "the swing-ups of Fig. 7 go, where the NGnet is probably hardly "
                      "trained; such values inflate the mean |w| over the whole grid.")
     r = f5["vg-robust"]
+    settings = per_scheme["vg-robust"]
     gamma, sigma_w, tau = s.get("gamma"), settings.get("sigma_w"), settings.get("tau")
-    if r["V_max"] > 0 and all(isinstance(x, (int, float)) for x in (gamma, sigma_w, tau)):
+    if r["V_max"] > 0 and settings.get("charge_noise", True) and all(isinstance(x, (int, float)) for x in (gamma, sigma_w, tau)):
         rate = gamma ** 2 * sigma_w ** 2
         diffs.append(f"The robust value function is positive near upright (V(0, 0) = "
                      f"{r['V_upright']:.3f}, maximum {r['V_max']:.3f}), although the min-max "
@@ -826,8 +837,8 @@ GAMMA_SEARCH_SCHEMES = ("vg-robust", "adc")
 GAMMA_SEARCH_PAPER = {"vg-robust": 0.25, "adc": 0.45}    # 4.2.1
 GAMMA_SEARCH_FULL = {"global-evaluations": "6", "max-evaluations": "12"}
 GAMMA_SEARCH_QUICK = {"global-evaluations": "3", "max-evaluations": "4"}
-# quick: fewer, shorter learners; and the sweep (1.0, 0.95, ... until the first failure) stops
-# at 0.8 (--gamma-lo, also the lower end of the NLopt range).
+# quick: fewer, shorter learners; and the sweep (1.0, 0.95, ...) stops at 0.8 (--gamma-lo, also
+# the lower end of the NLopt range).
 GAMMA_SEARCH_QUICK_EXTRA = ["--controllers", "2", "--required", "2", "--trials", "100",
                             "--gamma-lo", "0.8"]
 
@@ -874,8 +885,12 @@ def sweep_answer(sw):
         return (f"≤ {g3(sw['value'])}: acquires at every γ tried down to the floor "
                 f"{g3(sw['lowest_tried'])} (--gamma-lo); the true answer may be smaller")
     fail = [g for g, p in sw["tried"] if not p]
-    return (f"{g3(sw['value'])} (first failure at {g3(fail[0])}; "
-            f"{sw['evaluations']} γ tested)")
+    stop = sw.get("last_before_first_failure")
+    text = f"{g3(sw['value'])} ({sw['evaluations']} γ tested down to {g3(sw['lowest_tried'])}"
+    if fail and stop is not None and abs(stop - sw["value"]) > 1e-9:
+        text += (f"; the first failure is at {g3(fail[0])}, so a sweep that stopped there "
+                 f"would answer {g3(stop)}")
+    return text + ")"
 
 
 def nlopt_answer(nl):
@@ -918,11 +933,15 @@ def gamma_search_notes(exp_dir):
              f"{any_st['seed']}, {any_st['seed'] + 1}, …), each trained with γ for `trials` "
              "trials on the nominal pendulum (m = 1 kg, μ = 0.01), swing up greedily (no noise, "
              "no disturber) from θ(0) = 5π/6 with t_up > 5 s. The paper's procedure (4.2.1) is "
-             "the sweep: γ = 1.0, 0.95, 0.90, … until the first γ that does not acquire; the "
-             "answer is the last γ that did. The NLopt search (DIRECT-L, then bisection of the "
+             "the sweep: γ = 1.0, 0.95, 0.90, … (“gradually reducing by 0.05, and found the "
+             "smallest value with which the learning method acquired”); ours tests every γ of "
+             "that grid down to --gamma-lo and answers the smallest that acquires. The NLopt search (DIRECT-L, then bisection of the "
              "bracket to xtol; `include/rrl/search/boundary.h`) looks for the smallest passing "
              "γ in a range without assuming that acquisition is monotone in γ. Both use the same "
-             "seeds, so a γ tested by both gives the same learners. The paper does not say how "
+             "seeds, so a γ tested by both gives the same learners. A test ends as soon as its "
+             "verdict is certain, judging the learners in seed order (with 8 of 10 required: "
+             "at the 8th success or the 3rd failure); the learner runs counted are the "
+             "learners judged. The paper does not say how "
              "many learners it trained per γ nor what counted as acquiring.", ""]
     rows = []
     for scheme in GAMMA_SEARCH_SCHEMES:
@@ -964,8 +983,7 @@ def gamma_search_notes(exp_dir):
             passes = sorted({q for _, q in bad}, reverse=True)
             diffs.append(f"{name}: acquisition is not monotone in γ for these seeds: it fails "
                          f"at γ = {', '.join(map(g3, fails))} but acquires at the smaller "
-                         f"γ = {', '.join(map(g3, passes))}. The sweep stops at its first failure and misses smaller γ "
-                         "that acquire; the two answers then measure different things.")
+                         f"γ = {', '.join(map(g3, passes))}.")
         if st["same_gamma_different_outcome"]:
             diffs.append(f"{name}: γ = "
                          + ", ".join(g3(g) for g in st["same_gamma_different_outcome"])

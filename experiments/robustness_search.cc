@@ -9,10 +9,12 @@
 //     controllers alike (e.g. --param mp --theta0 2.5 for a cart-pole controller).
 //   robustness_search --search min-gamma --scheme {adc,vg-robust} [--controllers K] [--trials N]
 //       [--required R] [--seed S] [--threads J] [--method nlopt|sweep|both]
+//       [--setting NAME=VALUE]...
 //     The smallest γ with which the scheme still acquires the swing-up: at least R of K
-//     learners (default 8 of 10) swing up from 5π/6 after N trials.
+//     learners (default 8 of 10) swing up from 5π/6 after N trials. NLopt searches
+//     [--gamma-lo, --gamma-hi]; the sweep tests 1.0, 0.95, ... down to --gamma-lo.
 //   robustness_search --search table1 [--controllers K] [--trials N] [--seed S] [--threads J]
-//       [--out DIR]
+//       [--setting NAME=VALUE]... [--out DIR]
 //     Table 1: K value-gradient controllers for each γ ∈ {0.25, 0.5, 1.0, ∞}, and the heaviest
 //     pendulum each swings up from 5π/6 with μ = 0.01.
 // Prints one JSON object on stdout.
@@ -50,6 +52,7 @@ struct Options {
   int controllers = 10, trials = 1000, required = 8, threads = 0;
   std::uint64_t seed = 1;
   double gamma_lo = 0.05, gamma_hi = 1.0;
+  std::vector<std::string> setting;
   std::string out;
   bool quiet = false;
 };
@@ -126,9 +129,8 @@ int min_gamma(const Options& o) {
   rrl::PendulumSwingUp task;
   rrl::cli::apply_sets(task.plant, o.set);
   rrl::search::AcquisitionTest a;
-  int tested = 0;
   a.scheme = scheme;
-  a.settings = rrl::PendulumSwingUp::default_settings(scheme);
+  a.settings = rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
   a.trials = o.trials;
   a.controllers = o.controllers;
   a.required = o.required;
@@ -137,11 +139,11 @@ int min_gamma(const Options& o) {
   a.theta0 = task.test_angle;
   // One progress line per acquisition test (its learners' trials), on stderr.
   std::unique_ptr<rrl::cli::Progress> progress;
+  int runs = 0;  // learner runs of the search running now
   a.on_test = [&](double gamma) {
     char name[96];
     std::snprintf(name, sizeof name, "min-gamma %s: γ = %.4g (learner runs so far %d)",
-                  o.scheme.c_str(), gamma, tested * o.controllers);
-    ++tested;
+                  o.scheme.c_str(), gamma, runs);
     progress = std::make_unique<rrl::cli::Progress>(
         name, static_cast<long>(o.trials) * o.controllers, o.quiet);
   };
@@ -149,9 +151,9 @@ int min_gamma(const Options& o) {
   json out = {{"search", "min-gamma"},  {"scheme", o.scheme},
               {"trials", o.trials},     {"controllers", o.controllers},
               {"required", o.required}, {"seed", o.seed},
-              {"theta0", a.theta0}};
+              {"theta0", a.theta0},     {"settings", rrl::io::to_json(a.settings)}};
   if (o.method == "nlopt" || o.method == "both") {
-    int runs = 0;
+    runs = 0;
     const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol,
                                           o.global_evaluations, o.max_evaluations, &runs);
     out["nlopt"] = result_json(r);
@@ -160,12 +162,15 @@ int min_gamma(const Options& o) {
     out["nlopt"]["xtol"] = o.xtol;
   }
   if (o.method == "sweep" || o.method == "both") {
-    int runs = 0;
+    runs = 0;
     const auto r = rrl::search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs);
     out["sweep"] = result_json(r);
     out["sweep"]["learner_runs"] = runs;
     out["sweep"]["start"] = 1.0;
     out["sweep"]["step"] = 0.05;
+    out["sweep"]["floor"] = o.gamma_lo;
+    const double stop = rrl::search::last_before_first_failure(r.tried);
+    out["sweep"]["last_before_first_failure"] = std::isnan(stop) ? json(nullptr) : json(stop);
   }
   const std::string text = out.dump(1) + "\n";
   if (!o.out.empty()) {
@@ -185,9 +190,10 @@ int table1(const Options& o) {
         std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
-    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUp::default_settings(scheme),
-                                                o.trials, o.controllers, o.seed, threads_of(o),
-                                                [&](int, int) { progress.tick(); });
+    const rrl::LearnerSettings settings =
+        rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
+    const auto learned = rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed,
+                                                threads_of(o), [&](int, int) { progress.tick(); });
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());
     rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {
@@ -215,6 +221,7 @@ int table1(const Options& o) {
                     {"scheme", rrl::scheme_name(scheme)},
                     {"mean_max_m", mean},
                     {"std_max_m", std::sqrt(var)},
+                    {"settings", rrl::io::to_json(settings)},
                     {"controllers", per}});
     if (!o.quiet) std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
   }
@@ -277,6 +284,9 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::positive_number());
   app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")
       ->check(rrl::cli::positive_number());
+  app.add_option("--setting", o.setting,
+                 "learner setting NAME=VALUE instead of the task's default (min-gamma, table1; "
+                 "repeatable, as for pendulum_swingup)");
   app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)")
       ->check(rrl::cli::non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
@@ -284,6 +294,9 @@ int main(int argc, char** argv) {
     if (o.search == "max-param") {
       if (o.controller.empty() || o.param.empty())
         throw std::invalid_argument("max-param needs --controller and --param");
+      if (!o.setting.empty())
+        throw std::invalid_argument("--setting is for min-gamma and table1: a controller file "
+                                    "holds its learner's settings");
       const json file = rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
       const std::string task = rrl::io::controller_task(file, o.controller);
       if (task == rrl::PendulumSwingUp::kName) return max_param<rrl::PendulumSwingUp>(file, o);

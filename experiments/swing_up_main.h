@@ -72,7 +72,6 @@ struct SwingUpOptions {
   std::string input_gain = "model";
   std::string out;
   bool quiet = false;
-  bool greedy_cost = false;
   std::vector<std::string> set;
   std::vector<std::string> setting;
   std::vector<double> w_max;  // empty: the task's w_j^max
@@ -105,10 +104,6 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
       ->check(positive_number() & CLI::Range(0.0, 1e6));
   app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  app.add_flag(
-      "--greedy-cost", o.greedy_cost,
-      "value gradient: charge the reward for the greedy actions, not their exploration noise "
-      "(the same as --setting charge_noise=false)");
 }
 
 /// One NAME=VALUE assignment of option `flag` (e.g. "--set").
@@ -199,7 +194,6 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   task.validate();
   LearnerSettings settings = Task::default_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
-  if (o.greedy_cost) settings.charge_noise = false;
   settings = apply_settings(settings, o.setting);
   const int threads = o.threads > 0
                           ? o.threads

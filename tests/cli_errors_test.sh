@@ -425,7 +425,13 @@ test_robustness_search() {
   bad_numbers number --gamma-hi $p "${mg[@]}"
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
   bad_sets m l $p "${mg[@]}"
+  expect_error "--setting.*unknown.*bogus" $p "${mg[@]}" --setting bogus=1
+  expect_error "--setting sigma_w.*not a finite" $p "${mg[@]}" --setting sigma_w=abc
+  expect_error "--setting charge_noise.*true or false" $p "${mg[@]}" --setting charge_noise=1
+  expect_error "--setting is for min-gamma and table1" $p "${mp[@]}" --setting eta=1
   # table1
+  expect_error "--setting.*unknown.*bogus" $p "${t1[@]}" --setting bogus=1
+  expect_error "kappa" $p "${t1[@]}" --setting kappa=0
   bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
   bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
   expect_error "--xtol" $p "${t1[@]}" --xtol 0

@@ -54,6 +54,39 @@ TEST(BoundarySearch, ReportsNothingWhenNothingPassesAndRejectsBadRanges) {
       std::runtime_error);  // an exception from the test reaches the caller
 }
 
+TEST(AcquisitionTest, StopsAtTheLearnerThatDecidesItForAnyThreadCount) {
+  // Six 3-trial learners; the success time decides the verdicts: above the trial length every
+  // learner fails, below zero every one succeeds. The test is judged in seed order and ends as
+  // soon as the verdict is certain: the 3rd failure when 4 of 6 are required, the 4th success.
+  PendulumSwingUp task;
+  AcquisitionTest a;
+  a.settings = PendulumSwingUp::default_settings(Scheme::kValueGradientRobust);
+  a.trials = 3;
+  a.controllers = 6;
+  a.required = 4;
+  a.theta0 = task.test_angle;
+  struct Case {
+    double success_time;
+    int required;
+    bool passed;
+    int runs;
+    double closeness;
+  };
+  for (const Case& c : {Case{1e9, 4, false, 3, 0.0}, Case{-1.0, 4, true, 4, 4.0 / 6},
+                        Case{-1.0, 6, true, 6, 1.0}, Case{1e9, 1, false, 6, 0.0}}) {
+    task.success_time = c.success_time;
+    a.required = c.required;
+    for (int threads : {1, 2, 4}) {
+      a.threads = threads;
+      int runs = 0;
+      const TestOutcome t = acquires(task, a, 0.5, &runs);
+      EXPECT_EQ(t.passed, c.passed) << c.success_time << " " << c.required << " " << threads;
+      EXPECT_EQ(runs, c.runs) << c.success_time << " " << c.required << " " << threads;
+      EXPECT_DOUBLE_EQ(t.closeness, c.closeness);
+    }
+  }
+}
+
 TEST(MaxParameter, AgreesWithAFineGridScanOfTheSameController) {
   // A standard value-gradient controller learned for 150 trials (about a second), then the
   // heaviest pendulum it swings up from 5π/6: DIRECT-L + bisection against every 0.01 kg.

@@ -4,14 +4,16 @@
 ///   - max_parameter: the largest value of a plant parameter at which a learned controller still
 ///     succeeds (Table 1: the heaviest pendulum swung up from 5π/6);
 ///   - min_gamma: the smallest γ with which a scheme still acquires the task (4.2.1: the paper
-///     lowered γ from 1.0 in steps of 0.05 by hand);
+///     lowered γ from 1.0 in steps of 0.05 by hand, min_gamma_sweep);
 /// both through the DIRECT-L boundary search of boundary.h, plus the grid scans they are checked
 /// against. A task used here provides `start_at(angle)`, `success_time` and `test_angle`.
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -102,29 +104,49 @@ struct AcquisitionTest {
   std::function<void()> on_trial;
 };
 
-/// Runs the acquisition test at γ; closeness = successes / controllers. `learner_runs` counts
-/// the learning runs made. A learner that diverges (DivergenceError) has not acquired the task.
+/// Runs the acquisition test at γ; closeness = successes / controllers. A learner that diverges
+/// (DivergenceError) has not acquired the task.
+///
+/// The learners are judged in seed order, and the test stops as soon as that order decides it:
+/// after `required` successes, or after `controllers - required + 1` failures. So the answer,
+/// the closeness (successes among the learners judged, over `controllers`) and the count added
+/// to `*learner_runs` (the learners judged) depend on the seeds only, not on the thread count.
+/// With several threads, learners after the deciding one may already have started: they are
+/// stopped and neither judged nor counted.
 template <class Task>
 TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma,
                      int* learner_runs) {
   Task task = nominal;
   task.set_gamma(gamma);
-  std::vector<int> success(a.controllers, 0);
+  enum Verdict : int { kPending = 0, kSuccess = 1, kFailure = 2 };
+  std::vector<int> verdict(a.controllers, kPending);
+  std::mutex mutex;
+  std::atomic<bool> decided{false};
+  int judged = 0, successes = 0, failures = 0;  // over the decided prefix, under mutex
   if (a.on_test) a.on_test(gamma);
   const std::function<void(int)> tick = [&](int) {
     if (a.on_trial) a.on_trial();
   };
   parallel_for(a.controllers, a.threads, [&](int k) {
+    if (decided.load()) return;
     auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
     LearnedController<Task> record;
-    learn_trials(learner, a.trials, &record, tick);
-    if (!record.divergence.empty()) return;  // diverged: not acquired
-    const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
-    success[k] = r.t_up > task.success_time;
+    learn_trials(learner, a.trials, &record, tick, &decided);
+    if (decided.load()) return;  // stopped, or finished after the decision: not judged
+    bool success = false;
+    if (record.divergence.empty()) {  // diverged: not acquired
+      const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
+      success = r.t_up > task.success_time;
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    verdict[k] = success ? kSuccess : kFailure;
+    // Extend the judged prefix in seed order until it decides the test.
+    while (!decided.load() && judged < a.controllers && verdict[judged] != kPending) {
+      (verdict[judged++] == kSuccess ? successes : failures) += 1;
+      if (successes >= a.required || failures > a.controllers - a.required) decided = true;
+    }
   });
-  *learner_runs += a.controllers;
-  int successes = 0;
-  for (int v : success) successes += v;
+  *learner_runs += judged;
   return {successes >= a.required, static_cast<double>(successes) / a.controllers};
 }
 
@@ -147,8 +169,12 @@ BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, doubl
   return r;
 }
 
-/// The paper's procedure: γ = start, start - step, ... while the scheme acquires the task; the
-/// answer is the last γ that did (found = false if even `start` did not).
+/// The paper's procedure (4.2.1: "starting from 1.0 and gradually reducing by 0.05, and found
+/// the smallest value with which the learning method acquired"): every γ = start, start - step,
+/// ... down to floor_gamma is tested, and the answer is the smallest that acquires the task
+/// (found = false if none does). Acquisition need not be monotone in γ; the γ just above the
+/// first failure, where a sweep that stopped there would end, is in `tried` (see
+/// last_before_first_failure).
 template <class Task>
 BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a, double start,
                                      double step, double floor_gamma, int* learner_runs) {
@@ -159,11 +185,23 @@ BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a,
     const bool passed = acquires(task, a, g, learner_runs).passed;
     ++r.evaluations;
     r.tried.emplace_back(g, passed);
-    if (!passed) break;
-    r.found = true;
-    r.value = g;
+    if (passed) {
+      r.found = true;
+      r.value = g;
+    }
   }
   return r;
+}
+
+/// Of a sweep's `tried` (in sweep order): the last γ that acquired before the first that did
+/// not, i.e. the answer of a sweep that stops at its first failure; NaN if the first γ failed.
+inline double last_before_first_failure(const std::vector<std::pair<double, bool>>& tried) {
+  double last = std::nan("");
+  for (const auto& [g, passed] : tried) {
+    if (!passed) break;
+    last = g;
+  }
+  return last;
 }
 
 }  // namespace rrl::search

@@ -100,15 +100,16 @@ struct CartPoleSwingUp {
   ///  - σ_w = 0.5 instead of 2 (robust scheme): with the noise on the action, σ_w = 2 is twice
   ///    w1^max = 1, so the cart disturbance is mostly saturated noise. Over σ_w = 0, 0.5, 1, 2 the
   ///    learned robust controllers did best with 0.5 at every pole mass of Fig. 8.
-  ///  - charge_noise = false (robust scheme): the reward charges the greedy disturbance, not its
-  ///    noise, whose credit Ω(w) > 0 otherwise lifts V near upright above 0 (V(0) ≈ +0.26).
+  ///  - charge_noise = false (value-gradient schemes): the reward charges the greedy actions,
+  ///    not their noise. For the robust scheme the disturbance noise's credit Ω(w) > 0 otherwise
+  ///    lifts V near upright above 0 (V(0) ≈ +0.26); the standard scheme is charged the same
+  ///    way, so that the two differ only in the disturber.
+  /// The pendulum's default_settings make the same two changes to σ_w and charge_noise.
   static LearnerSettings default_settings(Scheme scheme) {
     LearnerSettings s = paper_settings(scheme);
     s.eta = 100.0;
-    if (scheme == Scheme::kValueGradientRobust) {
-      s.sigma_w = 0.5;
-      s.charge_noise = false;
-    }
+    if (is_robust(scheme)) s.sigma_w = 0.5;
+    if (is_value_gradient(scheme)) s.charge_noise = false;
     return s;
   }
   void validate() const {

@@ -70,8 +70,28 @@ struct PendulumSwingUp {
     s.scheme = scheme;
     return s;
   }
-  /// What pendulum_swingup learns with: the paper's settings.
-  static LearnerSettings default_settings(Scheme scheme) { return paper_settings(scheme); }
+  /// What pendulum_swingup learns with: paper_settings with two changes, the same as the
+  /// cart-pole's (docs/PENDULUM.md has the runs; `--setting sigma_w=1.5 --setting
+  /// charge_noise=true` gives the printed settings back):
+  ///  - σ_w = 0.5 instead of 1.5 (robust schemes). With the noise on the action, σ_w is a torque
+  ///    [N·m]; the reward pays the disturber's noise its cost γ² n_w² as a credit to the
+  ///    controller, γ² σ_w² a second where σ_w is at its maximum, i.e. near upright (2.25/s at
+  ///    γ = 1 with 1.5). With 1.5 neither scheme acquires the swing-up at γ = 1.0 (0 of 10
+  ///    actor-disturber-critic learners, 3 of 10 value-gradient ones), although the paper
+  ///    lowered γ from 1.0; and the actor-disturber-critic learns at γ = 0.45 only in some seeds
+  ///    (mean t_up 9.0 s), with 1.3-1.5 bimodal and one run diverging. With 0.5 both schemes
+  ///    acquire at γ = 1.0 and the actor-disturber-critic's disturber still learns (its |w| on
+  ///    the grid is 0.4 N·m; it tolerates a 10% heavier pendulum than the actor-critic's).
+  ///  - charge_noise = false (value-gradient schemes): their critics are charged for the greedy
+  ///    actions. The value-gradient disturber is greedy (4.9): its noise is not needed to learn
+  ///    it, and charging it only biases V. With the noise charged, the robust controllers vary
+  ///    far more between seeds (Table 1: γ = 0.25 from 0 to 6.8 kg over seeds 11-20).
+  static LearnerSettings default_settings(Scheme scheme) {
+    LearnerSettings s = paper_settings(scheme);
+    if (is_robust(scheme)) s.sigma_w = 0.5;
+    if (is_value_gradient(scheme)) s.charge_noise = false;
+    return s;
+  }
   /// γ of 4.2.1: 0.45 for the actor-disturber-critic, 0.25 for the value-gradient policy, ∞ for
   /// the standard schemes.
   static double paper_gamma(Scheme scheme) {
