@@ -125,7 +125,7 @@ def main(argv=None):
 
         jobs = [(scheme, c, path, m) for scheme, (_, files) in runs.items()
                 for c, path in files for m in masses]
-        options = ["--tests", str(args.tests), "--seed", str(args.seed)]
+        options = ["--tests", str(args.tests), "--seed", str(args.seed), "--stop-at-success"]
         with ThreadPoolExecutor(max_workers=args.jobs) as pool:
             results = list(pool.map(
                 lambda j: pc.run_evaluate(args.evaluate, j[2], {"mp": j[3]}, options), jobs))

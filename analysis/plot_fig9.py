@@ -165,7 +165,8 @@ def main(argv=None):
         random_starts = {}
         for scheme in dirs:
             rates = [pc.run_evaluate(args.evaluate, controller, CONDITION,
-                                     ["--tests", str(args.tests), "--seed", str(args.seed)])
+                                     ["--tests", str(args.tests), "--seed", str(args.seed),
+                                      "--stop-at-success"])
                      ["success_rate"] for _, controller in files[scheme][:n]]
             random_starts[scheme] = {"rates": rates, "mean": float(np.mean(rates))}
         counts["random_starts"] = {"tests": args.tests, "seed": args.seed, **random_starts}

@@ -46,8 +46,14 @@ def _num(x, what, path):
     return float(x)
 
 
-def _method(data, key, path):
+NOT_RUN = {"found": False, "value": None, "evaluations": 0, "learner_runs": 0, "tried": [],
+           "not_run": True}
+
+
+def _method(data, key, path, optional=False):
     m = data.get(key)
+    if m is None and optional:
+        return dict(NOT_RUN)   # --method nlopt: no sweep in this file
     if not isinstance(m, dict):
         raise pc.InputError(f"{path}: missing {key} (run with --method both)")
     try:
@@ -78,7 +84,8 @@ def read_search(path):
     return {"path": path, "scheme": data["scheme"], "trials": data["trials"],
             "controllers": data["controllers"], "required": data["required"],
             "seed": data["seed"], "theta0": data.get("theta0"),
-            "nlopt": _method(data, "nlopt", path), "sweep": _method(data, "sweep", path)}
+            "nlopt": _method(data, "nlopt", path),
+            "sweep": _method(data, "sweep", path, optional=True)}
 
 
 def stats_of(s):
@@ -105,13 +112,15 @@ def stats_of(s):
                   "floor": sw.get("floor", lo),
                   "lowest_tried": min(sweep_tried) if sweep_tried else None,
                   # where a sweep that stopped at its first failure would have ended
-                  "last_before_first_failure": sw.get("last_before_first_failure")},
+                  "last_before_first_failure": sw.get("last_before_first_failure"),
+                  "not_run": bool(sw.get("not_run"))},
         "nlopt": {"found": nl["found"], "value": nl["value"], "evaluations": nl["evaluations"],
                   "learner_runs": nl["learner_runs"], "tried": nl["tried"], "bounds": [lo, hi],
                   "xtol": nl.get("xtol"),
                   "at_lower_bound": nl["found"] and lo is not None and abs(nl["value"] - lo) < EPS},
         "difference": diff,
-        "nlopt_fewer_runs": nl["learner_runs"] < sw["learner_runs"],
+        "nlopt_fewer_runs": (None if sw.get("not_run")
+                             else nl["learner_runs"] < sw["learner_runs"]),
         # [γ failed, γ passed] with γ failed > γ passed: acquisition not monotone in γ
         "non_monotone_pairs": contradictions,
         "same_gamma_different_outcome": disagree,
@@ -169,6 +178,8 @@ def draw_panel(ax, s, st, xlim, labels, skip=None):
 
 
 def answer_text(r):
+    if r.get("not_run"):
+        return "not run"
     if r["value"] is not None:
         return f"{r['value']:.3f}"
     return f"none (fails at {r['tried'][0][0]:g})" if len(r["tried"]) == 1 else "none"
@@ -209,8 +220,9 @@ def draw(searches, stats, png):
                      f"answer {answer_text(st['nlopt'])}"
                      + (f" (|difference| {d:.3f})" if d is not None else "")
                      + (f", paper {st['paper']:g}" if st["paper"] is not None else "")
-                     + f";  learner runs: sweep {st['sweep']['learner_runs']}, NLopt "
-                     f"{st['nlopt']['learner_runs']}", fontsize=9.5)
+                     + f";  learner runs: sweep "
+                     + ("not run" if st["sweep"]["not_run"] else str(st["sweep"]["learner_runs"]))
+                     + f", NLopt {st['nlopt']['learner_runs']}", fontsize=9.5)
     handles = [Line2D([], [], ls="none", marker="o", color="tab:green", ms=7, label="acquires"),
                Line2D([], [], ls="none", marker="X", color="tab:red", ms=8,
                       label="does not acquire"),

@@ -836,6 +836,10 @@ def table1_notes(exp_dir):
 GAMMA_SEARCH_SCHEMES = ("vg-robust", "adc")
 GAMMA_SEARCH_PAPER = {"vg-robust": 0.25, "adc": 0.45}    # 4.2.1
 GAMMA_SEARCH_FULL = {"global-evaluations": "6", "max-evaluations": "12"}
+# The paper's sweep (1.0, 0.95, ..., 0.05) runs for the value gradient; for the actor-disturber-
+# critic it would take 2m55s more (146 learner runs) and the whole reproduction past 15 minutes,
+# so only NLopt runs here (docs/PENDULUM.md has the sweep's result).
+GAMMA_SEARCH_METHOD = {"vg-robust": "both", "adc": "nlopt"}
 GAMMA_SEARCH_QUICK = {"global-evaluations": "3", "max-evaluations": "4"}
 # quick: fewer, shorter learners; and the sweep (1.0, 0.95, ...) stops at 0.8 (--gamma-lo, also
 # the lower end of the NLopt range).
@@ -848,7 +852,7 @@ def gamma_search_commands(ctx, exp_dir):
     cmds = []
     for scheme in GAMMA_SEARCH_SCHEMES:
         argv = robustness_search_argv() + ["--search", "min-gamma", "--scheme", scheme,
-                                           "--method", "both"]
+                                           "--method", GAMMA_SEARCH_METHOD[scheme]]
         for key in ("global-evaluations", "max-evaluations"):
             argv += [f"--{key}", budget[key]]
         argv += ["--xtol", "0.02"]
@@ -877,7 +881,10 @@ def tried_text(tried):
     return ", ".join(f"{g3(g)} {'✓' if p else '✗'}" for g, p in tried) or "none"
 
 
-def sweep_answer(sw):
+def sweep_answer(sw, scheme):
+    if sw.get("not_run"):
+        return (f"not run here (it takes minutes): `build/bin/robustness_search --search "
+                f"min-gamma --scheme {scheme} --method both`")
     if not sw["found"]:
         first = sw["tried"][0][0] if sw["tried"] else 1.0
         return f"none: fails already at γ = {g3(first)}"
@@ -910,18 +917,25 @@ def gamma_search_rows(exp_dir):
         st = stats[scheme]
         sw, nl = st["sweep"], st["nlopt"]
         d = st["difference"]
-        if d is None:
+        if sw.get("not_run"):
+            diff = "— (sweep not run)"
+        elif d is None:
             diff = "— (not both found)"
         else:
             diff = f"{d:.3f}: {'met' if d <= 0.05 + 1e-9 else 'not met'}"
             if sw["stopped_at_floor"] or nl["at_lower_bound"]:
                 diff += " (an answer is at the end of the range)"
-        runs = (f"{sw['learner_runs']} vs {nl['learner_runs']}: "
-                + ("met (NLopt fewer)" if st["nlopt_fewer_runs"] else "not met (NLopt not fewer)")
-                + (f"; the sweep stopped after {sw['evaluations']} γ"
-                   if not sw["found"] or sw["evaluations"] <= 2 else ""))
+        if sw.get("not_run"):
+            runs = f"— vs {nl['learner_runs']} (sweep not run)"
+        else:
+            runs = (f"{sw['learner_runs']} vs {nl['learner_runs']}: "
+                    + ("met (NLopt fewer)" if st["nlopt_fewer_runs"]
+                       else "not met (NLopt not fewer)")
+                    + (f"; the sweep stopped after {sw['evaluations']} γ"
+                       if not sw["found"] or sw["evaluations"] <= 2 else ""))
         rows.append([f"{PENDULUM_NAMES[scheme]} ({scheme})",
-                     f"γ = {g3(GAMMA_SEARCH_PAPER[scheme])}", sweep_answer(sw), nlopt_answer(nl),
+                     f"γ = {g3(GAMMA_SEARCH_PAPER[scheme])}", sweep_answer(sw, scheme),
+                     nlopt_answer(nl),
                      diff, runs])
     return rows
 
@@ -949,7 +963,8 @@ def gamma_search_notes(exp_dir):
         nl = st["nlopt"]
         rows.append([scheme, f"{st['required']} of {st['controllers']}", st["trials"],
                      f"[{g3(nl['bounds'][0])}, {g3(nl['bounds'][1])}], xtol {fmt(nl['xtol'])}",
-                     tried_text(st["sweep"]["tried"]), tried_text(nl["tried"])])
+                     "not run" if st["sweep"].get("not_run") else tried_text(st["sweep"]["tried"]),
+                     tried_text(nl["tried"])])
     lines += ["Settings and every γ tested (✓ acquires, ✗ does not; NLopt in the order tried):",
               "", md_table(["scheme", "required", "trials", "NLopt range", "sweep tested",
                             "NLopt tested"], rows), ""]
@@ -963,6 +978,8 @@ def gamma_search_notes(exp_dir):
         sw, nl, paper = st["sweep"], st["nlopt"], GAMMA_SEARCH_PAPER[scheme]
         name = PENDULUM_NAMES[scheme]
         for method, r in (("sweep", sw), ("NLopt", nl)):
+            if r.get("not_run"):
+                continue
             if r["found"] and abs(r["value"] - paper) > 0.05 + 1e-9:
                 diffs.append(f"{name}: the {method} answer {g3(r['value'])} is "
                              f"{'larger' if r['value'] > paper else 'smaller'} than the paper's "
@@ -991,7 +1008,7 @@ def gamma_search_notes(exp_dir):
                          "although the seeds are the same: the learners are not reproducible.")
     t1 = os.path.join(os.path.dirname(exp_dir), "table1", "table1_stats.json")
     vg = stats["vg-robust"]
-    if os.path.isfile(t1) and not vg["sweep"]["found"]:
+    if os.path.isfile(t1) and not vg["sweep"]["found"] and not vg["sweep"].get("not_run"):
         try:
             with open(t1, encoding="utf-8") as f:
                 t = json.load(f)
@@ -1222,7 +1239,7 @@ EXPERIMENTS = [
                  "learner runs sweep vs NLopt (target: NLopt fewer)"],
         rows=gamma_search_rows,
         notes=gamma_search_notes,
-        expected=(147.0, 3.0),  # measured: reproduce.py full 10m07s, --quick 18 s (commit e0cf2d6)
+        expected=(315.0, 3.0),  # measured at 47e9dfd: vg-robust both 4m14s, adc NLopt about 1 min
     ),
     Experiment(
         name="cartpole",
@@ -1236,7 +1253,7 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=cartpole_rows,
         notes=cartpole_notes,
-        expected=(408.0, 6.0),  # measured: 6m03s at e0cf2d6 plus Fig. 9's random starts (25 s)
+        expected=(420.0, 6.0),  # measured: 7m00s at 47e9dfd
     ),
 ]
 

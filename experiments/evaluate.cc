@@ -8,6 +8,9 @@
 //
 //   evaluate --controller FILE [--set NAME=VALUE]... [--theta0 RAD] [--duration S] [--trace F.csv]
 //   evaluate --controller FILE [--set NAME=VALUE]... --tests N [--seed S] [--duration S]
+//       [--stop-at-success]
+// --stop-at-success ends each test trial as soon as it has succeeded: the success rate is the
+// same, in about half the time; t_up and the failures then count only up to that point.
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -28,6 +31,7 @@ struct EvaluateOptions {
   double duration = 0.0;
   std::string trace;
   int tests = 0;  // 0: one trial from --theta0
+  bool stop_at_success = false;
   std::uint64_t seed = 1;
 };
 
@@ -51,7 +55,10 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     int successes = 0, failures = 0;
     for (int i = 0; i < o.tests; ++i) {
       const auto x0 = task.initial_state(rng);
-      const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kGreedy, 0);
+      const rrl::TrialResult r =
+          o.stop_at_success
+              ? learner.run_trial(x0, rrl::Mode::kGreedy, 0, {}, task.success_time)
+              : learner.run_trial(x0, rrl::Mode::kGreedy, 0);
       successes += r.t_up > task.success_time;
       failures += r.failed;
       theta0s.push_back(x0[Task::kAngle]);
@@ -62,6 +69,7 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     out["successes"] = successes;
     out["success_rate"] = static_cast<double>(successes) / o.tests;
     out["failures"] = failures;  // trials ended by the task's failure (track end, over-rotation)
+    out["stop_at_success"] = o.stop_at_success;
     out["theta0"] = theta0s;
     out["t_up"] = t_ups;
     std::printf("%s\n", out.dump().c_str());
@@ -119,6 +127,10 @@ int main(int argc, char** argv) {
                     ->check(CLI::Range(1, 1'000'000));
   app.add_option("--seed", o.seed, "seed of the initial states drawn by --tests")
       ->check(CLI::NonNegativeNumber)
+      ->needs(tests);
+  app.add_flag("--stop-at-success", o.stop_at_success,
+               "--tests: end each trial once t_up exceeds the success time (the rate is the "
+               "same, faster; t_up and failures then count up to that point)")
       ->needs(tests);
   tests->excludes("--theta0")->excludes("--trace");
   return rrl::cli::run(app, argc, argv, [&] {

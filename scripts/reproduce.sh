@@ -3,5 +3,5 @@
 # ./results (figures as PNG, data, and report.md). Append --quick for a smoke version.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+RRL_BUILD_TARGET=experiments bash scripts/setup.sh  # the programs only: tests build in test.sh
 exec /usr/bin/python3 analysis/reproduce.py --out results "$@"

@@ -20,5 +20,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" > build.log 2>&1 || { cat build.log; exit 1; }
-cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
+# RRL_BUILD_TARGET (e.g. "experiments") builds one target instead of everything.
+cmake --build build -j"$(nproc)" ${RRL_BUILD_TARGET:+--target "$RRL_BUILD_TARGET"} >> build.log 2>&1 ||
+  { tail -50 build.log; exit 1; }
 echo "rrl: built (log in build.log)"

@@ -376,6 +376,7 @@ test_evaluate() {
   expect_error "--seed" $p --controller "$REAL" --tests 2 --seed abc
   expect_error "--tests.*--theta0|--theta0.*--tests|excludes" $p --controller "$REAL" --tests 2 --theta0 1
   expect_error "--tests.*--trace|--trace.*--tests|excludes" $p --controller "$REAL" --tests 2 --trace @OUT@/t.csv
+  expect_error "--stop-at-success.*--tests|requires" $p --controller "$REAL" --stop-at-success
 }
 
 test_robustness_search() {

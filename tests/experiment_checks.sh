@@ -63,6 +63,7 @@ PY
       "$bin/evaluate" --controller "$c" --tests 4 --seed 5 --set "$( [[ $c == */p/* ]] && echo m=1.2 || echo mp=0.2 )" > "$work/a.json"
       "$bin/evaluate" --controller "$c" --tests 4 --seed 5 --set "$( [[ $c == */p/* ]] && echo m=1.2 || echo mp=0.2 )" > "$work/b.json"
       "$bin/evaluate" --controller "$c" --tests 4 --seed 6 > "$work/other.json"
+      "$bin/evaluate" --controller "$c" --tests 4 --seed 5 --set "$( [[ $c == */p/* ]] && echo m=1.2 || echo mp=0.2 )" --stop-at-success > "$work/stop.json"
       cmp -s "$work/a.json" "$work/b.json" || { echo "$c: the same --seed gave different results"; exit 1; }
       /usr/bin/python3 - "$bin/evaluate" "$c" "$work/a.json" "$work/other.json" <<'PY'
 import json, subprocess, sys
@@ -79,7 +80,14 @@ for theta0, t_up in zip(r["theta0"], r["t_up"]):
                                      "--set", mass], check=True, capture_output=True,
                                     text=True).stdout)
     assert one["t_up"] == t_up, (theta0, one["t_up"], t_up)
-print(controller, "rate", r["success_rate"], "t_up", r["t_up"])
+# --stop-at-success: the same starts and verdicts; a trial stops once t_up > 5 s, so its t_up is
+# the full trial's when it failed and just above 5 s (at most the full t_up) when it succeeded.
+st = json.load(open(a.replace("a.json", "stop.json")))
+assert st["stop_at_success"] is True and r["stop_at_success"] is False
+assert st["theta0"] == r["theta0"] and st["successes"] == r["successes"], (st, r)
+for full, stopped in zip(r["t_up"], st["t_up"]):
+    assert (stopped == full) if full <= 5.0 else (5.0 < stopped <= full), (full, stopped)
+print(controller, "rate", r["success_rate"], "t_up", r["t_up"], "stopped", st["t_up"])
 PY
     done
     ;;

@@ -305,8 +305,11 @@ class Learner {
     return critic_.value(phi_);
   }
 
-  /// Runs one trial from x0 for task.trial_duration. `trial` numbers the trial in errors.
-  TrialResult run_trial(const State& x0, Mode mode, int trial = 0, const Observer& observer = {}) {
+  /// Runs one trial from x0 for task.trial_duration. `trial` numbers the trial in errors. The
+  /// trial also ends (not failed) once t_up exceeds `stop_after_t_up`: a test that only asks
+  /// whether t_up > the success time is decided then.
+  TrialResult run_trial(const State& x0, Mode mode, int trial = 0, const Observer& observer = {},
+                        double stop_after_t_up = std::numeric_limits<double>::infinity()) {
     const bool learn = mode == Mode::kLearn;
     const double dt = s_.dt;
     const int steps = step_count(task_.trial_duration, "trial_duration");
@@ -382,6 +385,7 @@ class Learner {
       result.duration = (k + 1) * dt;
       if (task_.up(x)) ++up_steps;
       result.t_up = up_steps * dt;
+      if (result.t_up > stop_after_t_up) break;
       if (task_.failed(x)) {
         result.failed = true;
         if (learn) {
@@ -452,12 +456,14 @@ class Learner {
 
   // The control and disturbance at x, whose critic features are in phi_ and value gradient in
   // grad_, with noise nu, nw (zero in greedy mode). `disturb`: whether the scheme's disturber
-  // acts. Fills gains_ with the plant's gains at x when the scheme needs them.
+  // acts. Fills gains_ with the plant's gains at x when something uses them: the exact input
+  // gain, the disturber (∂f/∂w), or the model update (learning: ẋ - ∂f/∂w w). A greedy trial with
+  // the learned model's gain needs none, and skips the Jet evaluation of the plant.
   void act(const State& x, bool disturb, Control* u, Disturbance* w,
            const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
     const bool robust = disturb && is_robust(s_.scheme);
     if (is_value_gradient(s_.scheme)) {
-      gains_ = plant_gains(x);
+      if (disturb || s_.input_gain == InputGain::kExact || !model_) gains_ = plant_gains(x);
       const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad_);
       const Eigen::Matrix<double, n, m> gu = (s_.input_gain == InputGain::kExact || !model_)
                                                  ? gains_.dfdu
