@@ -76,16 +76,17 @@ struct PendulumSwingUp {
   ///  - σ_w = 0.5 instead of 1.5 (robust schemes). With the noise on the action, σ_w is a torque
   ///    [N·m]; the reward pays the disturber's noise its cost γ² n_w² as a credit to the
   ///    controller, γ² σ_w² a second where σ_w is at its maximum, i.e. near upright (2.25/s at
-  ///    γ = 1 with 1.5). With 1.5 neither scheme acquires the swing-up at γ = 1.0 (0 of 10
-  ///    actor-disturber-critic learners, 3 of 10 value-gradient ones), although the paper
-  ///    lowered γ from 1.0; and the actor-disturber-critic learns at γ = 0.45 only in some seeds
-  ///    (mean t_up 9.0 s), with 1.3-1.5 bimodal and one run diverging. With 0.5 both schemes
-  ///    acquire at γ = 1.0 and the actor-disturber-critic's disturber still learns (its |w| on
-  ///    the grid is 0.4 N·m; it tolerates a 10% heavier pendulum than the actor-critic's).
+  ///    γ = 1 with 1.5). With 1.5 neither scheme acquires the swing-up at γ = 1.0 (8 of 10
+  ///    learners needed: the actor-disturber-critic's all diverge, 6 of 10 value-gradient ones
+  ///    swing up), although the paper lowered γ from 1.0; and the actor-disturber-critic learns at
+  ///    γ = 0.45 only in some seeds (mean t_up 9.0 s, one run diverging). With 0.5 both schemes
+  ///    acquire at γ = 1.0, and the actor-disturber-critic's disturber still learns (its |w| on
+  ///    the grid is up to 1.8 N·m; its controllers swing up a 10% heavier pendulum than the
+  ///    actor-critic's).
   ///  - charge_noise = false (value-gradient schemes): their critics are charged for the greedy
   ///    actions. The value-gradient disturber is greedy (4.9): its noise is not needed to learn
-  ///    it, and charging it only biases V. With the noise charged, the robust controllers vary
-  ///    far more between seeds (Table 1: γ = 0.25 from 0 to 6.8 kg over seeds 11-20).
+  ///    it, and charging it only biases V. With σ_w = 0.5 and the noise charged, Fig. 7 holds in
+  ///    5 of 10 pairs instead of 9.
   static LearnerSettings default_settings(Scheme scheme) {
     LearnerSettings s = paper_settings(scheme);
     if (is_robust(scheme)) s.sigma_w = 0.5;
