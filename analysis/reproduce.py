@@ -1149,8 +1149,8 @@ def cartpole_notes(exp_dir):
     path = os.path.join(exp_dir, "vg-robust", "summary.json")
     s = load_json(path)
     settings = get(s, "settings", where=shown(path))
-    lines = ["Learning settings of the robust learner (the standard one differs only in σ_w and "
-             "charge_noise, which it does not use):", ""]
+    lines = ["Learning settings of the robust learner (the standard one differs only in σ_w, "
+             "which it does not use):", ""]
     rows = []
     for key, paper in CARTPOLE_PAPER_SETTINGS.items():
         ours = settings.get(key)
@@ -1165,9 +1165,10 @@ def cartpole_notes(exp_dir):
         "about 3× less than the pendulum's η = 10 does. With η = 20 the learners do not swing up "
         "within 1000 trials (the cart runs into the track ends); ctest "
         "`NGnet.CartPoleCriticHasLessFeatureEnergyThanThePendulums` checks the numbers.",
-        "- σ_w = 0.5, not 2, and the reward charges the greedy disturbance, not its noise: with "
-        "the noise on the action σ_w = 2 is twice w1^max, and its credit Ω(w) > 0 lifts V near "
-        "upright above 0. Over σ_w = 0, 0.5, 1, 2 the robust controllers did best with 0.5.",
+        "- σ_w = 0.5, not 2, and the reward charges the greedy actions, not their noise (both "
+        "learners, as for the pendulum): with the noise on the action σ_w = 2 is twice w1^max, "
+        "and its credit Ω(w) > 0 lifts V near upright above 0. Over σ_w = 0, 0.5, 1, 2 the "
+        "robust controllers did best with 0.5.",
         "- The learning curves of the robust learner (vg-robust/learning_curves.csv) are t_up "
         "under its own worst-case disturber and exploration noise, so they stay low (a few "
         "seconds) although the greedy controller, tested without disturbance as in Fig. 8, swings "
