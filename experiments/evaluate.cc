@@ -13,6 +13,7 @@
 // same, in about half the time; t_up and the failures then count only up to that point.
 
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -53,12 +54,11 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     std::mt19937_64 rng(o.seed);
     nlohmann::json theta0s = nlohmann::json::array(), t_ups = nlohmann::json::array();
     int successes = 0, failures = 0;
+    const double stop_after = o.stop_at_success ? task.success_time
+                                                : std::numeric_limits<double>::infinity();
     for (int i = 0; i < o.tests; ++i) {
       const auto x0 = task.initial_state(rng);
-      const rrl::TrialResult r =
-          o.stop_at_success
-              ? learner.run_trial(x0, rrl::Mode::kGreedy, 0, {}, task.success_time)
-              : learner.run_trial(x0, rrl::Mode::kGreedy, 0);
+      const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kGreedy, 0, {}, stop_after);
       successes += r.t_up > task.success_time;
       failures += r.failed;
       theta0s.push_back(x0[Task::kAngle]);

@@ -456,14 +456,12 @@ class Learner {
 
   // The control and disturbance at x, whose critic features are in phi_ and value gradient in
   // grad_, with noise nu, nw (zero in greedy mode). `disturb`: whether the scheme's disturber
-  // acts. Fills gains_ with the plant's gains at x when something uses them: the exact input
-  // gain, the disturber (∂f/∂w), or the model update (learning: ẋ - ∂f/∂w w). A greedy trial with
-  // the learned model's gain needs none, and skips the Jet evaluation of the plant.
+  // acts. Fills gains_ with the plant's gains at x when the scheme needs them.
   void act(const State& x, bool disturb, Control* u, Disturbance* w,
            const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw) {
     const bool robust = disturb && is_robust(s_.scheme);
     if (is_value_gradient(s_.scheme)) {
-      if (disturb || s_.input_gain == InputGain::kExact || !model_) gains_ = plant_gains(x);
+      gains_ = plant_gains(x);
       const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(grad_);
       const Eigen::Matrix<double, n, m> gu = (s_.input_gain == InputGain::kExact || !model_)
                                                  ? gains_.dfdu
