@@ -139,21 +139,25 @@ void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
   }
 }
 
-/// Applies NAME=VALUE assignments to the numeric learner settings (those of io::to_json, e.g.
-/// eta, tau, kappa, sigma_u); the result is validated. std::invalid_argument on a bad one.
+/// Applies NAME=VALUE assignments to the learner settings of io::to_json except the scheme: numbers
+/// (eta, tau, sigma_u, ...), true/false (charge_noise, ...) and words (noise=inside_output, ...);
+/// the result is validated. std::invalid_argument on a bad one.
 inline LearnerSettings apply_settings(const LearnerSettings& settings,
                                       const std::vector<std::string>& assignments) {
   nlohmann::json j = io::to_json(settings);
   for (const std::string& s : assignments) {
     const Assignment a = split_assignment(s, "--setting");
-    if (!j.contains(a.name) || !(j[a.name].is_number() || j[a.name].is_boolean())) {
+    // The scheme is --scheme's: a learner's networks are built for it.
+    if (!j.contains(a.name) || a.name == "scheme") {
       std::string known;
       for (auto it = j.begin(); it != j.end(); ++it)
-        if (it->is_number() || it->is_boolean()) known += (known.empty() ? "" : ", ") + it.key();
-      throw std::invalid_argument("--setting: unknown numeric or true/false setting '" + a.name +
-                                  "' (known: " + known + ")");
+        if (it.key() != "scheme") known += (known.empty() ? "" : ", ") + it.key();
+      throw std::invalid_argument("--setting: unknown setting '" + a.name + "' (known: " + known +
+                                  ")");
     }
-    if (j[a.name].is_boolean()) {
+    if (j[a.name].is_string()) {
+      j[a.name] = a.text;  // settings_from_json names the values it accepts
+    } else if (j[a.name].is_boolean()) {
       if (a.text != "true" && a.text != "false")
         throw std::invalid_argument("--setting " + a.name + "=" + a.text +
                                     ": the value must be true or false");

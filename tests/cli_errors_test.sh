@@ -319,6 +319,8 @@ swing_up_common() {
   expect_error "eta" $p "${base[@]}" --setting eta=-1
   expect_error "--setting charge_noise.*true or false" $p "${base[@]}" --setting charge_noise=1
   expect_error "--setting modulate_noise.*true or false" $p "${base[@]}" --setting modulate_noise=yes
+  expect_error "--setting.*noise.*on_action.*inside_output" $p "${base[@]}" --setting noise=sideways
+  expect_error "--setting.*input_gain.*exact.*model" $p "${base[@]}" --setting input_gain=
   if [ "$p" = cartpole_swingup ]; then
     expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1
     expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1,2,3

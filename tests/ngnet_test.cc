@@ -128,6 +128,46 @@ TEST(NGnet, FastPathAgreesWithJetsExactlyInValueAndToRoundingInGradient) {
   }
 }
 
+TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
+  // The learner's critic stores ∂φ/∂x factored (Features): the head's gradient and the last
+  // axis's β, β' apart. weighted_sums() forms the same products and sums them in the same order
+  // as the full layout, so V and ∂V/∂x are equal, not merely close; the features themselves too.
+  std::mt19937 rng(8);
+  for (const Case& c : PaperGrids()) {
+    for (int radius : {NGnet::kDense, 4}) {
+      NGnet net(c.axes, 1, radius);
+      Randomize(&net, rng);
+      auto full = net.make_features();
+      auto factored = net.make_features();
+      factored.factored_gradient = true;
+      const int D = net.dims();
+      for (int t = 0; t < 10; ++t) {
+        const Eigen::VectorXd x = RandomPoint(c.axes, rng, 0.1);
+        net.features(x.data(), &full);
+        net.features(x.data(), &factored);
+        EXPECT_EQ(full.tail, 0) << c.name;
+        EXPECT_EQ(factored.tail, full.length[D - 1]) << c.name;
+        ASSERT_EQ(factored.active, full.active) << c.name;
+        for (int j = 0; j < full.active; ++j) {
+          EXPECT_EQ(factored.index[j], full.index[j]) << c.name;
+          EXPECT_EQ(factored.b[j], full.b[j]) << c.name;
+        }
+        std::vector<double> g_full(D), g_factored(D);
+        net.gradient(full, g_full.data());
+        net.gradient(factored, g_factored.data());
+        for (int d = 0; d < D; ++d) EXPECT_EQ(g_factored[d], g_full[d]) << c.name << " dim " << d;
+        const auto w = [&](int k) { return net.weights()(0, k); };
+        std::vector<double> g(D);
+        EXPECT_EQ(weighted_sums<0>(factored, D, w, g.data()), net.value(full)) << c.name;
+        // Values only: the layout falls back to full (tail 0), the values unchanged.
+        net.features(x.data(), &factored, false);
+        EXPECT_EQ(factored.tail, 0) << c.name;
+        EXPECT_EQ(net.value(factored), net.value(full)) << c.name;
+      }
+    }
+  }
+}
+
 TEST(NGnet, GradientMatchesCentralDifferences) {
   // h = 1e-6 against bases of width ≥ 0.3: truncation ~h²/σ³ ≈ 1e-11, rounding ~ε/h ≈ 1e-10.
   constexpr double kStep = 1e-6;

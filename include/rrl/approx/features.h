@@ -20,6 +20,7 @@
 ///   - `template <class T> void evaluate(const T* x, T* out) const;`  for double and ceres::Jet,
 ///     whose double value equals value() exactly.
 
+#include <stdexcept>
 #include <vector>
 
 namespace rrl {
@@ -34,15 +35,68 @@ bool shares_features(const A&, const B&) {
 
 /// The features of an approximator at one point: the active (non-negligible) features, their
 /// values φ_k(x) and their gradients ∂φ_k/∂x.
+///
+/// The gradients come in one of two layouts, which weighted_sums() reads alike:
+///  - full (tail == 0): db[j * dims + d] = ∂φ_j/∂x_d;
+///  - factored (tail > 0), which a grid approximator may use when the owner sets
+///    `factored_gradient`: the active features are j = p * tail + i, φ_j = head_b[p] β_i, and
+///    ∂φ_j/∂x_d = db[p * dims + d] β_i for d < dims - 1 and head_b[p] β'_i for the last input,
+///    with β_i = tail_beta[i] and β'_i = tail_dbeta[i]. This stores dims values per head entry
+///    instead of per feature (the cart-pole critic: 441 instead of 3969).
 struct Features {
   int active = 0;          ///< number of active features
   std::vector<int> index;  ///< feature index k of each active feature
   std::vector<double> b;   ///< φ_k(x) of each active feature
-  std::vector<double> db;  ///< ∂φ_k/∂x_d, active-major: db[j * dims + d]
+  std::vector<double> db;  ///< ∂φ/∂x in the layout above
+  /// Set by the owner: the gradient is read only through weighted_sums(), so the approximator
+  /// may store it factored.
+  bool factored_gradient = false;
+  int tail = 0;                ///< 0: full layout; else the length of the last input's window
+  std::vector<double> head_b;  ///< factored layout: φ of the head entries
+  const double* tail_beta = nullptr;   ///< factored layout: β_i of the last input
+  const double* tail_dbeta = nullptr;  ///< factored layout: β'_i of the last input
   // Per-axis scratch of grid approximators: window start, length, flat-index offsets, β and
   // dβ/dx per axis.
   std::vector<int> first, length, offset;
   std::vector<double> beta, dbeta;
 };
+
+/// Σ_j w_j φ_j, returned, and Σ_j w_j ∂φ_j/∂x into grad[0..dims), with w_j = weight(index[j]),
+/// for either gradient layout of f. The products and the order of the sums are those of the full
+/// layout in both, so the two layouts give identical results. kDims: dims if known at compile
+/// time, else 0.
+template <int kDims, class Weight>
+double weighted_sums(const Features& f, int dims, const Weight& weight, double* grad) {
+  constexpr int kMax = 8;
+  const int D = kDims > 0 ? kDims : dims;
+  if (kDims == 0 && D > kMax) throw std::logic_error("weighted_sums: at most 8 inputs");
+  double g[kDims > 0 ? kDims : kMax];
+  for (int d = 0; d < D; ++d) g[d] = 0.0;
+  double v = 0.0;
+  if (f.tail == 0) {
+    for (int j = 0; j < f.active; ++j) {
+      const double wk = weight(f.index[j]);
+      v += wk * f.b[j];
+      const double* db = &f.db[static_cast<size_t>(j) * D];
+      for (int d = 0; d < D; ++d) g[d] += wk * db[d];
+    }
+  } else {
+    const int last = D - 1;
+    const int heads = f.active / f.tail;
+    int j = 0;
+    for (int p = 0; p < heads; ++p) {
+      const double* head = &f.db[static_cast<size_t>(p) * D];
+      const double hb = f.head_b[p];
+      for (int i = 0; i < f.tail; ++i, ++j) {
+        const double wk = weight(f.index[j]);
+        v += wk * f.b[j];
+        for (int d = 0; d < last; ++d) g[d] += wk * (head[d] * f.tail_beta[i]);
+        g[last] += wk * (hb * f.tail_dbeta[i]);
+      }
+    }
+  }
+  for (int d = 0; d < D; ++d) grad[d] = g[d];
+  return v;
+}
 
 }  // namespace rrl

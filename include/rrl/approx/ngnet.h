@@ -128,6 +128,7 @@ class NGnet {
     f.index.resize(most);
     f.b.resize(most);
     f.db.resize(static_cast<size_t>(most) * dims());
+    f.head_b.resize(most / window_length(dims() - 1));
     f.first.resize(dims());
     f.length.resize(dims());
     f.beta.resize(static_cast<size_t>(dims()) * max_window_);
@@ -138,7 +139,8 @@ class NGnet {
 
   /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
   /// `with_gradient = false` skips ∂b/∂x (f->db is left as it was): the model update needs
-  /// only the values. `keep_axes` = a > 0 reuses the per-axis activations of axes 0..a-1 that
+  /// only the values. With f->factored_gradient (and two or more inputs) ∂b/∂x is stored in the
+  /// factored layout of Features, the last axis's factor kept apart. `keep_axes` = a > 0 reuses the per-axis activations of axes 0..a-1 that
   /// f holds from the previous call, which must have been at a point with the same x_0..x_{a-1}:
   /// the dynamics model evaluates (x, 0) for its input gain and then (x, u) to learn, and only
   /// the control axes differ.
@@ -155,24 +157,32 @@ class NGnet {
       int* offset = &f->offset[static_cast<size_t>(d) * max_window_];
       for (int j = 0; j < len; ++j) offset[j] = wrap_index(d, f->first[d] + j) * stride_[d];
     }
+    const Gradient g = !with_gradient ? Gradient::kNone
+                       : (f->factored_gradient && D >= 2) ? Gradient::kFactored
+                                                          : Gradient::kFull;
     switch (D) {  // the expansion with the dimension known at compile time, when it is small
       case 1:
-        expand<1>(f, with_gradient);
+        expand<1>(f, g);
         break;
       case 2:
-        expand<2>(f, with_gradient);
+        expand<2>(f, g);
         break;
       case 3:
-        expand<3>(f, with_gradient);
+        expand<3>(f, g);
         break;
       case 4:
-        expand<4>(f, with_gradient);
+        expand<4>(f, g);
         break;
       case 5:
-        expand<5>(f, with_gradient);
+        expand<5>(f, g);
         break;
       default:
-        expand<0>(f, with_gradient);
+        expand<0>(f, g);
+    }
+    f->tail = g == Gradient::kFactored ? f->length[D - 1] : 0;
+    if (f->tail) {
+      f->tail_beta = &f->beta[static_cast<size_t>(D - 1) * max_window_];
+      f->tail_dbeta = &f->dbeta[static_cast<size_t>(D - 1) * max_window_];
     }
   }
 
@@ -186,13 +196,7 @@ class NGnet {
 
   /// ∂out_o/∂x at the point whose features are `f`, into grad[0..dims).
   void gradient(const Features& f, double* grad, int o = 0) const {
-    const int D = dims();
-    for (int d = 0; d < D; ++d) grad[d] = 0.0;
-    for (int j = 0; j < f.active; ++j) {
-      const double wk = weights_(o, f.index[j]);
-      const double* g = &f.db[static_cast<size_t>(j) * D];
-      for (int d = 0; d < D; ++d) grad[d] += wk * g[d];
-    }
+    weighted_sums<0>(f, dims(), [&](int k) { return weights_(o, k); }, grad);
   }
 
   /// The network for any scalar type (double or ceres::Jet): out[o] = Σ_k W_ok b_k(x).
@@ -251,14 +255,19 @@ class NGnet {
   // expands the previous one in place, from the back, so no scratch storage is needed; the
   // gradient ∂b_k/∂x_e = (β_0 ... β'_e ... ) β_{D-1} is carried along the same way. kD is the
   // dimension when known at compile time, 0 otherwise.
+  // kFactored: the gradient of every axis but the last, whose expansion then carries the values
+  // only (the factored layout of Features).
+  enum class Gradient { kNone, kFull, kFactored };
   template <int kD>
-  void expand(Features* f, bool with_gradient) const {
-    if (with_gradient)
-      expand_axes<kD, true>(f);
+  void expand(Features* f, Gradient g) const {
+    if (g == Gradient::kFull)
+      expand_axes<kD, true, false>(f);
+    else if (g == Gradient::kFactored)
+      expand_axes<kD, true, true>(f);
     else
-      expand_axes<kD, false>(f);
+      expand_axes<kD, false, false>(f);
   }
-  template <int kD, bool kGradient>
+  template <int kD, bool kGradient, bool kFactored>
   void expand_axes(Features* f) const {
     const int D = kD > 0 ? kD : dims();
     int count = f->length[0];
@@ -267,18 +276,24 @@ class NGnet {
       f->b[i] = f->beta[i];
       if (kGradient) f->db[static_cast<size_t>(i) * D] = f->dbeta[i];
     }
+    constexpr int kEnd = kFactored ? kD - 1 : kD;  // the levels expanded with kGradient
     if constexpr (kD > 0) {
-      count = expand_levels<kD, kGradient, 1>(f, count);
+      count = expand_levels<kD, kGradient, 1, kEnd>(f, count);
     } else {
-      for (int d = 1; d < D; ++d) count = expand_level<0, kGradient, 0>(f, d, count);
+      for (int d = 1; d < (kFactored ? D - 1 : D); ++d)
+        count = expand_level<0, kGradient, 0>(f, d, count);
+    }
+    if constexpr (kFactored) {
+      std::copy(f->b.begin(), f->b.begin() + count, f->head_b.begin());
+      count = expand_level<kD, false, (kD > 0 ? kD - 1 : 0)>(f, D - 1, count);
     }
     f->active = count;
   }
-  template <int kD, bool kGradient, int kLevel>
+  template <int kD, bool kGradient, int kLevel, int kEnd>
   int expand_levels(Features* f, int count) const {
-    if constexpr (kLevel < kD) {
+    if constexpr (kLevel < kEnd) {
       count = expand_level<kD, kGradient, kLevel>(f, kLevel, count);
-      return expand_levels<kD, kGradient, kLevel + 1>(f, count);
+      return expand_levels<kD, kGradient, kLevel + 1, kEnd>(f, count);
     } else {
       return count;
     }

@@ -198,10 +198,10 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
     bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
   s.input_gain = gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   const std::string out = string(j, "actor_output", where);
-  if (out != "identity" && out != "greedy_inverse") bad(where, "bad \"actor_output\"");
+  if (out != "identity" && out != "greedy_inverse") bad(where, "\"actor_output\" must be \"identity\" or \"greedy_inverse\"");
   s.actor_output = out == "identity" ? ActorOutput::kIdentity : ActorOutput::kGreedyInverse;
   const std::string noise = string(j, "noise", where);
-  if (noise != "on_action" && noise != "inside_output") bad(where, "bad \"noise\"");
+  if (noise != "on_action" && noise != "inside_output") bad(where, "\"noise\" must be \"on_action\" or \"inside_output\"");
   s.noise = noise == "on_action" ? NoisePlacement::kOnAction : NoisePlacement::kInsideOutput;
   s.dt = number(j, "dt", where);
   s.tau = number(j, "tau", where);

@@ -224,6 +224,9 @@ class Learner {
       throw std::invalid_argument("model must take (x, u) and predict every state derivative");
     phi_ = critic_.make_features();
     phi_next_ = critic_.make_features();
+    // ∂V/∂x is read only through critic_at (weighted_sums), so the critic may store ∂φ/∂x
+    // factored: the same numbers, a fraction of the memory traffic.
+    phi_.factored_gradient = phi_next_.factored_gradient = true;
     // An actor or disturber on the critic's grid and window reads the critic's features at x
     // instead of computing its own (every task here).
     actor_shares_ = actor_ && shares_features(critic_, *actor_);
@@ -292,8 +295,8 @@ class Learner {
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
   /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
   std::pair<Control, Disturbance> greedy_action(const State& x) {
-    critic_.features(x.data(), &phi_);
-    critic_at(phi_, grad_);
+    critic_.features(x.data(), &phi_, needs_value_gradient());
+    critic_at(phi_, needs_value_gradient() ? grad_ : nullptr);
     Control u;
     Disturbance w;
     act(x, true, &u, &w, Eigen::Matrix<double, m, 1>::Zero(), Eigen::Matrix<double, l, 1>::Zero());
@@ -301,7 +304,7 @@ class Learner {
   }
   /// V(x).
   double value(const State& x) {
-    critic_.features(x.data(), &phi_);
+    critic_.features(x.data(), &phi_, false);
     return critic_.value(phi_);
   }
 
@@ -319,14 +322,15 @@ class Learner {
     noise_u_.reset();
     noise_w_.reset();
     State x = x0;
-    critic_.features(x.data(), &phi_);
+    const bool with_gradient = needs_value_gradient();
+    critic_.features(x.data(), &phi_, with_gradient);
     TrialResult result;
     double sum_abs_td = 0.0;
     int learn_steps = 0;
     int up_steps = 0;
     for (int k = 0; k < steps; ++k) {
       // V(x_k), and ∂V/∂x for the value-gradient policy, with the weights as updated so far.
-      const double v = critic_at(phi_, is_value_gradient(s_.scheme) ? grad_ : nullptr);
+      const double v = critic_at(phi_, with_gradient ? grad_ : nullptr);
       Control u;
       Disturbance w;
       Eigen::Matrix<double, m, 1> nu;
@@ -358,7 +362,7 @@ class Learner {
       if (observer) observer((k + 1) * dt, next, u, w);
       if (learn) {
         if (model_ && is_value_gradient(s_.scheme)) learn_model(x, next, u, w);
-        critic_.features(next.data(), &phi_next_);
+        critic_.features(next.data(), &phi_next_, with_gradient);
         const double v_next = critic_value(phi_next_);
         const double td = q - v_next / s_.tau + (v_next - v) / dt;  // (3.7)
         if (!std::isfinite(td)) diverged(trial, k, "the TD error became non-finite");
@@ -379,7 +383,7 @@ class Learner {
         }
         std::swap(phi_, phi_next_);
       } else {
-        critic_.features(next.data(), &phi_);
+        critic_.features(next.data(), &phi_, with_gradient);
       }
       x = next;
       result.duration = (k + 1) * dt;
@@ -538,18 +542,10 @@ class Learner {
   double critic_at(const Features& f, double* grad) const {
     if (!grad) return critic_value(f);
     const double* folded = critic_.weights().data();
-    double v = 0.0;
-    double g[n];
-    for (int d = 0; d < n; ++d) g[d] = 0.0;
-    for (int j = 0; j < f.active; ++j) {
-      const double wk = trace_.weight_of(folded, f.index[j]);
-      v += wk * f.b[j];
-      const double* db = &f.db[static_cast<size_t>(j) * n];
-      for (int d = 0; d < n; ++d) g[d] += wk * db[d];
-    }
-    for (int d = 0; d < n; ++d) grad[d] = g[d];
-    return v;
+    return weighted_sums<n>(f, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
   }
+  // Only the value-gradient policies (3.20, 3.21) read ∂V/∂x.
+  bool needs_value_gradient() const { return is_value_gradient(s_.scheme); }
 
   // Actor and disturber updates (3.13, 3.14) with the features of the transition's state.
   void update_actors(double td, const Eigen::Matrix<double, m, 1>& nu,
