@@ -7,11 +7,18 @@
 // t_up.
 //
 //   evaluate --controller FILE [--set NAME=VALUE]... [--theta0 RAD] [--duration S] [--trace F.csv]
+//       [--linearize]
 //   evaluate --controller FILE [--set NAME=VALUE]... --tests N [--seed S] [--duration S]
 //       [--stop-at-success]
 // --stop-at-success ends each test trial as soon as it has succeeded: the success rate is the
 // same, in about half the time; t_up and the failures then count only up to that point.
+// --linearize adds "closed_loop" at the start state: V, ∂V/∂x, the greedy control, the Jacobian
+// of ẋ = f(x, u*(x), 0) (central differences, Learner::closed_loop_jacobian) and its
+// eigenvalues, the closed loop's poles there when the start is an equilibrium (the cart-pole at
+// rest at the bottom: does the controller pump, and how fast?).
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -33,8 +40,46 @@ struct EvaluateOptions {
   std::string trace;
   int tests = 0;  // 0: one trial from --theta0
   bool stop_at_success = false;
+  bool linearize = false;
   std::uint64_t seed = 1;
 };
+
+template <class Vector>
+std::vector<double> as_vector(const Vector& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+// V, ∂V/∂x, u*(x), the closed-loop Jacobian (rows) and its eigenvalues at x, by real part.
+template <class Learner, class State>
+nlohmann::json closed_loop(Learner& learner, const State& x) {
+  const auto jacobian = learner.closed_loop_jacobian(x);
+  const auto poles = Eigen::EigenSolver<std::decay_t<decltype(jacobian)>>(jacobian, false);
+  std::vector<std::pair<double, double>> eig;
+  for (int i = 0; i < jacobian.rows(); ++i)
+    eig.emplace_back(poles.eigenvalues()[i].real(), poles.eigenvalues()[i].imag());
+  std::sort(eig.begin(), eig.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second > b.second;
+  });
+  nlohmann::json rows = nlohmann::json::array(), re = nlohmann::json::array(),
+                 im = nlohmann::json::array();
+  for (int i = 0; i < jacobian.rows(); ++i) {
+    std::vector<double> row(jacobian.cols());
+    for (int j = 0; j < jacobian.cols(); ++j) row[j] = jacobian(i, j);
+    rows.push_back(row);
+  }
+  for (const auto& e : eig) {
+    re.push_back(e.first);
+    im.push_back(e.second);
+  }
+  const auto u = learner.greedy_action(x).first;
+  return {{"state", as_vector(x)},
+          {"value", learner.value(x)},
+          {"value_gradient", as_vector(learner.value_gradient(x))},
+          {"control", as_vector(u)},
+          {"jacobian", rows},
+          {"poles_real", re},
+          {"poles_imag", im}};
+}
 
 template <class Task>
 int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
@@ -95,6 +140,7 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
       csv += "\n";
     };
   }
+  if (o.linearize) out["closed_loop"] = closed_loop(learner, task.start_at(theta0));
   const rrl::TrialResult r =
       learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
   if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
@@ -132,7 +178,9 @@ int main(int argc, char** argv) {
                "--tests: end each trial once t_up exceeds the success time (the rate is the "
                "same, faster; t_up and failures then count up to that point)")
       ->needs(tests);
-  tests->excludes("--theta0")->excludes("--trace");
+  app.add_flag("--linearize", o.linearize,
+               "also report the greedy closed loop's Jacobian and poles at the start state");
+  tests->excludes("--theta0")->excludes("--trace")->excludes("--linearize");
   return rrl::cli::run(app, argc, argv, [&] {
     const nlohmann::json file =
         rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);

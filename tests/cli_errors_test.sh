@@ -379,6 +379,7 @@ test_evaluate() {
   expect_error "--tests.*--theta0|--theta0.*--tests|excludes" $p --controller "$REAL" --tests 2 --theta0 1
   expect_error "--tests.*--trace|--trace.*--tests|excludes" $p --controller "$REAL" --tests 2 --trace @OUT@/t.csv
   expect_error "--stop-at-success.*--tests|requires" $p --controller "$REAL" --stop-at-success
+  expect_error "--tests.*--linearize|--linearize.*--tests|excludes" $p --controller "$REAL" --tests 2 --linearize
 }
 
 test_robustness_search() {

@@ -80,6 +80,15 @@ for theta0, t_up in zip(r["theta0"], r["t_up"]):
                                      "--set", mass], check=True, capture_output=True,
                                     text=True).stdout)
     assert one["t_up"] == t_up, (theta0, one["t_up"], t_up)
+# --linearize: the closed loop at the start state, one pole per state, and the same trial.
+lin = json.loads(subprocess.run([evaluate, "--controller", controller, "--theta0",
+                                 repr(r["theta0"][0]), "--set", mass, "--linearize"], check=True,
+                                capture_output=True, text=True).stdout)
+cl, n = lin["closed_loop"], (2 if "/p/" in controller else 4)
+assert lin["t_up"] == r["t_up"][0], (lin["t_up"], r["t_up"][0])
+assert len(cl["poles_real"]) == len(cl["poles_imag"]) == n and len(cl["jacobian"]) == n, cl
+assert cl["state"][0 if n == 2 else 2] == r["theta0"][0], cl  # θ's index
+assert cl["poles_real"] == sorted(cl["poles_real"], reverse=True), cl
 # --stop-at-success: the same starts and verdicts; a trial stops once t_up > 5 s, so its t_up is
 # the full trial's when it failed and just above 5 s (at most the full t_up) when it succeeded.
 st = json.load(open(a.replace("a.json", "stop.json")))

@@ -1,6 +1,7 @@
 // Learners: short runs that check real properties of the TD critic, the policies and the model.
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 
@@ -73,6 +74,58 @@ TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
     ++checked;
   }
   EXPECT_GT(checked, 40);
+}
+
+TEST(ClosedLoop, ZeroWeightsGiveTheFreePendulumsPoles) {
+  // V ≡ 0 gives u* ≡ 0: the closed loop is the free pendulum. At rest at the bottom (θ = π)
+  // ml² θ̈ = -μ θ̇ - mgl (θ - π): poles -μ/(2ml²) ± i √(g/l - (μ/2ml²)²).
+  PendulumSwingUp task;
+  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  settings.input_gain = InputGain::kExact;
+  auto learner = make_ngnet_learner(task, settings, 1);
+  const Eigen::Matrix2d j = learner.closed_loop_jacobian(Eigen::Vector2d(kPi, 0.0));
+  const Eigen::Vector2cd poles = j.eigenvalues();
+  const double decay = task.plant.mu / (2 * task.plant.m * task.plant.l * task.plant.l);
+  const double omega = std::sqrt(task.plant.g / task.plant.l - decay * decay);
+  constexpr double kPoleTolerance = 1e-9;  // Jets: exact up to rounding
+  EXPECT_NEAR(poles[0].real(), -decay, kPoleTolerance);
+  EXPECT_NEAR(std::abs(poles[0].imag()), omega, kPoleTolerance);
+  EXPECT_NEAR(poles[1].real(), -decay, kPoleTolerance);
+  EXPECT_NEAR(poles[0].imag(), -poles[1].imag(), kPoleTolerance);
+}
+
+TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
+  // J = ∂f/∂x + ∂f/∂u ∂u*/∂x (Jets for f, differences for u*) against central differences of
+  // the whole field x -> f(x, u*(x), 0) with another step, on a critic with random weights; the
+  // pendulum has no Coulomb friction, so the field is smooth. Both carry O(h²) truncation and
+  // O(ε/h) rounding: they agree to 1e-5 relative to the largest entry.
+  PendulumSwingUp task;
+  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  settings.input_gain = InputGain::kExact;
+  auto learner = make_ngnet_learner(task, settings, 2);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.3);
+  for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
+  const auto field = [&](const Eigen::Vector2d& x) {
+    const auto u = learner.greedy_action(x).first;
+    Eigen::Vector2d xdot;
+    const Eigen::Matrix<double, 1, 1> w = Eigen::Matrix<double, 1, 1>::Zero();
+    learner.environment()(x.data(), u.data(), w.data(), xdot.data());
+    return xdot;
+  };
+  constexpr double kStep = 1e-4, kAgreement = 1e-5;
+  for (const Eigen::Vector2d& x : {Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(0.3, -1.0),
+                                  Eigen::Vector2d(-2.0, 4.0)}) {
+    const Eigen::Matrix2d j = learner.closed_loop_jacobian(x);
+    Eigen::Matrix2d fd;
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d e = Eigen::Vector2d::Unit(i) * kStep;
+      fd.col(i) = (field(x + e) - field(x - e)) / (2 * kStep);
+    }
+    EXPECT_LT((j - fd).cwiseAbs().maxCoeff(), kAgreement * std::max(1.0, fd.cwiseAbs().maxCoeff()))
+        << "at " << x.transpose() << "\n" << j << "\n" << fd;
+  }
+  EXPECT_THROW(learner.closed_loop_jacobian(Eigen::Vector2d::Zero(), 0.0), std::invalid_argument);
 }
 
 TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {

@@ -302,6 +302,13 @@ class Learner {
     act(x, true, &u, &w, Eigen::Matrix<double, m, 1>::Zero(), Eigen::Matrix<double, l, 1>::Zero());
     return {u, w};
   }
+  /// ∂V/∂x at x (what the value-gradient policies of 3.20 and 3.21 read).
+  State value_gradient(const State& x) {
+    critic_.features(x.data(), &phi_);
+    State gradient;
+    critic_at(phi_, gradient.data());
+    return gradient;
+  }
   /// V(x).
   double value(const State& x) {
     critic_.features(x.data(), &phi_, false);
@@ -411,6 +418,30 @@ class Learner {
       diverged(trial, steps, "the critic weights became non-finite");
     result.mean_abs_td = learn_steps ? sum_abs_td / learn_steps : 0.0;
     return result;
+  }
+
+  /// ∂/∂x of the greedy closed loop ẋ = f(x, u*(x), 0) at x, in the simulated plant
+  /// (environment()), with u*(x) the greedy control of greedy_action(): no noise, no disturber.
+  /// Its eigenvalues are the closed loop's poles at an equilibrium, e.g. whether a controller
+  /// pumps energy into the pole at rest at the bottom or holds it upright.
+  ///   J = ∂f/∂x + ∂f/∂u ∂u*/∂x,
+  /// ∂f/∂x and ∂f/∂u by Jets (plant_jacobians; a Coulomb friction term sign(v) contributes 0, its
+  /// derivative away from v = 0), ∂u*/∂x by central differences with step h·max(1, |x_i|): u*
+  /// depends on ∂V/∂x, so its derivative needs second derivatives of V.
+  Eigen::Matrix<double, n, n> closed_loop_jacobian(const State& x, double h = 1e-5) {
+    if (!(h > 0.0 && std::isfinite(h)))
+      throw std::invalid_argument("closed_loop_jacobian: the step must be finite and > 0");
+    const Control u = greedy_action(x).first;
+    const auto plant = plant_jacobians(environment_, x, u, Disturbance::Zero());
+    Eigen::Matrix<double, m, n> du;
+    for (int i = 0; i < n; ++i) {
+      const double step = h * std::max(1.0, std::abs(x[i]));
+      State plus = x, minus = x;
+      plus[i] += step;
+      minus[i] -= step;
+      du.col(i) = (greedy_action(plus).first - greedy_action(minus).first) / (plus[i] - minus[i]);
+    }
+    return plant.dfdx + plant.dfdu * du;
   }
 
   /// The random-number engine (for initial states drawn by the caller).
