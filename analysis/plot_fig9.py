@@ -19,7 +19,9 @@ shows one): θ(t), x(t) and the force F(t) of the robust (A) and the standard (B
 Writes, next to the PNG (default: fig9.png in the folder above ROBUST_DIR):
   fig9_traces/<scheme>-<k>.csv   the traces (t, x, v, theta, theta_dot, u0), from evaluate
   fig9_pairs.csv                 one row per pair and scheme
-  fig9_pairs.json                the condition, the evaluate results and the counts
+  fig9_pairs.json                the condition, the evaluate results and the counts, and the
+                                 closed loop's poles at the start (evaluate --linearize): how fast
+                                 each controller pumps the swing and drifts the cart there
 
 Exit status: 0 success, 2 missing or malformed input (one-line message), 1 other failures.
 """
@@ -40,6 +42,23 @@ DURATION = 20.0
 TRACK = 3.6  # m (appendix C)
 NAMES = {"vg-robust": "robust", "vg-standard": "standard"}
 COLORS = {"vg-robust": "C0", "vg-standard": "C1"}
+
+
+def bottom_poles(results):
+    """The closed loop at rest at the bottom, per controller, from evaluate --linearize: the growth
+    rate [1/s] of the pole's swing (the real part of the pole pair with the largest frequency,
+    about 4 rad/s here: > 0 pumps energy into the swing) and the fastest of the other modes (the
+    cart's; > 0 drifts the cart away)."""
+    swing, other = [], []
+    for r in results:
+        cl = r["closed_loop"]
+        poles = list(zip(cl["poles_real"], cl["poles_imag"]))
+        fastest = max(abs(im) for _, im in poles)
+        swing.append(max(re for re, im in poles if abs(im) == fastest))
+        other.append(max((re for re, im in poles if abs(im) != fastest), default=None))
+    return {"swing_growth": swing, "other_growth": other,
+            "swing_growth_mean": float(np.mean(swing)),
+            "pumping": int(sum(g > 0 for g in swing))}
 
 
 def read_trace(path):
@@ -141,7 +160,7 @@ def main(argv=None):
         os.makedirs(trace_dir, exist_ok=True)
 
         pairs, traces, rows = [], {}, []
-        options = ["--theta0", repr(THETA0), "--duration", repr(DURATION)]
+        options = ["--theta0", repr(THETA0), "--duration", repr(DURATION), "--linearize"]
         for k in range(n):
             pair = {}
             for scheme in dirs:
@@ -162,6 +181,8 @@ def main(argv=None):
                                      for p in pairs),
                   "standard_only": sum(p["vg-standard"]["success"]
                                        and not p["vg-robust"]["success"] for p in pairs)}
+        counts["bottom_poles"] = {scheme: bottom_poles([p[scheme] for p in pairs])
+                                  for scheme in dirs}
         random_starts = {}
         for scheme in dirs:
             rates = [pc.run_evaluate(args.evaluate, controller, CONDITION,

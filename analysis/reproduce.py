@@ -1131,6 +1131,18 @@ def cartpole_rows(exp_dir):
                  f"{p0['vg-robust']['t_up']:.2f} s, standard {p0['vg-standard']['t_up']:.2f} s",
                  f"pairs controller-k of both folders, k = 0..{c9['pairs'] - 1}",
                  cartpole_regenerate(exp_dir, "plot_fig9.py")])
+    bp = get(c9, "bottom_poles", where=where9)
+
+    def growth(scheme):
+        g = bp[scheme]["swing_growth"]
+        return (f"{scheme.split('-')[1]} {bp[scheme]['swing_growth_mean']:.2f}/s "
+                f"({min(g):.2f} to {max(g):.2f}; {bp[scheme]['pumping']} of {len(g)} pump)")
+
+    rows.append(["9", "the same cart-pole at rest at θ = π: growth rate of the swing under the "
+                 "greedy closed loop (real part of its poles, evaluate --linearize)", "not reported",
+                 f"{growth('vg-robust')}, {growth('vg-standard')}",
+                 f"pairs controller-k of both folders, k = 0..{c9['pairs'] - 1}",
+                 cartpole_regenerate(exp_dir, "plot_fig9.py")])
     rs = get(c9, "random_starts", where=where9)
 
     def spread(x):
