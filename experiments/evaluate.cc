@@ -99,8 +99,8 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     std::mt19937_64 rng(o.seed);
     nlohmann::json theta0s = nlohmann::json::array(), t_ups = nlohmann::json::array();
     int successes = 0, failures = 0;
-    const double stop_after = o.stop_at_success ? task.success_time
-                                                : std::numeric_limits<double>::infinity();
+    const double stop_after =
+        o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
     for (int i = 0; i < o.tests; ++i) {
       const auto x0 = task.initial_state(rng);
       const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kGreedy, 0, {}, stop_after);

@@ -1,9 +1,10 @@
 // Learners: short runs that check real properties of the TD critic, the policies and the model.
 
 #include <gtest/gtest.h>
-#include <Eigen/Eigenvalues>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "rrl/io/controller.h"
 #include "rrl/learn/linear_case.h"
@@ -114,8 +115,8 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
     return xdot;
   };
   constexpr double kStep = 1e-4, kAgreement = 1e-5;
-  for (const Eigen::Vector2d& x : {Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(0.3, -1.0),
-                                  Eigen::Vector2d(-2.0, 4.0)}) {
+  for (const Eigen::Vector2d& x :
+       {Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(0.3, -1.0), Eigen::Vector2d(-2.0, 4.0)}) {
     const Eigen::Matrix2d j = learner.closed_loop_jacobian(x);
     Eigen::Matrix2d fd;
     for (int i = 0; i < 2; ++i) {
@@ -123,7 +124,9 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
       fd.col(i) = (field(x + e) - field(x - e)) / (2 * kStep);
     }
     EXPECT_LT((j - fd).cwiseAbs().maxCoeff(), kAgreement * std::max(1.0, fd.cwiseAbs().maxCoeff()))
-        << "at " << x.transpose() << "\n" << j << "\n" << fd;
+        << "at " << x.transpose() << "\n"
+        << j << "\n"
+        << fd;
   }
   EXPECT_THROW(learner.closed_loop_jacobian(Eigen::Vector2d::Zero(), 0.0), std::invalid_argument);
 }
@@ -158,6 +161,31 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
       ++count;
     }
   EXPECT_NEAR(sum / count, 1 / 1.5, 0.10 / 1.5);
+}
+
+TEST(Learner, CriticStartsAtTheInitialValueEverywhere) {
+  // initial_value sets every critic weight; the normalized bases sum to 1 (D.2), so V is that
+  // constant at every state, inside the grid's box and beyond it, up to the rounding of the
+  // partition of unity over the window. A controller file keeps the setting; one written before
+  // the setting existed reads as 0 (4.2.1).
+  constexpr double kPartition = 1e-12;
+  CartPoleSwingUp task;
+  auto settings = CartPoleSwingUp::default_settings(Scheme::kValueGradientStandard);
+  settings.initial_value = -1.0;
+  auto learner = make_ngnet_learner(task, settings, 1);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> normal(0.0, 3.0);
+  for (int t = 0; t < 20; ++t) {
+    const Eigen::Vector4d x(normal(rng), normal(rng), normal(rng), 3 * normal(rng));
+    EXPECT_NEAR(learner.value(x), -1.0, kPartition);
+    EXPECT_LT(learner.value_gradient(x).cwiseAbs().maxCoeff(), kPartition);
+  }
+  auto j = io::controller_to_json(learner, 1);
+  EXPECT_EQ(j["settings"]["initial_value"], -1.0);
+  j["settings"].erase("initial_value");
+  EXPECT_EQ(io::settings_from_json(j["settings"], "old file").initial_value, 0.0);
+  settings.initial_value = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(settings.validate(), std::invalid_argument);
 }
 
 TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {

@@ -140,10 +140,10 @@ class NGnet {
   /// The double fast path: b_k(x) and ∂b_k/∂x of every basis in the window. No allocation.
   /// `with_gradient = false` skips ∂b/∂x (f->db is left as it was): the model update needs
   /// only the values. With f->factored_gradient (and two or more inputs) ∂b/∂x is stored in the
-  /// factored layout of Features, the last axis's factor kept apart. `keep_axes` = a > 0 reuses the per-axis activations of axes 0..a-1 that
-  /// f holds from the previous call, which must have been at a point with the same x_0..x_{a-1}:
-  /// the dynamics model evaluates (x, 0) for its input gain and then (x, u) to learn, and only
-  /// the control axes differ.
+  /// factored layout of Features, the last axis's factor kept apart. `keep_axes` = a > 0 reuses the
+  /// per-axis activations of axes 0..a-1 that f holds from the previous call, which must have been
+  /// at a point with the same x_0..x_{a-1}: the dynamics model evaluates (x, 0) for its input gain
+  /// and then (x, u) to learn, and only the control axes differ.
   void features(const double* x, Features* f, bool with_gradient = true, int keep_axes = 0) const {
     const int D = dims();
     for (int d = keep_axes; d < D; ++d) {
@@ -157,7 +157,7 @@ class NGnet {
       int* offset = &f->offset[static_cast<size_t>(d) * max_window_];
       for (int j = 0; j < len; ++j) offset[j] = wrap_index(d, f->first[d] + j) * stride_[d];
     }
-    const Gradient g = !with_gradient ? Gradient::kNone
+    const Gradient g = !with_gradient                     ? Gradient::kNone
                        : (f->factored_gradient && D >= 2) ? Gradient::kFactored
                                                           : Gradient::kFull;
     switch (D) {  // the expansion with the dimension known at compile time, when it is small
@@ -196,7 +196,8 @@ class NGnet {
 
   /// ∂out_o/∂x at the point whose features are `f`, into grad[0..dims).
   void gradient(const Features& f, double* grad, int o = 0) const {
-    weighted_sums<0>(f, dims(), [&](int k) { return weights_(o, k); }, grad);
+    weighted_sums<0>(
+        f, dims(), [&](int k) { return weights_(o, k); }, grad);
   }
 
   /// The network for any scalar type (double or ceres::Jet): out[o] = Σ_k W_ok b_k(x).

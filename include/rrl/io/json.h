@@ -184,7 +184,8 @@ inline json to_json(const LearnerSettings& s) {
       {"modulate_noise", s.modulate_noise},
       {"charge_noise", s.charge_noise},
       {"v0", s.v0},
-      {"v1", s.v1}};
+      {"v1", s.v1},
+      {"initial_value", s.initial_value}};
 }
 inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
   LearnerSettings s;
@@ -198,10 +199,12 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
     bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
   s.input_gain = gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   const std::string out = string(j, "actor_output", where);
-  if (out != "identity" && out != "greedy_inverse") bad(where, "\"actor_output\" must be \"identity\" or \"greedy_inverse\"");
+  if (out != "identity" && out != "greedy_inverse")
+    bad(where, "\"actor_output\" must be \"identity\" or \"greedy_inverse\"");
   s.actor_output = out == "identity" ? ActorOutput::kIdentity : ActorOutput::kGreedyInverse;
   const std::string noise = string(j, "noise", where);
-  if (noise != "on_action" && noise != "inside_output") bad(where, "\"noise\" must be \"on_action\" or \"inside_output\"");
+  if (noise != "on_action" && noise != "inside_output")
+    bad(where, "\"noise\" must be \"on_action\" or \"inside_output\"");
   s.noise = noise == "on_action" ? NoisePlacement::kOnAction : NoisePlacement::kInsideOutput;
   s.dt = number(j, "dt", where);
   s.tau = number(j, "tau", where);
@@ -217,6 +220,8 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
   s.charge_noise = boolean(j, "charge_noise", where);
   s.v0 = number(j, "v0", where);
   s.v1 = number(j, "v1", where);
+  // Files written before initial_value existed were learned from V ≡ 0.
+  s.initial_value = j.contains("initial_value") ? number(j, "initial_value", where) : 0.0;
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {

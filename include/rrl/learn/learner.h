@@ -131,6 +131,10 @@ struct LearnerSettings {
   bool charge_noise = true;
   double v0 = -2.0;  ///< V0, minimal level of expected reward
   double v1 = 0.0;   ///< V1, maximal level
+  /// The critic's V before learning: every weight of the NGnet critic, whose bases sum to 1, so
+  /// V ≡ initial_value (make_ngnet_learner). 4.2.1: v = 0, optimistic where every reward is <= 0:
+  /// a state never visited keeps V = 0, above every visited one.
+  double initial_value = 0.0;
   /// A state component beyond ±state_bound counts as divergence (DivergenceError), like NaN:
   /// the plant's model is meaningless there and the features' window arithmetic would overflow.
   double state_bound = 1e6;
@@ -158,6 +162,8 @@ struct LearnerSettings {
     nonnegative(sigma_w, "sigma_w");
     if (modulate_noise && !(v1 > v0)) throw std::invalid_argument("setting v1 must be > v0");
     positive(state_bound, "state_bound");
+    if (!std::isfinite(initial_value))
+      throw std::invalid_argument("setting initial_value must be finite");
   }
 };
 
@@ -573,7 +579,8 @@ class Learner {
   double critic_at(const Features& f, double* grad) const {
     if (!grad) return critic_value(f);
     const double* folded = critic_.weights().data();
-    return weighted_sums<n>(f, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
+    return weighted_sums<n>(
+        f, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
   }
   // Only the value-gradient policies (3.20, 3.21) read ∂V/∂x.
   bool needs_value_gradient() const { return is_value_gradient(s_.scheme); }

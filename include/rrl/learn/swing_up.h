@@ -31,7 +31,8 @@ using NGnetLearner = Learner<Task, NGnet, NGnet, NGnet>;
 /// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/ngnet_test.cc).
 inline constexpr int kDefaultWindowRadius = 4;
 
-/// A fresh learner with zero weights (4.2.1: v = 0, v^u = 0, v^w = 0, v^M = 0).
+/// A fresh learner: the critic's weights settings.initial_value (4.2.1: v = 0), the others zero
+/// (v^u = 0, v^w = 0, v^M = 0).
 template <class Task>
 NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& settings,
                                       std::uint64_t seed,
@@ -39,6 +40,7 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& s
   using Plant = typename Task::Plant;
   task.validate();
   NGnet critic(Task::value_grid(), 1, window_radius);
+  critic.weights().setConstant(settings.initial_value);
   std::optional<NGnet> actor, disturber, model;
   if (!is_value_gradient(settings.scheme)) {
     actor = NGnet(Task::value_grid(), Plant::kControls, window_radius);
