@@ -1266,7 +1266,7 @@ EXPERIMENTS = [
                  "regenerate (from the repository root)"],
         rows=cartpole_rows,
         notes=cartpole_notes,
-        expected=(420.0, 6.0),  # measured: 7m00s at 47e9dfd
+        expected=(316.0, 6.0),  # measured: 5m16s at fd10cfe (clean clone)
     ),
 ]
 
