@@ -156,6 +156,14 @@ TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
         net.gradient(full, g_full.data());
         net.gradient(factored, g_factored.data());
         for (int d = 0; d < D; ++d) EXPECT_EQ(g_factored[d], g_full[d]) << c.name << " dim " << d;
+        // A copy is self-contained: it still reads its own gradient after the original moved on.
+        const Features copy = factored;
+        const Eigen::VectorXd elsewhere = RandomPoint(c.axes, rng, 0.1);
+        net.features(elsewhere.data(), &factored);
+        std::vector<double> g_copy(D);
+        net.gradient(copy, g_copy.data());
+        for (int d = 0; d < D; ++d) EXPECT_EQ(g_copy[d], g_full[d]) << c.name << " dim " << d;
+        net.features(x.data(), &factored);
         const auto w = [&](int k) { return net.weights()(0, k); };
         std::vector<double> g(D);
         EXPECT_EQ(weighted_sums<0>(factored, D, w, g.data()), net.value(full)) << c.name;

@@ -41,8 +41,8 @@ bool shares_features(const A&, const B&) {
 ///  - factored (tail > 0), which a grid approximator may use when the owner sets
 ///    `factored_gradient`: the active features are j = p * tail + i, φ_j = head_b[p] β_i, and
 ///    ∂φ_j/∂x_d = db[p * dims + d] β_i for d < dims - 1 and head_b[p] β'_i for the last input,
-///    with β_i = tail_beta[i] and β'_i = tail_dbeta[i]. This stores dims values per head entry
-///    instead of per feature (the cart-pole critic: 441 instead of 3969).
+///    with β_i = beta[tail_at + i] and β'_i = dbeta[tail_at + i]. This stores dims values per head
+///    entry instead of per feature (the cart-pole critic: 441 instead of 3969).
 struct Features {
   int active = 0;          ///< number of active features
   std::vector<int> index;  ///< feature index k of each active feature
@@ -53,8 +53,7 @@ struct Features {
   bool factored_gradient = false;
   int tail = 0;                ///< 0: full layout; else the length of the last input's window
   std::vector<double> head_b;  ///< factored layout: φ of the head entries
-  const double* tail_beta = nullptr;   ///< factored layout: β_i of the last input
-  const double* tail_dbeta = nullptr;  ///< factored layout: β'_i of the last input
+  int tail_at = 0;  ///< factored layout: where the last input's β, β' start in beta, dbeta
   // Per-axis scratch of grid approximators: window start, length, flat-index offsets, β and
   // dβ/dx per axis.
   std::vector<int> first, length, offset;
@@ -83,6 +82,8 @@ double weighted_sums(const Features& f, int dims, const Weight& weight, double* 
   } else {
     const int last = D - 1;
     const int heads = f.active / f.tail;
+    const double* tail_beta = &f.beta[f.tail_at];
+    const double* tail_dbeta = &f.dbeta[f.tail_at];
     int j = 0;
     for (int p = 0; p < heads; ++p) {
       const double* head = &f.db[static_cast<size_t>(p) * D];
@@ -90,8 +91,8 @@ double weighted_sums(const Features& f, int dims, const Weight& weight, double* 
       for (int i = 0; i < f.tail; ++i, ++j) {
         const double wk = weight(f.index[j]);
         v += wk * f.b[j];
-        for (int d = 0; d < last; ++d) g[d] += wk * (head[d] * f.tail_beta[i]);
-        g[last] += wk * (hb * f.tail_dbeta[i]);
+        for (int d = 0; d < last; ++d) g[d] += wk * (head[d] * tail_beta[i]);
+        g[last] += wk * (hb * tail_dbeta[i]);
       }
     }
   }

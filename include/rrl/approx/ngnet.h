@@ -180,10 +180,7 @@ class NGnet {
         expand<0>(f, g);
     }
     f->tail = g == Gradient::kFactored ? f->length[D - 1] : 0;
-    if (f->tail) {
-      f->tail_beta = &f->beta[static_cast<size_t>(D - 1) * max_window_];
-      f->tail_dbeta = &f->dbeta[static_cast<size_t>(D - 1) * max_window_];
-    }
+    f->tail_at = (D - 1) * max_window_;
   }
 
   /// Output o at the point whose features are `f`. Same arithmetic, in the same order, as
