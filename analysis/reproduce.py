@@ -1188,13 +1188,16 @@ def cartpole_notes(exp_dir):
         "- The paper's Fig. 8 is a plot; only its two values at 0.35 kg are printed, so the other "
         "masses are compared by shape only.",
         "- At the training mass the robust controllers swing up fewer starts than the standard "
-        "ones: many of their trials succeed (t_up > 5 s) and later end by failure, because "
-        "balancing at the nominal mass drifts. From 0.20 kg on they are far ahead.",
-        "- Fig. 9 starts at rest exactly at the bottom, θ(0) = π, where ∂V/∂θ = 0 by symmetry: "
-        "on the changed cart-pole our controllers of both kinds fail from there (the robust "
-        "ones barely push, the standard ones pump without reaching the top) "
-        "(and mostly fail from nearby starts too: from θ(0) = π - 0.2 one robust and no standard "
-        "controller of 10 succeeds). From random starts the robust ones "
+        "ones. What fails is mostly the arrival at the top after a swing (from tilted rests of "
+        "0.3-1.5 rad they arrive with the cart fast and lose the pole); at rest upright both "
+        "kinds balance alike. 2000 learning trials narrow the gap (88 % against 97 % at 0.10 kg, "
+        "docs/CARTPOLE.md) but do not close it. From 0.20 kg on the robust ones are far ahead.",
+        "- Fig. 9 starts at rest exactly at the bottom, θ(0) = π, an equilibrium where V is flat "
+        "(V ≈ -0.99, the reward -1 held for ever with τ = 1). The closed loop's poles there "
+        "(row above) show how slowly the greedy controllers pump the swing; the robust ones "
+        "also let the cart drift to the track end. On the changed cart-pole our controllers of "
+        "both kinds fail from there (and mostly from nearby starts: from θ(0) = π - 0.2 one "
+        "robust and no standard controller of 10 succeeds). From random starts the robust ones "
         "swing the Fig. 9 cart-pole up far more often than the standard ones (last row).",
     ]
     return lines
