@@ -134,8 +134,14 @@ TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
   // as the full layout, so V and ∂V/∂x are equal, not merely close; the features themselves too.
   std::mt19937 rng(8);
   auto grids = PaperGrids();  // and a 6-D grid, beyond the expansions unrolled at compile time
-  grids.push_back({"6-D", {{-1, 1, 3, false}, {-1, 1, 2, false}, {-kPi, kPi, 4, true},
-                           {-1, 1, 2, false}, {-1, 1, 3, false}, {-2, 2, 5, false}}, 720});
+  grids.push_back({"6-D",
+                   {{-1, 1, 3, false},
+                    {-1, 1, 2, false},
+                    {-kPi, kPi, 4, true},
+                    {-1, 1, 2, false},
+                    {-1, 1, 3, false},
+                    {-2, 2, 5, false}},
+                   720});
   for (const Case& c : grids) {
     for (int radius : {NGnet::kDense, 4}) {
       NGnet net(c.axes, 1, radius);
