@@ -13,9 +13,9 @@
 // --stop-at-success ends each test trial as soon as it has succeeded: the success rate is the
 // same, in about half the time; t_up and the failures then count only up to that point.
 // --linearize adds "closed_loop" at the start state: V, ∂V/∂x, the greedy control, the Jacobian
-// of ẋ = f(x, u*(x), 0) (central differences, Learner::closed_loop_jacobian) and its
-// eigenvalues, the closed loop's poles there when the start is an equilibrium (the cart-pole at
-// rest at the bottom: does the controller pump, and how fast?).
+// of ẋ = f(x, u*(x), 0) (Learner::closed_loop_jacobian: the plant's part through Jets, u*'s by
+// central differences) and its eigenvalues, the closed loop's poles there when the start is an
+// equilibrium (the cart-pole at rest at the bottom: does the controller pump, and how fast?).
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -44,11 +44,6 @@ struct EvaluateOptions {
   std::uint64_t seed = 1;
 };
 
-template <class Vector>
-std::vector<double> as_vector(const Vector& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
 // V, ∂V/∂x, u*(x), the closed-loop Jacobian (rows) and its eigenvalues at x, by real part.
 template <class Learner, class State>
 nlohmann::json closed_loop(Learner& learner, const State& x) {
@@ -60,23 +55,18 @@ nlohmann::json closed_loop(Learner& learner, const State& x) {
   std::sort(eig.begin(), eig.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second > b.second;
   });
-  nlohmann::json rows = nlohmann::json::array(), re = nlohmann::json::array(),
-                 im = nlohmann::json::array();
-  for (int i = 0; i < jacobian.rows(); ++i) {
-    std::vector<double> row(jacobian.cols());
-    for (int j = 0; j < jacobian.cols(); ++j) row[j] = jacobian(i, j);
-    rows.push_back(row);
-  }
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
   for (const auto& e : eig) {
     re.push_back(e.first);
     im.push_back(e.second);
   }
   const auto u = learner.greedy_action(x).first;
-  return {{"state", as_vector(x)},
+  using rrl::io::matrix_json;
+  return {{"state", matrix_json(x)},
           {"value", learner.value(x)},
-          {"value_gradient", as_vector(learner.value_gradient(x))},
-          {"control", as_vector(u)},
-          {"jacobian", rows},
+          {"value_gradient", matrix_json(learner.value_gradient(x))},
+          {"control", matrix_json(u)},
+          {"jacobian", matrix_json(jacobian)},
           {"poles_real", re},
           {"poles_imag", im}};
 }

@@ -15,6 +15,7 @@
 #include "cli.h"
 #include "rrl/hinf/game_riccati.h"
 #include "rrl/io/files.h"
+#include "rrl/io/json.h"
 #include "rrl/learn/linear_case.h"
 
 namespace {
@@ -22,20 +23,7 @@ namespace {
 using nlohmann::json;
 using rrl::LinearLearner;
 
-json matrix_json(const Eigen::MatrixXd& m) {
-  if (m.rows() == 1 || m.cols() == 1) {
-    json v = json::array();
-    for (int i = 0; i < m.size(); ++i) v.push_back(m(i));
-    return v;
-  }
-  json rows = json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    json r = json::array();
-    for (int j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using rrl::io::matrix_json;
 
 // What one learner holds after a trial, in the convention V = -x'Px (+ c), u = K_u x, w = K_w x.
 struct Snapshot {

@@ -3,6 +3,7 @@
 /// JSON forms of rrl's objects (NGnet, costs, learner settings, plant parameters), with readers
 /// that check everything they read and say what is wrong in one line (std::invalid_argument).
 
+#include <Eigen/Core>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -16,6 +17,22 @@
 namespace rrl::io {
 
 using nlohmann::json;
+
+/// A vector (one row or one column) as a JSON array, any other matrix as an array of its rows.
+inline json matrix_json(const Eigen::MatrixXd& m) {
+  if (m.rows() == 1 || m.cols() == 1) {
+    json v = json::array();
+    for (int i = 0; i < m.size(); ++i) v.push_back(m(i));
+    return v;
+  }
+  json rows = json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    json r = json::array();
+    for (int j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
+    rows.push_back(r);
+  }
+  return rows;
+}
 
 /// Throws std::invalid_argument("<where>: <what>").
 [[noreturn]] inline void bad(const std::string& where, const std::string& what) {
