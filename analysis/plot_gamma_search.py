@@ -4,7 +4,7 @@
     /usr/bin/python3 analysis/plot_gamma_search.py DIR [--png PATH]
 
 Reads DIR/min_gamma_vg-robust.json and DIR/min_gamma_adc.json (output of
-`build/bin/robustness_search --search min-gamma --scheme S --method both --out DIR`; at least
+`build/bin/robustness_search --search min-gamma --scheme S --method both --result DIR/min_gamma_S.json`; at least
 one of them must exist) and writes PATH (default DIR/gamma_search.png): one panel per scheme,
 the γ values tested by the paper's sweep (1.0, 0.95, ... down to --gamma-lo) and by the
 NLopt search (numbered in the order tried) as pass/fail markers on two lanes, the two answers

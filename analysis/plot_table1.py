@@ -3,7 +3,7 @@
 
     /usr/bin/python3 analysis/plot_table1.py DIR [--png PATH]
 
-Reads DIR/table1.json (output of `build/bin/robustness_search --search table1 --out DIR`) and
+Reads DIR/table1.json (output of `build/bin/robustness_search --search table1 --result DIR/table1.json`) and
 writes PATH (default DIR/table1.png): for each γ ∈ {0.25, 0.5, 1.0, ∞} (categorical x axis) the
 maximum mass of every controller (points, slightly spread sideways; hollow red points at 0: the
 controller swung up none of the masses tried in [1, 10] kg; robustness_search calls this "not
@@ -68,8 +68,8 @@ def read_table1(folder):
         with open(path, encoding="utf-8") as f:
             data = json.load(f)
     except FileNotFoundError:
-        raise pc.InputError(f"{path} not found (run robustness_search --search table1 --out "
-                            f"{folder})")
+        raise pc.InputError(f"{path} not found (run robustness_search --search table1 --result "
+                            f"{path})")
     except (OSError, ValueError) as e:
         raise pc.InputError(f"cannot read {path}: {e}")
     if not isinstance(data, dict) or data.get("search") != "table1":

@@ -280,7 +280,7 @@ FIG3_PAPER_SETTINGS = {"eta": 1.0, "eta_u": 0.1, "eta_w": 0.1, "eta_model": None
 
 
 def fig3_commands(ctx, exp_dir):
-    argv = [shown(os.path.join(BIN, "linear_hinf")), "--out", shown(exp_dir)]
+    argv = [shown(os.path.join(BIN, "linear_hinf")), "--out", shown(exp_dir), "--replace"]
     if ctx.quick:
         argv += ["--trials", "3000"]
     return [argv]
@@ -415,7 +415,7 @@ def pendulum_run_argv(scheme, exp_dir, trials, controllers, seed):
     for key, value in (("trials", trials), ("controllers", controllers), ("seed", seed)):
         if value != PENDULUM_DEFAULTS[key]:
             argv += [f"--{key}", str(value)]
-    return argv + ["--out", shown(os.path.join(exp_dir, scheme))]
+    return argv + ["--out", shown(os.path.join(exp_dir, scheme)), "--replace"]
 
 
 def pendulum_commands(ctx, exp_dir):
@@ -700,7 +700,7 @@ def table1_commands(ctx, exp_dir):
     argv = robustness_search_argv() + ["--search", "table1"]
     if ctx.quick:
         argv += TABLE1_QUICK
-    return [argv + ["--out", shown(exp_dir)]]
+    return [argv + ["--result", shown(os.path.join(exp_dir, "table1.json"))]]
 
 
 def table1_stats(exp_dir):
@@ -858,7 +858,7 @@ def gamma_search_commands(ctx, exp_dir):
         argv += ["--xtol", "0.02"]
         if ctx.quick:
             argv += GAMMA_SEARCH_QUICK_EXTRA
-        cmds.append(argv + ["--out", shown(exp_dir)])
+        cmds.append(argv + ["--result", shown(os.path.join(exp_dir, f"min_gamma_{scheme}.json"))])
     return cmds
 
 
@@ -1054,7 +1054,7 @@ def cartpole_run_argv(scheme, exp_dir, n):
     for key, value in n.items():
         if value != CARTPOLE_DEFAULTS[key]:
             argv += [f"--{key}", str(value)]
-    return argv + ["--out", shown(os.path.join(exp_dir, scheme))]
+    return argv + ["--out", shown(os.path.join(exp_dir, scheme)), "--replace"]
 
 
 def cartpole_commands(ctx, exp_dir):

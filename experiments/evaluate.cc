@@ -26,6 +26,7 @@
 
 #include "cli.h"
 #include "rrl/io/controller.h"
+#include "rrl/io/output.h"
 #include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
 #include "swing_up_main.h"
@@ -71,13 +72,32 @@ nlohmann::json closed_loop(Learner& learner, const State& x) {
           {"poles_imag", im}};
 }
 
+// A greedy trial; one whose state blows up is a failed trial (a result), not an error.
+struct Outcome {
+  rrl::TrialResult trial;
+  std::string divergence;  // empty unless it diverged
+};
+template <class Learner, class State>
+Outcome greedy_trial(Learner& learner, const State& x0,
+                     const typename Learner::Observer& observer, double stop_after) {
+  Outcome o;
+  try {
+    o.trial = learner.run_trial(x0, rrl::Mode::kGreedy, 0, observer, stop_after);
+  } catch (const rrl::DivergenceError& e) {
+    o.divergence = e.what();
+    o.trial.failed = true;
+    o.trial.t_up = 0.0;
+  }
+  return o;
+}
+
 template <class Task>
 int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
   Task& task = learner.task();
   rrl::cli::apply_sets(learner.environment(), o.set);
   if (o.duration > 0) {
-    rrl::io::check_trial_steps(o.duration, learner.settings().dt, "--duration");
+    rrl::check_trial_steps(o.duration, learner.settings().dt, "--duration");
     task.trial_duration = o.duration;
   }
   nlohmann::json out = {{"controller", o.controller},
@@ -88,31 +108,39 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   if (o.tests > 0) {
     std::mt19937_64 rng(o.seed);
     nlohmann::json theta0s = nlohmann::json::array(), t_ups = nlohmann::json::array();
-    int successes = 0, failures = 0;
+    int successes = 0, failures = 0, diverged = 0, done = 0;
     const double stop_after =
         o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
-    for (int i = 0; i < o.tests; ++i) {
+    rrl::cli::install_stop_handlers();
+    for (; done < o.tests && !rrl::cli::stop_requested().load(); ++done) {
       const auto x0 = task.initial_state(rng);
-      const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kGreedy, 0, {}, stop_after);
-      successes += r.t_up > task.success_time;
-      failures += r.failed;
+      const Outcome r = greedy_trial(learner, x0, {}, stop_after);
+      successes += r.trial.t_up > task.success_time;
+      failures += r.trial.failed;
+      diverged += !r.divergence.empty();
       theta0s.push_back(x0[Task::kAngle]);
-      t_ups.push_back(r.t_up);
+      t_ups.push_back(r.trial.t_up);
     }
+    const bool interrupted = done < o.tests;
     out["tests"] = o.tests;
+    out["completed"] = done;
+    out["interrupted"] = interrupted;
+    out["diverged"] = diverged;  // trials whose state blew up: failed, not an error
     out["seed"] = o.seed;
     out["successes"] = successes;
-    out["success_rate"] = static_cast<double>(successes) / o.tests;
+    out["success_rate"] = done > 0 ? static_cast<double>(successes) / done : 0.0;
     out["failures"] = failures;  // trials ended by the task's failure (track end, over-rotation)
     out["stop_at_success"] = o.stop_at_success;
     out["theta0"] = theta0s;
     out["t_up"] = t_ups;
-    std::printf("%s\n", out.dump().c_str());
-    return 0;
+    rrl::cli::print_result(out.dump() + "\n");
+    if (interrupted)
+      std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", done, o.tests);
+    return interrupted ? rrl::cli::kInterrupted : 0;
   }
   const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
   std::string csv;
-  typename rrl::NGnetLearner<Task>::Observer observer;
+  typename rrl::NGnetLearner<Task>::Observer observer;  // none unless --trace
   if (!o.trace.empty()) {
     csv = "t";
     for (const char* name : Task::Plant::state_names()) csv += std::string(",") + name;
@@ -131,14 +159,15 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     };
   }
   if (o.linearize) out["closed_loop"] = closed_loop(learner, task.start_at(theta0));
-  const rrl::TrialResult r =
-      learner.run_trial(task.start_at(theta0), rrl::Mode::kGreedy, 0, observer);
+  const Outcome r = greedy_trial(learner, task.start_at(theta0), observer,
+                                 std::numeric_limits<double>::infinity());
   if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
   out["theta0"] = theta0;
-  out["t_up"] = r.t_up;
-  out["failed"] = r.failed;
-  out["success"] = r.t_up > task.success_time;
-  std::printf("%s\n", out.dump().c_str());
+  out["t_up"] = r.trial.t_up;
+  out["failed"] = r.trial.failed;
+  out["success"] = r.trial.t_up > task.success_time;
+  out["diverged"] = r.divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.divergence);
+  rrl::cli::print_result(out.dump() + "\n");
   return 0;
 }
 
@@ -152,7 +181,7 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::non_empty());
   app.add_option("--set", o.set, "plant parameter NAME=VALUE (repeatable)");
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
-      ->check(rrl::cli::finite_number() & CLI::Range(-100.0, 100.0));
+      ->check(rrl::cli::number_in(-100.0, 100.0));
   app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
       ->check(rrl::cli::positive_number());
   app.add_option("--trace", o.trace, "write t, the state and u of every step to this CSV")
@@ -160,9 +189,9 @@ int main(int argc, char** argv) {
   auto* tests = app.add_option("--tests", o.tests,
                                "run this many trials from the task's random initial states and "
                                "report the success rate")
-                    ->check(CLI::Range(1, 1'000'000));
+                    ->check(rrl::cli::whole_in(1, 1'000'000));
   app.add_option("--seed", o.seed, "seed of the initial states drawn by --tests")
-      ->check(CLI::NonNegativeNumber)
+      ->check(rrl::cli::seed())
       ->needs(tests);
   app.add_flag("--stop-at-success", o.stop_at_success,
                "--tests: end each trial once t_up exceeds the success time (the rate is the "
@@ -172,6 +201,7 @@ int main(int argc, char** argv) {
                "also report the greedy closed loop's Jacobian and poles at the start state");
   tests->excludes("--theta0")->excludes("--trace")->excludes("--linearize");
   return rrl::cli::run(app, argc, argv, [&] {
+    if (!o.trace.empty()) rrl::io::check_result_file(o.trace, {o.controller}, "--trace");
     const nlohmann::json file =
         rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
     const std::string task = rrl::io::controller_task(file, o.controller);

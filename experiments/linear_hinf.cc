@@ -16,6 +16,7 @@
 #include "rrl/hinf/game_riccati.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
+#include "rrl/io/output.h"
 #include "rrl/learn/linear_case.h"
 
 namespace {
@@ -74,9 +75,10 @@ std::string csv_row(int trial, const Snapshot& s, bool model) {
 }
 
 // Runs `trials` trials, returns the CSV and the average of the iterates over the last quarter of
-// the trials (and the final iterate through *final).
+// the trials (and the final iterate through *final); an empty CSV when stopped by a signal.
 std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int trials, bool model,
                   Snapshot* average, Snapshot* final) {
+  if (rrl::cli::stop_requested().load()) return "";
   std::string csv = "trial,p11,p12,p22,c,ku1,ku2,kw1,kw2";
   csv += model ? ",a11,a12,a21,a22,b1,b2\n" : "\n";
   const int every = std::max(1, trials / 2000);
@@ -85,6 +87,7 @@ std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int tr
   int counted = 0;
   csv += csv_row(0, snapshot(learner, task), model);
   for (int t = 0; t < trials; ++t) {
+    if (rrl::cli::stop_requested().load()) return "";
     learner.run_trial(task.initial_state(learner.rng()), rrl::Mode::kLearn, t);
     const Snapshot s = snapshot(learner, task);
     if ((t + 1) % every == 0 || t + 1 == trials) csv += csv_row(t + 1, s, model);
@@ -131,13 +134,19 @@ json snapshot_json(const Snapshot& s, bool model) {
 int main(int argc, char** argv) {
   CLI::App app{"Fig. 3: online learning of the linear H-infinity controller", "linear_hinf"};
   std::string out;
+  bool replace = false;
   int trials = 30000;
   std::uint64_t seed = 1;
   rrl::LinearCaseOptions options;
   bool no_offset = false;
-  app.add_option("--out", out, "results folder")->required()->check(rrl::cli::non_empty());
-  app.add_option("--trials", trials, "learning trials of each learner")->check(CLI::PositiveNumber);
-  app.add_option("--seed", seed, "random seed")->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out, "results folder (created; must not hold an earlier run)")
+      ->required()
+      ->check(rrl::cli::non_empty());
+  app.add_flag("--replace", replace,
+               "replace the earlier run in --out (its files only; other files stay)");
+  app.add_option("--trials", trials, "learning trials of each learner")
+      ->check(rrl::cli::positive_int());
+  app.add_option("--seed", seed, "random seed (0 to 2^64 - 1)")->check(rrl::cli::seed());
   app.add_option("--tau-n", options.tau_n, "exploration-noise time constant [s] (paper: 0.02)")
       ->check(rrl::cli::positive_number());
   app.add_flag("--no-offset", no_offset, "critic V = -x'Px exactly as (4.2), without the offset c");
@@ -152,9 +161,20 @@ int main(int argc, char** argv) {
 
     LinearLearner adc = rrl::make_linear_adc(task, options, seed);
     LinearLearner vg = rrl::make_linear_value_gradient(task, options, seed);
+    rrl::io::RunFolder folder(out, {"--out", "linear_hinf", rrl::cli::arguments(argc, argv),
+                                    {"adc.csv", "value_gradient.csv", "summary.json"}, replace});
+    rrl::cli::install_stop_handlers();
     Snapshot adc_avg, adc_final, vg_avg, vg_final;
     const std::string adc_csv = learn(adc, task, trials, false, &adc_avg, &adc_final);
     const std::string vg_csv = learn(vg, task, trials, true, &vg_avg, &vg_final);
+    if (vg_csv.empty()) {  // stopped: keep the learner that finished, and say so
+      if (!adc_csv.empty()) folder.write("adc.csv", adc_csv);
+      if (!adc_csv.empty()) folder.finish("interrupted");
+      std::fprintf(stderr, "linear_hinf: interrupted: %s\n",
+                   adc_csv.empty() ? "no learner finished, nothing kept"
+                                   : ("kept the actor-disturber-critic's adc.csv in " + out).c_str());
+      return rrl::cli::kInterrupted;
+    }
 
     const Eigen::Vector2d b1 = task.plant.B1();
     json summary;
@@ -199,11 +219,11 @@ int main(int argc, char** argv) {
                            {"critic_offset", options.critic_offset},
                            {"dt", settings.dt}};
 
-    rrl::make_directories(out);
-    rrl::write_file_atomically(out + "/adc.csv", adc_csv);
-    rrl::write_file_atomically(out + "/value_gradient.csv", vg_csv);
-    rrl::write_file_atomically(out + "/summary.json", summary.dump(2) + "\n");
-    std::printf("%s\n", summary["relative_errors"].dump().c_str());
+    folder.write("adc.csv", adc_csv);
+    folder.write("value_gradient.csv", vg_csv);
+    folder.write("summary.json", summary.dump(2) + "\n");
+    folder.finish("complete");
+    rrl::cli::print_result(summary["relative_errors"].dump() + "\n");
     return 0;
   });
 }

@@ -9,7 +9,7 @@ namespace {
 
 // V, the greedy control and the scheme's disturbance on a 61×61 grid over (θ, θ̇) (Figs. 5, 6).
 void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp>>& controllers,
-                   const std::string& out) {
+                   rrl::io::RunFolder& folder) {
   auto learner = *controllers[0].learner;  // a copy: sampling moves its feature buffers
   std::string csv = "theta,theta_dot,V,u,w\n";
   constexpr int kPoints = 61;
@@ -23,7 +23,7 @@ void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp
              rrl::cli::format_double(learner.value(x)) + "," + rrl::cli::format_double(u[0]) + "," +
              rrl::cli::format_double(w[0]) + "\n";
     }
-  rrl::write_file_atomically(out + "/surface.csv", csv);
+  folder.write("surface.csv", csv);
 }
 
 }  // namespace
@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Pendulum swing-up (section 4.2): learn controllers", "pendulum_swingup"};
   rrl::cli::SwingUpOptions o;
   rrl::cli::add_swing_up_options(app, o);
+  o.arguments = rrl::cli::arguments(argc, argv);
   return rrl::cli::run(app, argc, argv, [&] {
     return rrl::cli::run_swing_up<rrl::PendulumSwingUp>("pendulum_swingup", o, write_surface);
   });

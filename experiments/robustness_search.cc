@@ -14,7 +14,7 @@
 //     learners (default 8 of 10) swing up from 5π/6 after N trials. NLopt searches
 //     [--gamma-lo, --gamma-hi]; the sweep tests 1.0, 0.95, ... down to --gamma-lo.
 //   robustness_search --search table1 [--controllers K] [--trials N] [--seed S] [--threads J]
-//       [--setting NAME=VALUE]... [--out DIR]
+//       [--setting NAME=VALUE]... [--result FILE]
 //     Table 1: K value-gradient controllers for each γ ∈ {0.25, 0.5, 1.0, ∞}, and the heaviest
 //     pendulum each swings up from 5π/6 with μ = 0.01.
 // Prints one JSON object on stdout.
@@ -29,6 +29,8 @@
 
 #include "cli.h"
 #include "rrl/io/controller.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/output.h"
 #include "rrl/search/robustness.h"
 #include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
@@ -53,9 +55,36 @@ struct Options {
   std::uint64_t seed = 1;
   double gamma_lo = 0.05, gamma_hi = 1.0;
   std::vector<std::string> setting;
-  std::string out;
+  std::string result;  // --result FILE
   bool quiet = false;
 };
+
+// The flags each search reads; any other flag given is refused (cli::refuse_unused).
+const std::vector<std::string> kMaxParamFlags = {
+    "--search", "--controller", "--param", "--theta0", "--set", "--lower", "--upper", "--xtol",
+    "--max-evaluations", "--global-evaluations", "--grid-step", "--quiet"};
+const std::vector<std::string> kMinGammaFlags = {
+    "--search", "--scheme", "--method", "--controllers", "--trials", "--required", "--seed",
+    "--threads", "--gamma-lo", "--gamma-hi", "--setting", "--set", "--result", "--quiet",
+    "--xtol", "--max-evaluations", "--global-evaluations"};
+const std::vector<std::string> kTable1Flags = {
+    "--search", "--controllers", "--trials", "--seed", "--threads", "--setting", "--result",
+    "--quiet", "--xtol", "--max-evaluations", "--global-evaluations"};
+// The sweep tests 1.0, 0.95, ... down to --gamma-lo: NLopt's budget and range are not used.
+const std::vector<std::string> kNloptOnlyFlags = {"--xtol", "--max-evaluations",
+                                                  "--global-evaluations", "--gamma-hi"};
+
+// Writes the result to stdout and, with --result, to its file; exit 130 when interrupted.
+int finish(const Options& o, const json& out, const std::string& text) {
+  if (!o.result.empty()) rrl::write_file_atomically(o.result, text);
+  rrl::cli::print_result(text);
+  if (out.value("interrupted", false)) {
+    std::fprintf(stderr, "robustness_search: interrupted: the result holds the tests finished%s\n",
+                 o.result.empty() ? "" : (", also in " + o.result).c_str());
+    return rrl::cli::kInterrupted;
+  }
+  return 0;
+}
 
 json tried_json(const BoundarySearchResult& r) {
   json t = json::array();
@@ -67,7 +96,8 @@ json result_json(const BoundarySearchResult& r) {
   return {{"found", r.found},
           {"value", r.found ? json(r.value) : json(nullptr)},
           {"evaluations", r.evaluations},
-          {"tried", tried_json(r)}};
+          {"tried", tried_json(r)},
+          {"interrupted", r.interrupted}};
 }
 
 int threads_of(const Options& o) {
@@ -87,6 +117,7 @@ int max_param(const json& file, const Options& o) {
   s.xtol = o.xtol;
   s.global_evaluations = o.global_evaluations;
   s.max_evaluations = o.max_evaluations;
+  s.stop = &rrl::cli::stop_requested();
   if (!(s.upper > s.lower)) throw std::invalid_argument("--upper must be > --lower");
   rrl::set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
   rrl::set_parameter(controller.environment(), o.param, s.upper);
@@ -98,6 +129,7 @@ int max_param(const json& file, const Options& o) {
       throw std::invalid_argument(std::string("--grid-step: ") + e.what());
     }
   }
+  rrl::cli::install_stop_handlers();
   const BoundarySearchResult r = rrl::search::max_parameter(controller, o.param, theta0, s);
   json out = {{"param", o.param},
               {"value", r.found ? json(r.value) : json(nullptr)},
@@ -108,16 +140,17 @@ int max_param(const json& file, const Options& o) {
               {"upper", s.upper},
               {"xtol", s.xtol},
               {"theta0", theta0},
-              {"parameters", rrl::io::parameters_to_json(controller.environment())}};
-  if (o.grid_step > 0) {
-    const auto g =
-        rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper, o.grid_step);
+              {"parameters", rrl::io::parameters_to_json(controller.environment())},
+              {"interrupted", r.interrupted}};
+  if (o.grid_step > 0 && !r.interrupted) {
+    const auto g = rrl::search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper,
+                                                   o.grid_step, s.stop);
     out["grid"] = {{"step", o.grid_step},
                    {"value", g.found ? json(g.value) : json(nullptr)},
                    {"evaluations", g.evaluations}};
+    out["interrupted"] = g.interrupted;
   }
-  std::printf("%s\n", out.dump().c_str());
-  return 0;
+  return finish(o, out, out.dump() + "\n");
 }
 
 int min_gamma(const Options& o) {
@@ -126,11 +159,14 @@ int min_gamma(const Options& o) {
     throw std::invalid_argument("--scheme must be adc or vg-robust for min-gamma");
   if (o.required < 1 || o.required > o.controllers)
     throw std::invalid_argument("--required must be between 1 and --controllers");
+  rrl::cli::check_seed_range(o.seed, o.controllers);
   rrl::PendulumSwingUp task;
   rrl::cli::apply_sets(task.plant, o.set);
   rrl::search::AcquisitionTest a;
   a.scheme = scheme;
   a.settings = rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
+  rrl::check_step_counts(task, a.settings, "--setting");
+  a.stop = &rrl::cli::stop_requested();
   a.trials = o.trials;
   a.controllers = o.controllers;
   a.required = o.required;
@@ -152,6 +188,7 @@ int min_gamma(const Options& o) {
               {"trials", o.trials},     {"controllers", o.controllers},
               {"required", o.required}, {"seed", o.seed},
               {"theta0", a.theta0},     {"settings", rrl::io::to_json(a.settings)}};
+  rrl::cli::install_stop_handlers();
   if (o.method == "nlopt" || o.method == "both") {
     runs = 0;
     const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol,
@@ -161,7 +198,7 @@ int min_gamma(const Options& o) {
     out["nlopt"]["bounds"] = {o.gamma_lo, o.gamma_hi};
     out["nlopt"]["xtol"] = o.xtol;
   }
-  if (o.method == "sweep" || o.method == "both") {
+  if ((o.method == "sweep" || o.method == "both") && !rrl::cli::stop_requested().load()) {
     runs = 0;
     const auto r = rrl::search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs);
     out["sweep"] = result_json(r);
@@ -172,28 +209,43 @@ int min_gamma(const Options& o) {
     const double stop = rrl::search::last_before_first_failure(r.tried);
     out["sweep"]["last_before_first_failure"] = std::isnan(stop) ? json(nullptr) : json(stop);
   }
-  const std::string text = out.dump(1) + "\n";
-  if (!o.out.empty()) {
-    rrl::make_directories(o.out);
-    rrl::write_file_atomically(o.out + "/min_gamma_" + o.scheme + ".json", text);
-  }
-  std::printf("%s", text.c_str());
-  return 0;
+  out["interrupted"] = rrl::cli::stop_requested().load();
+  return finish(o, out, out.dump(1) + "\n");
 }
 
 int table1(const Options& o) {
   const double kInf = std::numeric_limits<double>::infinity();
   json rows = json::array();
+  rrl::cli::check_seed_range(o.seed, o.controllers);
+  const std::vector<double> gammas = {0.25, 0.5, 1.0, kInf};
+  std::vector<rrl::LearnerSettings> all_settings;
+  for (double gamma : gammas) {  // every row's settings are checked before any work
+    rrl::PendulumSwingUp task;
+    const auto settings = rrl::cli::apply_settings(
+        rrl::PendulumSwingUp::default_settings(std::isinf(gamma)
+                                                   ? rrl::Scheme::kValueGradientStandard
+                                                   : rrl::Scheme::kValueGradientRobust),
+        o.setting);
+    rrl::check_step_counts(task, settings, "--setting");
+    rrl::io::check_memory(
+        o.controllers * rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, settings, o.seed)),
+        "--controllers " + std::to_string(o.controllers));
+    all_settings.push_back(settings);
+  }
   rrl::cli::Progress progress("table1: learning", 4L * o.trials * o.controllers, o.quiet);
-  for (double gamma : {0.25, 0.5, 1.0, kInf}) {
+  rrl::cli::install_stop_handlers();
+  const std::atomic<bool>* stop = &rrl::cli::stop_requested();
+  for (size_t row = 0; row < gammas.size() && !stop->load(); ++row) {
+    const double gamma = gammas[row];
     const rrl::Scheme scheme =
         std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
-    const rrl::LearnerSettings settings =
-        rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
-    const auto learned = rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed,
-                                                threads_of(o), [&](int, int) { progress.tick(); });
+    const rrl::LearnerSettings& settings = all_settings[row];
+    const auto learned =
+        rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads_of(o),
+                               [&](int, int) { progress.tick(); }, rrl::kDefaultWindowRadius, stop);
+    if (stop->load()) break;  // this row is not complete: left out
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());
     rrl::parallel_for(static_cast<int>(learned.size()), threads_of(o), [&](int k) {
@@ -204,10 +256,12 @@ int table1(const Options& o) {
       s.xtol = o.xtol;
       s.global_evaluations = o.global_evaluations;
       s.max_evaluations = o.max_evaluations;
+      s.stop = stop;
       const auto r = rrl::search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
       masses[k] = r.found ? r.value : 0.0;  // 0: not even the nominal pendulum
       evaluations[k] = r.evaluations;
     });
+    if (stop->load()) break;  // a search was cut short: the row is left out
     double mean = 0.0, var = 0.0;
     for (double m : masses) mean += m / masses.size();
     for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
@@ -234,13 +288,8 @@ int table1(const Options& o) {
               {"xtol", o.xtol},
               {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},
               {"rows", rows}};
-  const std::string text = out.dump(1) + "\n";
-  if (!o.out.empty()) {
-    rrl::make_directories(o.out);
-    rrl::write_file_atomically(o.out + "/table1.json", text);
-  }
-  std::printf("%s", text.c_str());
-  return 0;
+  if (stop->load()) out["interrupted"] = true;  // only then: a finished table is as before
+  return finish(o, out, out.dump(1) + "\n");
 }
 
 }  // namespace
@@ -255,7 +304,7 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::non_empty());
   app.add_option("--param", o.param, "plant parameter to search (max-param)");
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
-      ->check(rrl::cli::finite_number() & CLI::Range(-100.0, 100.0));
+      ->check(rrl::cli::number_in(-100.0, 100.0));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE held during the search");
   app.add_option("--lower", o.lower, "smallest value searched (default: the controller's)")
       ->check(rrl::cli::finite_number());
@@ -263,9 +312,9 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::finite_number());
   app.add_option("--xtol", o.xtol, "resolution of the search")->check(rrl::cli::positive_number());
   app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")
-      ->check(CLI::PositiveNumber);
+      ->check(rrl::cli::positive_int());
   app.add_option("--global-evaluations", o.global_evaluations, "budget of the DIRECT-L phase")
-      ->check(CLI::PositiveNumber);
+      ->check(rrl::cli::positive_int());
   app.add_option("--grid-step", o.grid_step, "also scan a grid with this step (max-param)")
       ->check(rrl::cli::positive_number());
   app.add_option("--scheme", o.scheme, "adc or vg-robust (min-gamma)")
@@ -273,13 +322,14 @@ int main(int argc, char** argv) {
   app.add_option("--method", o.method, "nlopt, sweep or both (min-gamma)")
       ->check(CLI::IsMember({"nlopt", "sweep", "both"}));
   app.add_option("--controllers", o.controllers, "learners per setting")
-      ->check(CLI::Range(1, rrl::cli::kMaxControllers));
-  app.add_option("--trials", o.trials, "learning trials per learner")->check(CLI::PositiveNumber);
+      ->check(rrl::cli::whole_in(1, rrl::cli::kMaxControllers));
+  app.add_option("--trials", o.trials, "learning trials per learner")->check(rrl::cli::positive_int());
   app.add_option("--required", o.required, "learners that must swing up (min-gamma)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--seed", o.seed, "seed of the first learner")->check(CLI::NonNegativeNumber);
+      ->check(rrl::cli::positive_int());
+  app.add_option("--seed", o.seed, "seed of the first learner (0 to 2^64 - 1)")
+      ->check(rrl::cli::seed());
   app.add_option("--threads", o.threads, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(rrl::cli::nonnegative_int());
   app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")
       ->check(rrl::cli::positive_number());
   app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")
@@ -287,16 +337,23 @@ int main(int argc, char** argv) {
   app.add_option("--setting", o.setting,
                  "learner setting NAME=VALUE instead of the task's default (min-gamma, table1; "
                  "repeatable, as for pendulum_swingup)");
-  app.add_option("--out", o.out, "also write the result into this folder (min-gamma, table1)")
+  app.add_option("--result", o.result,
+                 "also write the result to this file (min-gamma, table1; a regular file or none)")
       ->check(rrl::cli::non_empty());
   app.add_flag("--quiet", o.quiet, "no progress lines");
   return rrl::cli::run(app, argc, argv, [&] {
+    const std::string mode = "--search " + o.search;
+    rrl::cli::refuse_unused(app, mode,
+                            o.search == "max-param"   ? kMaxParamFlags
+                            : o.search == "min-gamma" ? kMinGammaFlags
+                                                      : kTable1Flags);
+    if (o.search == "min-gamma" && o.method == "sweep")
+      for (const std::string& flag : kNloptOnlyFlags)
+        if (app.count(flag) > 0) throw std::invalid_argument(flag + " is not used by --method sweep");
+    if (!o.result.empty()) rrl::io::check_result_file(o.result, {}, "--result");
     if (o.search == "max-param") {
       if (o.controller.empty() || o.param.empty())
         throw std::invalid_argument("max-param needs --controller and --param");
-      if (!o.setting.empty())
-        throw std::invalid_argument("--setting is for min-gamma and table1: a controller file "
-                                    "holds its learner's settings");
       const json file = rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
       const std::string task = rrl::io::controller_task(file, o.controller);
       if (task == rrl::PendulumSwingUp::kName) return max_param<rrl::PendulumSwingUp>(file, o);

@@ -15,6 +15,8 @@
 #include "cli.h"
 #include "rrl/io/controller.h"
 #include "rrl/io/files.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/output.h"
 #include "rrl/learn/swing_up.h"
 
 namespace rrl::cli {
@@ -69,27 +71,30 @@ struct SwingUpOptions {
   int controllers = 10;
   std::uint64_t seed = 1;
   int threads = 0;  // 0: all cores
-  std::string input_gain = "model";
+  std::string input_gain;  // empty: not given (model)
   std::string out;
+  bool replace = false;
   bool quiet = false;
   std::vector<std::string> set;
   std::vector<std::string> setting;
   std::vector<double> w_max;  // empty: the task's w_j^max
+  std::vector<std::string> arguments;  // the command line, recorded in the run folder
 };
 
 inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--scheme", o.scheme, "adc, ac, vg-robust or vg-standard")
       ->check(CLI::IsMember({"adc", "ac", "vg-robust", "vg-standard"}));
-  app.add_option("--gamma", o.gamma, "robustness parameter γ (default: the paper's for the scheme)")
+  app.add_option("--gamma", o.gamma,
+                 "robustness parameter γ of the robust schemes (default: the paper's)")
       ->check(positive_number());
-  app.add_option("--trials", o.trials, "learning trials per controller")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--trials", o.trials, "learning trials per controller")->check(positive_int());
   app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
-      ->check(CLI::Range(1, kMaxControllers));
-  app.add_option("--seed", o.seed, "seed of the first controller")->check(CLI::NonNegativeNumber);
+      ->check(whole_in(1, kMaxControllers));
+  app.add_option("--seed", o.seed, "seed of the first controller (0 to 2^64 - 1)")->check(seed());
   app.add_option("--threads", o.threads, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--input-gain", o.input_gain, "value-gradient input gain: model (D.9) or exact")
+      ->check(nonnegative_int());
+  app.add_option("--input-gain", o.input_gain,
+                 "value-gradient input gain: model (D.9, the default) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
   app.add_option("--set", o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   app.add_option("--setting", o.setting,
@@ -101,8 +106,12 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
                  "default 1,10; C.9: with the d_j they set the robustness, as γ does for the "
                  "pendulum)")
       ->delimiter(',')
-      ->check(positive_number() & CLI::Range(0.0, 1e6));
-  app.add_option("--out", o.out, "results folder")->required()->check(non_empty());
+      ->check(number_in(0.0, 1e6, true));
+  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
+      ->required()
+      ->check(non_empty());
+  app.add_flag("--replace", o.replace,
+               "replace the earlier run in --out (its files only; other files stay)");
   app.add_flag("--quiet", o.quiet, "no progress lines");
 }
 
@@ -116,18 +125,9 @@ inline Assignment split_assignment(const std::string& s, const std::string& flag
     throw std::invalid_argument(flag + " expects NAME=VALUE, got '" + s + "'");
   return {s.substr(0, eq), s.substr(eq + 1)};
 }
-/// The assignment's value; std::invalid_argument unless it is one whole finite number.
+/// The assignment's value, a number of the rule in io/text.h.
 inline double assignment_value(const Assignment& a, const std::string& flag) {
-  double value = 0.0;
-  size_t used = 0;
-  try {
-    value = std::stod(a.text, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used == 0 || used != a.text.size() || !std::isfinite(value))
-    throw std::invalid_argument(flag + " " + a.name + ": '" + a.text + "' is not a finite number");
-  return value;
+  return io::parse_number(a.text, flag + " " + a.name);
 }
 
 /// Applies NAME=VALUE assignments to a plant (std::invalid_argument on a bad one).
@@ -169,16 +169,17 @@ inline LearnerSettings apply_settings(const LearnerSettings& settings,
   return io::settings_from_json(j, "--setting");  // validates
 }
 
-/// Learns and writes everything; `extra(controllers, out)` may add task-specific files.
-template <class Task, class Extra>
-int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
-  const Scheme scheme = parse_scheme(o.scheme);
+/// The task of a swing-up run: --set, --gamma and --w-max applied and checked.
+template <class Task>
+Task swing_up_task(const SwingUpOptions& o, Scheme scheme) {
   Task task;
   apply_sets(task.plant, o.set);
-  double gamma = std::numeric_limits<double>::infinity();
   if constexpr (Task::kHasGamma) {
-    gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
-    task.set_gamma(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity());
+    if (o.gamma > 0 && !is_robust(scheme))
+      throw std::invalid_argument("--gamma is for the robust schemes (adc, vg-robust): " +
+                                  o.scheme + " learns without a disturber");
+    task.set_gamma(is_robust(scheme) ? (o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme))
+                                     : std::numeric_limits<double>::infinity());
   } else if (o.gamma > 0) {
     throw std::invalid_argument(std::string(Task::kName) +
                                 " has no gamma: its disturbance costs set the robustness");
@@ -188,6 +189,9 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
       throw std::invalid_argument(std::string(Task::kName) +
                                   " has no --w-max: its robustness is set by --gamma");
     } else {
+      if (!is_robust(scheme))
+        throw std::invalid_argument("--w-max is for the robust scheme: " + o.scheme +
+                                    " learns without a disturber");
       if (o.w_max.size() != task.disturbance_cost.size())
         throw std::invalid_argument("--w-max: give " +
                                     std::to_string(task.disturbance_cost.size()) + " values, not " +
@@ -196,14 +200,55 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     }
   }
   task.validate();
+  return task;
+}
+
+/// The learner settings of a swing-up run, checked with the rules of the controller reader.
+template <class Task>
+LearnerSettings swing_up_settings(const SwingUpOptions& o, Scheme scheme, const Task& task) {
+  if (!o.input_gain.empty() && !is_value_gradient(scheme))
+    throw std::invalid_argument("--input-gain is for the value-gradient schemes: " + o.scheme +
+                                " has an actor");
   LearnerSettings settings = Task::default_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   settings = apply_settings(settings, o.setting);
+  check_step_counts(task, settings, "--setting");
+  return settings;
+}
+
+/// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
+/// learner and its learning curve until the end, and one controller at a time is serialised.
+template <class Task>
+void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
+                           const LearnerSettings& settings) {
+  const auto one = make_ngnet_learner(task, settings, o.seed);
+  const double learner = learner_memory_bytes(one);
+  // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
+  constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
+  const double weights = learner / sizeof(double);
+  io::check_memory(o.controllers * (learner + kPerTrial * o.trials) + kPerSerialisedWeight * weights,
+                   "--controllers " + std::to_string(o.controllers) + " --trials " +
+                       std::to_string(o.trials));
+}
+
+/// The names a swing-up run writes into its folder.
+inline std::vector<std::string> swing_up_outputs() {
+  return {"controller-*.json", "learning_curves.csv", "summary.json", "surface.csv"};
+}
+
+/// Learns and writes everything; `extra(controllers, folder)` may add task-specific files.
+template <class Task, class Extra>
+int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
+  const Scheme scheme = parse_scheme(o.scheme);
+  check_seed_range(o.seed, o.controllers);
+  const Task task = swing_up_task<Task>(o, scheme);
+  const LearnerSettings settings = swing_up_settings(o, scheme, task);
+  check_swing_up_memory(o, task, settings);
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  io::RunFolder folder(o.out, {"--out", program, o.arguments, swing_up_outputs(), o.replace});
   Progress progress(program + " " + o.scheme, static_cast<long>(o.trials) * o.controllers, o.quiet);
-  make_directories(o.out);
   install_stop_handlers();
   auto controllers = learn_controllers(
       task, settings, o.trials, o.controllers, o.seed, threads, [&](int, int) { progress.tick(); },
@@ -226,11 +271,12 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["program"] = program;
   summary["task"] = Task::kName;
   summary["scheme"] = o.scheme;
-  summary["gamma"] =
-      Task::kHasGamma
-          ? io::inf_or_number(is_robust(scheme) ? gamma : std::numeric_limits<double>::infinity())
-          : nlohmann::json(nullptr);
-  summary["input_gain"] = is_value_gradient(scheme) ? o.input_gain : "none";
+  double gamma = std::numeric_limits<double>::infinity();
+  if constexpr (Task::kHasGamma)
+    if (is_robust(scheme)) gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
+  summary["gamma"] = Task::kHasGamma ? io::inf_or_number(gamma) : nlohmann::json(nullptr);
+  summary["input_gain"] =
+      is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
   summary["trials"] = o.trials;
   summary["controllers"] = o.controllers;
   summary["seed"] = o.seed;
@@ -278,35 +324,40 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
                     {"message", controllers[k].divergence}});
   summary["diverged"] = gone;
   summary["interrupted"] = interrupted;
-  // Everything is computed before anything is written; each file is written atomically.
-  for (int k : finished)
-    write_file_atomically(
-        o.out + "/controller-" + std::to_string(k) + ".json",
-        io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+  // Each file is written atomically; if one fails, the folder drops this run's files.
+  for (int k : finished) {
+    folder.write("controller-" + std::to_string(k) + ".json",
+                 io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+  }
   if (!finished.empty()) {
-    write_file_atomically(o.out + "/learning_curves.csv", csv);
+    folder.write("learning_curves.csv", csv);
     if (!interrupted) {
       std::vector<LearnedController<Task>> kept;  // the task's own files use these
       for (int k : finished) kept.push_back(std::move(controllers[k]));
-      extra(kept, o.out);
+      extra(kept, folder);
     }
   }
-  if (!finished.empty() || !interrupted)
-    write_file_atomically(o.out + "/summary.json", summary.dump(1) + "\n");
+  if (!finished.empty() || !interrupted) {
+    folder.write("summary.json", summary.dump(1) + "\n");
+    folder.finish(interrupted ? "interrupted" : "complete");
+  }
   for (int k : diverged)
     std::fprintf(stderr, "%s: controller %d (seed %llu) diverged and is left out: %s\n",
                  program.c_str(), k, static_cast<unsigned long long>(controllers[k].seed),
                  controllers[k].divergence.c_str());
   if (interrupted) {
     std::fprintf(stderr, "%s: interrupted: kept the %zu of %d controllers that finished, in %s\n",
-                 program.c_str(), finished.size(), o.controllers, o.out.c_str());
+                 program.c_str(), finished.size(), o.controllers,
+                 finished.empty() ? "nothing (no folder left)" : o.out.c_str());
     return kInterrupted;
   }
-  std::printf(
-      "%s %s: mean t_up over the last 100 trials %.2f s (%zu of %d controllers, %d "
-      "trials%s)\n",
-      program.c_str(), o.scheme.c_str(), mean_last, finished.size(), o.controllers, o.trials,
-      diverged.empty() ? "" : "; the others diverged");
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s %s: mean t_up over the last 100 trials %.2f s (%zu of %d controllers, %d "
+                "trials%s)\n",
+                program.c_str(), o.scheme.c_str(), mean_last, finished.size(), o.controllers,
+                o.trials, diverged.empty() ? "" : "; the others diverged");
+  print_result(line);
   return 0;
 }
 

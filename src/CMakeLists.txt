@@ -1,6 +1,8 @@
 add_library(rrl STATIC
   hinf/game_riccati.cc
   io/files.cc
+  io/memory.cc
+  io/output.cc
   search/boundary.cc
 )
 add_library(rrl::rrl ALIAS rrl)

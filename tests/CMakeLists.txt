@@ -80,3 +80,15 @@ if(NOT RRL_SANITIZE)
 endif()
 rrl_add_test(search_test)
 rrl_add_test(io_test)
+rrl_add_test(output_test)
+
+# Hostile paths and environments (docs/RELIABILITY.md): device nodes, FIFOs and symlinks in a
+# scratch folder, used run folders, runs at once, failed writes, memory bounds, stop handling,
+# refused flags and unclear messages, one ctest per class of tests/hostile_test.sh.
+if(RRL_BUILD_EXPERIMENTS)
+  foreach(class paths folders memory early silent signals errors)
+    add_test(NAME Hostile.${class}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh ${CMAKE_BINARY_DIR}/bin ${class})
+    set_tests_properties(Hostile.${class} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

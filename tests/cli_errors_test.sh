@@ -388,8 +388,8 @@ test_robustness_search() {
   make_controller_files || return 0
   local small=(--max-evaluations 2 --global-evaluations 1)
   local mp=(--search max-param --controller "$REAL" --param m "${small[@]}")
-  local mg=(--search min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --out @OUT@)
-  local t1=(--search table1 --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}")
+  local mg=(--search min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json)
+  local t1=(--search table1 --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}")
   expect_error "--bogus" $p "${mp[@]}" --bogus
   expect_error "--search" $p --controller "$REAL" --param m
   expect_error "--search" $p --search bogus --controller "$REAL" --param m
@@ -420,11 +420,11 @@ test_robustness_search() {
   expect_error "--scheme" $p "${mg[@]}" --scheme bogus
   expect_error "--scheme|adc|vg-robust" $p "${mg[@]}" --scheme vg-standard
   expect_error "--method" $p "${mg[@]}" --method bogus
-  bad_numbers integer --controllers $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --out @OUT@
-  bad_numbers integer --trials $p --search min-gamma --controllers 1 --required 1 --threads 1 --quiet --out @OUT@
-  bad_numbers integer --required $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@
-  expect_error "--required" $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --out @OUT@ --required 2
-  expect_error "--controllers" $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --out @OUT@ --controllers 99999999
+  bad_numbers integer --controllers $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
+  bad_numbers integer --trials $p --search min-gamma --controllers 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
+  bad_numbers integer --required $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json
+  expect_error "--required" $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json --required 2
+  expect_error "--controllers" $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json --controllers 99999999
   bad_numbers number --gamma-lo $p "${mg[@]}"
   bad_numbers number --gamma-hi $p "${mg[@]}"
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
@@ -432,12 +432,16 @@ test_robustness_search() {
   expect_error "--setting.*unknown.*bogus" $p "${mg[@]}" --setting bogus=1
   expect_error "--setting sigma_w.*not a finite" $p "${mg[@]}" --setting sigma_w=abc
   expect_error "--setting charge_noise.*true or false" $p "${mg[@]}" --setting charge_noise=1
-  expect_error "--setting is for min-gamma and table1" $p "${mp[@]}" --setting eta=1
+  expect_error "--setting is not used by --search max-param" $p "${mp[@]}" --setting eta=1
+  expect_error "--set is not used by --search table1" $p "${t1[@]}" --set mu=0.5
+  expect_error "--grid-step is not used by --search min-gamma" $p "${mg[@]}" --grid-step 0.1
+  expect_error "--xtol is not used by --method sweep" $p "${mg[@]}" --method sweep --xtol 0.1
+  expect_error "--out" $p "${mg[@]}" --out @OUT@
   # table1
   expect_error "--setting.*unknown.*bogus" $p "${t1[@]}" --setting bogus=1
   expect_error "kappa" $p "${t1[@]}" --setting kappa=0
-  bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
-  bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --out @OUT@ "${small[@]}"
+  bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
+  bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
   expect_error "--xtol" $p "${t1[@]}" --xtol 0
 }
 

@@ -3,7 +3,8 @@
 #   sigint, sigterm  The signal arrives once at least one controller has finished. The program
 #                    must stop with exit code 130, say on stderr that it was interrupted and how
 #                    many controllers it kept, print nothing on stdout, and leave exactly the kept
-#                    controllers, learning_curves.csv and summary.json ("interrupted": true), all
+#                    controllers, learning_curves.csv, summary.json ("interrupted": true) and the
+#                    run's record .rrl-run.json (state "interrupted", naming those files), all
 #                    complete, nothing else (no temporary files). The kept controllers reload with
 #                    evaluate and are byte-identical to the same controllers learned without
 #                    interruption (each depends on its seed only).
@@ -143,6 +144,10 @@ for c in s["per_controller"]:
     if len(c["t_up"]) != trials or c["seed"] != seed + c["index"]:
         problems.append(f"controller {c['index']}: {len(c['t_up'])} trials, seed {c['seed']}")
 expected = {"summary.json", "learning_curves.csv"} | {f"controller-{k}.json" for k in idx}
+record = json.load(open(os.path.join(out, ".rrl-run.json")))
+if record.get("state") != "interrupted" or set(record.get("files", [])) != expected:
+    problems.append(f".rrl-run.json says {record.get('state')} with files {record.get('files')}")
+expected.add(".rrl-run.json")
 present = set(os.listdir(out))
 if present != expected:
     problems.append(f"files {sorted(present)}, expected {sorted(expected)}")
@@ -206,10 +211,11 @@ kill_case() {
       --out "$out" > /dev/null 2>&1 &
     pid=$!
     delay=$(printf '0.%03d' $((i * 4)))
-    shopt -s nullglob dotglob
+    # the first result file (not the run's record .rrl-run.json, written before the learning)
+    shopt -s nullglob
     present=("$out"/*)
     while [ ${#present[@]} -eq 0 ] && kill -0 "$pid" 2> /dev/null; do present=("$out"/*); done
-    shopt -u nullglob dotglob
+    shopt -u nullglob
     [ "$i" -gt 0 ] && sleep "$delay"
     kill -9 "$pid" 2> /dev/null
     wait "$pid" 2> /dev/null

@@ -1,14 +1,14 @@
 #include "rrl/io/files.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 #include <stdexcept>
 
 namespace rrl {
@@ -88,6 +88,10 @@ bool write_via_unnamed_file(const std::string& path, const std::string& content)
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
+  // Only a regular file or nothing is replaced: a rename over a symlink, a device node or a FIFO
+  // would destroy what the path points at (rrl/io/output.h checks this before the work too).
+  if (const std::string kind = non_regular_kind(path); !kind.empty())
+    throw std::invalid_argument(path + " is " + kind + ", not a regular file: refusing to replace it");
   if (write_via_unnamed_file(path, content)) return;
   // Elsewhere: a hidden temporary name in the same folder, renamed over the target once complete.
   const std::string tmp = temporary_name(path);
@@ -114,13 +118,54 @@ void make_directories(const std::string& path) {
   if (ec) throw std::runtime_error("cannot create folder " + path + ": " + ec.message());
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + path);  // bad input: a missing file
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw std::invalid_argument("cannot read " + path);
-  return s.str();
+std::string non_regular_kind(const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) return "";  // nothing there (or unreachable: said later)
+  switch (st.st_mode & S_IFMT) {
+    case S_IFREG: return "";
+    case S_IFLNK: return "a symbolic link";
+    case S_IFDIR: return "a folder";
+    case S_IFIFO: return "a FIFO";
+    case S_IFCHR:
+    case S_IFBLK: return "a device";
+    case S_IFSOCK: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  // What the path is, before opening it: opening a device can block or have effects.
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+  const auto type = st.st_mode & S_IFMT;
+  if (type == S_IFDIR) throw std::invalid_argument(path + " is a folder, not a file");
+  if (type != S_IFREG && type != S_IFIFO)
+    throw std::invalid_argument(path + " is " + (type == S_IFSOCK ? "a socket" : "a device") +
+                                ", not a regular file");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);  // a pipe: waits for its writer
+  if (fd < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  auto too_large = [&] {
+    throw std::invalid_argument(path + " is larger than " + std::to_string(max_bytes >> 20) +
+                                " MiB, the most rrl reads from an input file");
+  };
+  if (type == S_IFREG && static_cast<std::uint64_t>(st.st_size) > max_bytes) too_large();
+  // A pipe is read as it comes, never more than max_bytes.
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+    if (n == 0) break;
+    if (text.size() + static_cast<size_t>(n) > max_bytes) too_large();
+    text.append(buffer, static_cast<size_t>(n));
+  }
+  return text;
 }
 
 }  // namespace rrl

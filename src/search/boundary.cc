@@ -9,18 +9,21 @@
 
 namespace rrl::search {
 
-BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
-                                     const BoundarySearchOptions& o) {
+namespace {
+
+// The search of largest_passing, filling `result` as it goes (a Stopped leaves it as it is).
+void search(const std::function<TestOutcome(double)>& test, const BoundarySearchOptions& o,
+            BoundarySearchResult& result) {
   if (!(std::isfinite(o.lower) && std::isfinite(o.upper) && o.upper > o.lower))
     throw std::invalid_argument("search: needs finite lower < upper");
   if (!(o.xtol > 0)) throw std::invalid_argument("search: xtol must be > 0");
   if (o.max_evaluations < 1 || o.global_evaluations < 1)
     throw std::invalid_argument("search: evaluation budgets must be >= 1");
-  BoundarySearchResult result;
   std::map<double, TestOutcome> cache;  // DIRECT-L may revisit a point: a test is run once
   auto score = [&](double x) {
     auto it = cache.find(x);
     if (it == cache.end()) {
+      if (o.stop && o.stop->load()) throw Stopped();
       it = cache.emplace(x, test(x)).first;
       ++result.evaluations;
       result.tried.emplace_back(x, it->second.passed);
@@ -67,7 +70,7 @@ BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& t
   // When phase 1 found no passing point, the lower end (the nominal value of a robustness
   // search, the likeliest to pass) decides whether there is anything to refine.
   if (!result.found && result.evaluations < o.max_evaluations) score(o.lower);
-  if (!result.found) return result;
+  if (!result.found) return;
   while (result.evaluations < o.max_evaluations) {
     double fail_above = o.upper;
     bool upper_failed = false;
@@ -84,6 +87,18 @@ BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& t
     }
     if (fail_above - result.value <= o.xtol) break;
     score(0.5 * (result.value + fail_above));
+  }
+}
+
+}  // namespace
+
+BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
+                                     const BoundarySearchOptions& options) {
+  BoundarySearchResult result;
+  try {
+    search(test, options, result);
+  } catch (const Stopped&) {
+    result.interrupted = true;
   }
   return result;
 }

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
@@ -18,37 +20,6 @@ namespace rrl::io {
 
 inline constexpr const char* kControllerFormat = "rrl-controller";
 inline constexpr int kControllerVersion = 1;
-/// The most steps a trial of a loaded controller may take (the learner counts them in an int):
-/// 10 million, 2e5 s at the paper's dt = 0.02 s.
-inline constexpr long kMaxTrialSteps = 10'000'000;
-
-/// The longest eligibility trace a controller file may ask for, in steps: κ ≤ 1e6 dt (the
-/// paper's is κ = 0.1 s = 5 steps). The trace decays by λ = 1 - dt/κ per step (trace.h): for
-/// κ/dt beyond ~1e15 λ rounds to 1, and well before that its fold interval overflows an int.
-inline constexpr long kMaxKappaSteps = 1'000'000;
-
-/// Throws std::invalid_argument("<where>: ...") unless a trial of `duration` seconds takes at
-/// most kMaxTrialSteps steps of `dt`.
-inline void check_trial_steps(double duration, double dt, const std::string& where) {
-  if (duration / dt <= static_cast<double>(kMaxTrialSteps)) return;
-  char text[160];
-  std::snprintf(text, sizeof text, "a trial of %g s takes more than %ld steps of dt = %g s",
-                duration, kMaxTrialSteps, dt);
-  bad(where, text);
-}
-
-/// The checks of loaded settings beyond LearnerSettings::validate(): the step counts of the
-/// task's trials and the length of the eligibility trace (both counted in int by the learner).
-template <class Task>
-void check_step_counts(const Task& task, const LearnerSettings& s, const std::string& where) {
-  check_trial_steps(std::max(task.trial_duration, task.terminal_duration), s.dt, where + ".dt");
-  if (s.kappa <= static_cast<double>(kMaxKappaSteps) * s.dt) return;
-  char text[160];
-  std::snprintf(text, sizeof text, "\"kappa\" = %g s is more than %ld steps of dt = %g s", s.kappa,
-                kMaxKappaSteps, s.dt);
-  bad(where, text);
-}
-
 template <class Task>
 json controller_to_json(const NGnetLearner<Task>& learner, std::uint64_t seed) {
   const Task& task = learner.task();
@@ -82,14 +53,55 @@ inline std::string controller_task(const json& j, const std::string& where) {
   return string(j, "task", where);
 }
 
-/// Parses a controller file's text (throws std::invalid_argument naming `where` on any error).
+/// Finds the first key that occurs twice in one object (a JSON parser would keep the last).
+class DuplicateKeyCheck : public nlohmann::json_sax<json> {
+ public:
+  std::string duplicate;  ///< empty if none
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override {
+    keys_.emplace_back();
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (keys_.back().insert(k).second) return true;
+    duplicate = k;
+    return false;
+  }
+  bool end_object() override {
+    keys_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;  // json::parse then says what is wrong
+  }
+
+ private:
+  std::vector<std::set<std::string>> keys_;
+};
+
+/// Parses a controller file's text (throws std::invalid_argument naming `where` on any error,
+/// a key given twice in one object included).
 inline json parse_controller_text(const std::string& text, const std::string& where) {
+  DuplicateKeyCheck check;
+  json::sax_parse(text, &check);
+  if (!check.duplicate.empty()) bad(where, "duplicate key \"" + check.duplicate + "\"");
   try {
     return json::parse(text);
   } catch (const json::parse_error&) {
     bad(where, "not valid JSON (truncated or corrupt file?)");
   } catch (const json::exception& e) {  // e.g. a number too large for a double
-    bad(where, std::string("unreadable JSON: ") + e.what());
+    std::string what = e.what();
+    const auto id_end = what.find("] ");  // "[json.exception.out_of_range.406] number ..."
+    if (id_end != std::string::npos) what = what.substr(id_end + 2);
+    bad(where, "unreadable JSON: " + what);
   }
 }
 
@@ -116,7 +128,6 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
     from_json_checked(dc[i], &task.disturbance_cost[i], where + ".disturbance_cost");
   const LearnerSettings settings =
       settings_from_json(member(j, "settings", where), where + ".settings");
-  check_step_counts(task, settings, where + ".settings");
   // A seed is an unsigned 64-bit integer: -1 must not wrap to 2^64 - 1 (the parser keeps
   // non-negative integers unsigned, negative ones signed, too large ones as doubles).
   const json& seed_json = member(j, "seed", where);

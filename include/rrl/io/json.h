@@ -179,6 +179,9 @@ void parameters_from_json(const json& j, Plant* plant, const std::string& where)
       bad(where, e.what());
     }
   }
+  // Every parameter is given: a file without one must not run on a default silently.
+  for (const auto& p : Plant::parameters())
+    if (!j.contains(p.name)) bad(where, std::string("missing parameter \"") + p.name + "\"");
 }
 
 // ---- learner settings ----

@@ -22,7 +22,9 @@
 /// keeps receiving r = -2 for 0.5 s"); then the trial ends.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -167,6 +169,39 @@ struct LearnerSettings {
   }
 };
 
+/// The most steps one trial may take (the learner counts them in an int): 10 million, 2e5 s at
+/// the paper's dt = 0.02 s.
+inline constexpr long kMaxTrialSteps = 10'000'000;
+
+/// The longest eligibility trace, in steps: κ ≤ 1e6 dt (the paper's is κ = 0.1 s = 5 steps).
+/// The trace decays by λ = 1 - dt/κ per step (trace.h): for κ/dt beyond ~1e15 λ rounds to 1,
+/// and well before that its fold interval overflows an int.
+inline constexpr long kMaxKappaSteps = 1'000'000;
+
+/// Throws std::invalid_argument("<where>: ...") unless a trial of `duration` seconds takes at
+/// most kMaxTrialSteps steps of `dt`.
+inline void check_trial_steps(double duration, double dt, const std::string& where) {
+  if (duration / dt <= static_cast<double>(kMaxTrialSteps)) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "a trial of %g s takes more than %ld steps of dt = %g s",
+                duration, kMaxTrialSteps, dt);
+  throw std::invalid_argument(where + ": " + text);
+}
+
+/// The checks of settings for a task beyond LearnerSettings::validate(): the step counts of the
+/// task's trials and the length of the eligibility trace (both counted in int). The learner's
+/// constructor runs them, so a program that learns and the reader of the controller files it
+/// writes apply the same rules.
+template <class Task>
+void check_step_counts(const Task& task, const LearnerSettings& s, const std::string& where) {
+  check_trial_steps(std::max(task.trial_duration, task.terminal_duration), s.dt, where + " dt");
+  if (s.kappa <= static_cast<double>(kMaxKappaSteps) * s.dt) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "kappa = %g s is more than %ld steps of dt = %g s", s.kappa,
+                kMaxKappaSteps, s.dt);
+  throw std::invalid_argument(where + ": " + text);
+}
+
 /// A learning run produced NaN or Inf, or a state that blew up.
 class DivergenceError : public std::runtime_error {
  public:
@@ -207,7 +242,7 @@ class Learner {
           std::optional<Actor> disturber, std::optional<Model> model, std::uint64_t seed)
       : task_(std::move(task)),
         environment_(task_.plant),
-        s_(validated(settings)),
+        s_(validated(settings, task_)),
         critic_(std::move(critic)),
         actor_(std::move(actor)),
         disturber_(std::move(disturber)),
@@ -371,7 +406,7 @@ class Learner {
         for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w_cost[j]);
       const State next = rk4_step(environment_, x, u, w, dt);
       if (!(next.cwiseAbs().maxCoeff() <= s_.state_bound) || !std::isfinite(q))
-        diverged(trial, k, "the state left ±state_bound or the reward became non-finite");
+        diverged(trial, k, "the state left ±state_bound or the reward became non-finite", learn);
       if (observer) observer((k + 1) * dt, next, u, w);
       if (learn) {
         if (model_ && is_value_gradient(s_.scheme)) learn_model(x, next, u, w);
@@ -471,8 +506,10 @@ class Learner {
     return plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
   }
 
-  static LearnerSettings validated(const LearnerSettings& settings) {
+  // Before the trace is built from κ and dt: the rules the controller reader applies too.
+  static LearnerSettings validated(const LearnerSettings& settings, const Task& task) {
     settings.validate();
+    check_step_counts(task, settings, "settings");
     return settings;
   }
 
@@ -488,10 +525,14 @@ class Learner {
   }
   static constexpr int kMaxSteps = 1000000000;
 
-  [[noreturn]] void diverged(int trial, int step, const char* what) const {
+  // `learning`: whether the trial learned (else it is a greedy trial, which learns nothing).
+  [[noreturn]] void diverged(int trial, int step, const char* what, bool learning = true) const {
     std::ostringstream msg;
-    msg << "learning diverged: " << what << " in trial " << trial << " at step " << step
-        << " (t = " << step * s_.dt << " s)";
+    if (learning)
+      msg << "learning diverged: " << what << " in trial " << trial << " at step " << step;
+    else
+      msg << "the greedy trial diverged: " << what << " at step " << step;
+    msg << " (t = " << step * s_.dt << " s)";
     throw DivergenceError(msg.str());
   }
 

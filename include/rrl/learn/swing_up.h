@@ -53,6 +53,33 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& s
                             std::move(disturber), std::move(model), seed);
 }
 
+/// The heap memory of a feature buffer [bytes].
+inline double features_bytes(const Features& f) {
+  return sizeof(int) * (f.index.capacity() + f.first.capacity() + f.length.capacity() +
+                        f.offset.capacity()) +
+         sizeof(double) * (f.b.capacity() + f.db.capacity() + f.head_b.capacity() +
+                           f.beta.capacity() + f.dbeta.capacity());
+}
+
+/// About the heap memory a learner holds [bytes]: every network's weights and feature buffers
+/// and the critic's eligibility trace (two values per weight). What a run of many learners
+/// budgets for before it starts (io/memory.h); tests/learner_test.cc compares it with the
+/// allocator's count.
+template <class Task>
+double learner_memory_bytes(const NGnetLearner<Task>& learner) {
+  auto net = [](const NGnet& g, int buffers) {
+    double bytes = sizeof(double) * static_cast<double>(g.weights().size());
+    if (buffers > 0) bytes += buffers * features_bytes(g.make_features());
+    return bytes;
+  };
+  const NGnet& critic = learner.critic();
+  double bytes = net(critic, 2) + 2.0 * sizeof(double) * critic.size();  // φ(x), φ(x'); trace
+  if (learner.actor()) bytes += net(*learner.actor(), 1);
+  if (learner.disturber()) bytes += net(*learner.disturber(), 1);
+  if (learner.model()) bytes += net(*learner.model(), 1);
+  return bytes;
+}
+
 /// One learned controller and its learning curve.
 template <class Task>
 struct LearnedController {
@@ -132,6 +159,7 @@ std::vector<LearnedController<Task>> learn_controllers(
   parallel_for(count, threads, [&](int k) {
     auto& c = out[k];
     c.seed = seed + static_cast<std::uint64_t>(k);
+    if (stop && stop->load()) return;  // stopped before it started: nothing allocated
     c.learner.emplace(make_ngnet_learner(task, settings, c.seed, window_radius));
     c.t_up.reserve(trials);
     learn_trials(

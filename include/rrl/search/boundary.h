@@ -17,7 +17,9 @@
 /// phase 1 did not sample (narrower than the intervals it left unexplored) can be missed.
 /// (tests/search_test.cc compares the result with a fine grid scan.)
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -29,12 +31,22 @@ struct TestOutcome {
   double closeness = 0.0;
 };
 
+/// Thrown by a test when the search is to stop (a stop flag was set): the searches return what
+/// they tried so far, marked interrupted.
+class Stopped : public std::runtime_error {
+ public:
+  Stopped() : std::runtime_error("stopped") {}
+};
+
 struct BoundarySearchOptions {
   double lower = 0.0;           ///< smallest x tried
   double upper = 1.0;           ///< largest x tried
   double xtol = 0.01;           ///< resolution in x of the final bracket
   int global_evaluations = 20;  ///< budget of tests of phase 1 (DIRECT-L)
   int max_evaluations = 60;     ///< budget of tests in all
+  /// When it becomes true, no further test starts and the search returns what it has
+  /// (interrupted = true); may be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct BoundarySearchResult {
@@ -42,9 +54,11 @@ struct BoundarySearchResult {
   double value = 0.0;  ///< the largest passing x evaluated (meaningful when found)
   int evaluations = 0;
   std::vector<std::pair<double, bool>> tried;  ///< every (x, passed), in evaluation order
+  bool interrupted = false;  ///< stopped (the stop flag, or a test threw Stopped) before the end
 };
 
-/// The largest x in [lower, upper] at which `test` passes (see the file comment).
+/// The largest x in [lower, upper] at which `test` passes (see the file comment). A test that
+/// throws Stopped, or the stop flag, ends the search with the points tried so far.
 BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
                                      const BoundarySearchOptions& options);
 

@@ -26,14 +26,19 @@ namespace rrl::search {
 
 /// A greedy test trial of `controller` from rest at theta0 on its environment with parameter
 /// `name` = value (the controller is not told: an exact input gain stays the nominal plant's):
-/// passes when t_up > the task's success time; closeness is t_up / trial length.
+/// passes when t_up > the task's success time; closeness is t_up / trial length. A trial that
+/// diverges fails.
 template <class Task>
 TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
   NGnetLearner<Task> learner = controller;
   set_parameter(learner.environment(), name, value);
-  const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
-  return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
+  try {
+    const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
+    return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
+  } catch (const DivergenceError&) {
+    return {false, 0.0};  // the state blew up: this plant is not coped with
+  }
 }
 
 /// The largest value of parameter `name` in [lower, upper] at which the controller succeeds
@@ -66,14 +71,20 @@ inline int grid_points(double lower, double upper, double step) {
   return static_cast<int>(intervals) + 1;
 }
 
-/// The same by a scan of every `step` from lower to upper: the largest passing grid value.
+/// The same by a scan of every `step` from lower to upper: the largest passing grid value
+/// (stopped early, interrupted = true, when *stop becomes true).
 template <class Task>
 BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
                                         const std::string& name, double theta0, double lower,
-                                        double upper, double step) {
+                                        double upper, double step,
+                                        const std::atomic<bool>* stop = nullptr) {
   BoundarySearchResult r;
   const int points = grid_points(lower, upper, step);
   for (int i = 0; i < points; ++i) {
+    if (stop && stop->load()) {
+      r.interrupted = true;
+      break;
+    }
     const double v = lower + i * step;
     const bool passed = test_controller(controller, name, v, theta0).passed;
     ++r.evaluations;
@@ -102,6 +113,9 @@ struct AcquisitionTest {
   /// after every learning trial, from the learning threads.
   std::function<void(double)> on_test;
   std::function<void()> on_trial;
+  /// When it becomes true the learners stop, and a test not yet decided throws Stopped (the
+  /// searches then return what they tried); may be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Runs the acquisition test at γ; closeness = successes / controllers. A learner that diverges
@@ -121,31 +135,40 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
   enum Verdict : int { kPending = 0, kSuccess = 1, kFailure = 2 };
   std::vector<int> verdict(a.controllers, kPending);
   std::mutex mutex;
-  std::atomic<bool> decided{false};
+  // halt: the learners stop (the test is decided, or a stop was asked for).
+  std::atomic<bool> decided{false}, halt{false};
   int judged = 0, successes = 0, failures = 0;  // over the decided prefix, under mutex
+  if (a.stop && a.stop->load()) throw Stopped();
   if (a.on_test) a.on_test(gamma);
   const std::function<void(int)> tick = [&](int) {
     if (a.on_trial) a.on_trial();
+    if (a.stop && a.stop->load()) halt = true;
   };
   parallel_for(a.controllers, a.threads, [&](int k) {
-    if (decided.load()) return;
+    if (halt.load()) return;
     auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
     LearnedController<Task> record;
-    learn_trials(learner, a.trials, &record, tick, &decided);
-    if (decided.load()) return;  // stopped, or finished after the decision: not judged
+    learn_trials(learner, a.trials, &record, tick, &halt);
+    if (halt.load()) return;  // stopped, or finished after the decision: not judged
     bool success = false;
     if (record.divergence.empty()) {  // diverged: not acquired
-      const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
-      success = r.t_up > task.success_time;
+      try {
+        const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
+        success = r.t_up > task.success_time;
+      } catch (const DivergenceError&) {
+        success = false;  // the greedy trial blew up: not acquired
+      }
     }
     std::lock_guard<std::mutex> lock(mutex);
     verdict[k] = success ? kSuccess : kFailure;
     // Extend the judged prefix in seed order until it decides the test.
     while (!decided.load() && judged < a.controllers && verdict[judged] != kPending) {
       (verdict[judged++] == kSuccess ? successes : failures) += 1;
-      if (successes >= a.required || failures > a.controllers - a.required) decided = true;
+      if (successes >= a.required || failures > a.controllers - a.required)
+        decided = halt = true;
     }
   });
+  if (!decided.load()) throw Stopped();  // only a stop leaves a test undecided
   *learner_runs += judged;
   return {successes >= a.required, static_cast<double>(successes) / a.controllers};
 }
@@ -162,6 +185,7 @@ BoundarySearchResult min_gamma(const Task& task, const AcquisitionTest& a, doubl
   o.xtol = xtol;
   o.global_evaluations = global_evaluations;
   o.max_evaluations = max_evaluations;
+  o.stop = a.stop;
   BoundarySearchResult r =
       largest_passing([&](double x) { return acquires(task, a, -x, learner_runs); }, o);
   r.value = -r.value;
@@ -182,7 +206,13 @@ BoundarySearchResult min_gamma_sweep(const Task& task, const AcquisitionTest& a,
   for (int i = 0;; ++i) {
     const double g = std::round((start - i * step) * 1e9) / 1e9;  // 1.0, 0.95, ... exactly
     if (g < floor_gamma - 1e-12) break;
-    const bool passed = acquires(task, a, g, learner_runs).passed;
+    bool passed = false;
+    try {
+      passed = acquires(task, a, g, learner_runs).passed;
+    } catch (const Stopped&) {
+      r.interrupted = true;
+      break;
+    }
     ++r.evaluations;
     r.tried.emplace_back(g, passed);
     if (passed) {

@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// The output layer every program writes through, checked before the work starts
+/// (docs/RELIABILITY.md):
+///   - a result file (check_result_file) replaces only a regular file or nothing, never an
+///     input of the same run, in a folder where a file can be created;
+///   - a run folder (RunFolder) belongs to one run: created if missing, locked for the run's
+///     life, refused when it holds an earlier run unless told to replace it, recorded in
+///     `.rrl-run.json`; a run that fails removes what it wrote.
+/// Every refusal is std::invalid_argument with one line naming the path (bad input, exit 2).
+
+#include <string>
+#include <vector>
+
+namespace rrl::io {
+
+/// Throws std::invalid_argument("<flag> <path>: ...") unless `path` can take a result file:
+/// nothing or a regular file is there, it is not one of `inputs` (the same file, also through
+/// a hard link or a symlink), and a file can be created in its folder.
+void check_result_file(const std::string& path, const std::vector<std::string>& inputs,
+                       const std::string& flag);
+
+/// Throws std::invalid_argument unless a file can be created in the existing folder `dir`
+/// (read-only file systems, permissions, /proc), by creating an unnamed or hidden file there
+/// and removing it.
+void check_folder_writable(const std::string& dir, const std::string& flag);
+
+/// A run's output folder. The record `.rrl-run.json` names the program, its command line, the
+/// names it writes (`outputs`, `*` a wildcard: "controller-*.json"), the state (running,
+/// complete, interrupted, failed) and the files written.
+class RunFolder {
+ public:
+  struct Options {
+    std::string flag = "--out";            ///< the flag that named the folder, for messages
+    std::string program;                   ///< recorded
+    std::vector<std::string> arguments;    ///< the command line, recorded
+    std::vector<std::string> outputs;      ///< the names this program may write
+    bool replace = false;                  ///< --replace: an earlier run's files are removed
+  };
+  static constexpr const char* kRecordName = ".rrl-run.json";
+
+  /// Claims `path` for this run, before the work (see the file comment); throws
+  /// std::invalid_argument when it cannot.
+  RunFolder(const std::string& path, Options options);
+  /// Without finish(): removes the files this run wrote, records "failed", and removes the
+  /// folder if this run created it and nothing else is in it.
+  ~RunFolder();
+  RunFolder(const RunFolder&) = delete;
+  RunFolder& operator=(const RunFolder&) = delete;
+
+  const std::string& path() const { return path_; }
+  /// Writes `name` (one of the outputs) atomically and records it.
+  void write(const std::string& name, const std::string& content);
+  /// Records the run's end ("complete" or "interrupted"); the files written are kept.
+  void finish(const std::string& state);
+
+ private:
+  void record(const std::string& state) const;
+  void remove_created_folders();
+  std::string path_;
+  Options options_;
+  std::vector<std::string> written_;
+  int lock_fd_ = -1;
+  std::vector<std::string> created_;  ///< folders this run created, leaf first
+  bool finished_ = false;
+};
+
+}  // namespace rrl::io

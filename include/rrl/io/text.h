@@ -1,0 +1,107 @@
+#pragma once
+/// \file
+/// One rule for the numbers and the message text of every program (docs/RELIABILITY.md):
+/// numbers are written `-?digits[.digits][e[+-]digits]` (no spaces, no `+`, no hexadecimal, no
+/// inf or nan), whole numbers as digits; a refusal is one std::invalid_argument line.
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace rrl::io {
+
+/// `text` as it appears in a message: quoted, control characters escaped, at most 60 characters.
+inline std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (size_t i = 0; i < text.size() && i < 60; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\x%02x", c);
+      out += esc;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + (text.size() > 60 ? "...'" : "'");
+}
+
+/// `text` on one line: newlines and other control characters shown escaped (\n, \x1b).
+inline std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\x%02x", c);
+      out += esc;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+/// Whether `text` is written as the number grammar above.
+inline bool is_number_text(const std::string& text) {
+  size_t i = 0, n = text.size();
+  auto digits = [&] {
+    const size_t start = i;
+    while (i < n && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < n && text[i] == '-') ++i;
+  size_t mantissa = digits();
+  if (i < n && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == n;
+}
+
+/// The finite double written in `text`; std::invalid_argument("<what>: ...") unless it follows
+/// the grammar and fits a double (overflow: "too large"; underflow to 0 of a non-zero number:
+/// "too close to 0"; a subnormal is kept).
+inline double parse_number(const std::string& text, const std::string& what) {
+  if (!is_number_text(text)) throw std::invalid_argument(what + ": " + quoted(text) + " is not a number");
+  errno = 0;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE && std::isinf(v))
+    throw std::invalid_argument(what + ": " + quoted(text) + " is too large for a number");
+  if (errno == ERANGE && v == 0.0 && text.find_first_of("123456789") < text.find_first_of("eE"))
+    throw std::invalid_argument(what + ": " + quoted(text) + " is too close to 0 for a number");
+  return v;
+}
+
+/// The whole number written in `text` (digits only), at most `max`.
+inline std::uint64_t parse_whole(const std::string& text, const std::string& what,
+                                 std::uint64_t max = UINT64_MAX) {
+  bool digits = !text.empty();
+  for (const char c : text) digits = digits && c >= '0' && c <= '9';
+  if (!digits) throw std::invalid_argument(what + ": " + quoted(text) + " is not a whole number >= 0");
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || v > max)
+    throw std::invalid_argument(what + ": " + quoted(text) + " is too large (at most " +
+                                std::to_string(max) + ")");
+  return v;
+}
+
+/// `v` for a message, with %g (never 309 digits).
+inline std::string shown_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+}  // namespace rrl::io

@@ -1,0 +1,215 @@
+// The output layer (rrl/io/output.h), the bounded reader and the number rule (rrl/io/text.h):
+// docs/RELIABILITY.md. FIFOs and symlinks are made in a scratch folder.
+
+#include <gtest/gtest.h>
+#include <malloc.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "rrl/io/files.h"
+#include "rrl/io/json.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/output.h"
+#include "rrl/io/text.h"
+#include "rrl/learn/swing_up.h"
+#include "rrl/task/cart_pole_swing_up.h"
+#include "rrl/task/pendulum_swing_up.h"
+
+namespace rrl::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Scratch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "rrl_output_test.XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  void put(const std::string& name, const std::string& text) const {
+    std::ofstream(at(name)) << text;
+  }
+  fs::path dir_;
+};
+
+// The message of the std::invalid_argument `f` throws ("" if none).
+template <class F>
+std::string refusal(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(Scratch, ResultFileRefusesWhatIsNotARegularFile) {
+  ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
+  put("target", "keep");
+  fs::create_symlink(at("target"), at("link"));
+  fs::create_directory(at("folder"));
+  EXPECT_TRUE(has(refusal([&] { check_result_file(at("fifo"), {}, "--trace"); }), "FIFO"));
+  EXPECT_TRUE(has(refusal([&] { check_result_file(at("link"), {}, "--trace"); }), "symbolic link"));
+  EXPECT_TRUE(has(refusal([&] { check_result_file(at("folder"), {}, "--trace"); }), "folder"));
+  // The writer itself refuses too (a check before the work cannot see a later swap).
+  EXPECT_TRUE(has(refusal([&] { write_file_atomically(at("fifo"), "x"); }), "FIFO"));
+  EXPECT_TRUE(has(refusal([&] { write_file_atomically(at("link"), "x"); }), "symbolic link"));
+  EXPECT_TRUE(fs::is_fifo(at("fifo")));
+  EXPECT_TRUE(fs::is_symlink(at("link")));
+  EXPECT_EQ(read_file(at("target")), "keep");
+}
+
+TEST_F(Scratch, ResultFileRefusesAnInputOfTheRunByAnyName) {
+  put("controller.json", "{}");
+  fs::create_hard_link(at("controller.json"), at("hard.json"));
+  const std::vector<std::string> inputs = {at("controller.json")};
+  EXPECT_TRUE(has(refusal([&] { check_result_file(at("controller.json"), inputs, "--trace"); }),
+                  "input file"));
+  EXPECT_TRUE(
+      has(refusal([&] { check_result_file(at("hard.json"), inputs, "--trace"); }), "input file"));
+  EXPECT_EQ(refusal([&] { check_result_file(at("other.csv"), inputs, "--trace"); }), "");
+  put("old.csv", "old");
+  EXPECT_EQ(refusal([&] { check_result_file(at("old.csv"), inputs, "--trace"); }), "");
+  EXPECT_TRUE(has(refusal([&] { check_result_file(at("missing/t.csv"), inputs, "--trace"); }),
+                  "missing"));
+  EXPECT_TRUE(has(refusal([&] { check_result_file("/proc/rrl/t.csv", inputs, "--trace"); }),
+                  "/proc/rrl"));
+}
+
+TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
+  const std::string out = at("a/b/run");
+  RunFolder::Options o{"--out", "prog", {"prog", "--out", out}, {"c-*.json", "summary.json"}, false};
+  {
+    RunFolder folder(out, o);
+    folder.write("c-0.json", "{}\n");
+    folder.write("summary.json", "{}\n");
+    folder.finish("complete");
+  }
+  const json record = json::parse(read_file(out + "/.rrl-run.json"));
+  EXPECT_EQ(record["state"], "complete");
+  EXPECT_EQ(record["files"], json({"c-0.json", "summary.json"}));
+  EXPECT_TRUE(has(refusal([&] { RunFolder again(out, o); }), "--replace"));
+  EXPECT_EQ(read_file(out + "/c-0.json"), "{}\n");
+  // --replace: the earlier run's files go, a foreign file stays.
+  put("a/b/run/notes.txt", "mine");
+  o.replace = true;
+  {
+    RunFolder folder(out, o);
+    EXPECT_FALSE(fs::exists(out + "/c-0.json"));
+    folder.write("summary.json", "{\"new\": 1}\n");
+    folder.finish("complete");
+  }
+  EXPECT_EQ(read_file(out + "/notes.txt"), "mine");
+  EXPECT_EQ(read_file(out + "/summary.json"), "{\"new\": 1}\n");
+}
+
+TEST_F(Scratch, RunFolderIsLockedForTheRunsLife) {
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false};
+  RunFolder first(at("run"), o);
+  EXPECT_TRUE(has(refusal([&] { RunFolder second(at("run"), o); }), "in use"));
+}
+
+TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false};
+  { RunFolder nothing_written(at("fresh/run"), o); }  // e.g. refused after the claim
+  EXPECT_FALSE(fs::exists(at("fresh")));              // the folders it made are gone
+  {
+    RunFolder half(at("run"), o);
+    half.write("x.csv", "1\n");  // then a write fails: no finish()
+  }
+  EXPECT_FALSE(fs::exists(at("run/x.csv")));
+  EXPECT_EQ(json::parse(read_file(at("run/.rrl-run.json")))["state"], "failed");
+}
+
+TEST_F(Scratch, RunFolderRefusesAFileAndAnUnwritablePlace) {
+  put("file", "keep");
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false};
+  EXPECT_TRUE(has(refusal([&] { RunFolder f(at("file"), o); }), "not a folder"));
+  EXPECT_TRUE(has(refusal([&] { RunFolder f("/proc/rrl-output-test", o); }), "/proc"));
+  EXPECT_EQ(read_file(at("file")), "keep");
+}
+
+TEST_F(Scratch, ReaderIsBoundedAndNamesWhatItRefuses) {
+  fs::create_directory(at("folder"));
+  EXPECT_TRUE(has(refusal([&] { read_file(at("folder")); }), "is a folder"));
+  put("big", std::string(2000, 'x'));
+  EXPECT_TRUE(has(refusal([&] { read_file(at("big"), 1000); }), "larger than"));
+  EXPECT_EQ(read_file(at("big"), 2000).size(), 2000u);
+  if (fs::exists("/dev/zero"))
+    EXPECT_TRUE(has(refusal([&] { read_file("/dev/zero"); }), "device"));
+  // A pipe is read as it comes, and bounded the same way.
+  ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(at("fifo")) << std::string(5000, 'y'); });  // < a pipe's buffer
+  EXPECT_TRUE(has(refusal([&] { read_file(at("fifo"), 4096); }), "larger than"));
+  writer.join();
+}
+
+TEST(NumberRule, AcceptsOnlyPlainDecimalNumbers) {
+  for (const char* ok : {"1", "-2.5", "1e-3", "1E+3", ".5", "5.", "0", "-0.0"})
+    EXPECT_NO_THROW(parse_number(ok, "x")) << ok;
+  for (const char* bad : {"", " 1", "1 ", "+1", "0x10", "inf", "nan", "1e", "e5", "1.2.3", "--1"})
+    EXPECT_TRUE(has(refusal([&] { parse_number(bad, "x"); }), "is not a number")) << bad;
+  EXPECT_TRUE(has(refusal([&] { parse_number("1e999", "x"); }), "too large"));
+  EXPECT_TRUE(has(refusal([&] { parse_number("1e-400", "x"); }), "too close to 0"));
+  EXPECT_EQ(parse_number("0e-999", "x"), 0.0);
+  EXPECT_GT(parse_number("4.9e-324", "x"), 0.0);  // the smallest subnormal is a number
+  EXPECT_EQ(parse_whole("18446744073709551615", "x"), UINT64_MAX);
+  EXPECT_TRUE(has(refusal([&] { parse_whole("18446744073709551616", "x"); }), "too large"));
+  EXPECT_TRUE(has(refusal([&] { parse_whole("-1", "x"); }), "not a whole number"));
+}
+
+TEST(NumberRule, MessagesStayOnOneLine) {
+  EXPECT_EQ(one_line("a\nb\tc\x1b"), "a\\nb\\tc\\x1b");
+  EXPECT_EQ(quoted(std::string(100, 'z')).size(), 60u + 5u);  // 'z...z...'
+}
+
+TEST(MemoryCheck, RefusesBeyondHalfOfWhatIsAvailable) {
+  const MemoryLimit m = available_memory();
+  ASSERT_GT(m.bytes, 0u);
+  EXPECT_NO_THROW(check_memory(0.4 * m.bytes, "run"));
+  const std::string why = refusal([&] { check_memory(0.6 * m.bytes, "run"); });
+  EXPECT_TRUE(has(why, "run would need about")) << why;
+  EXPECT_TRUE(has(why, m.source)) << why;
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+// learner_memory_bytes against the allocator's count of what constructing a learner and running
+// a trial took (mallinfo2: heap chunks and mmapped blocks). kEstimateTolerance: the estimate
+// leaves out the small vectors (axes, geometry) and the allocator's chunk overhead.
+template <class Task>
+void ExpectEstimateMatchesHeap(const LearnerSettings& settings) {
+  constexpr double kEstimateTolerance = 0.2;
+  Task task;
+  const auto before = ::mallinfo2();
+  auto learner = make_ngnet_learner(task, settings, 1);
+  learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, 0);
+  const auto after = ::mallinfo2();
+  const double heap = static_cast<double>(after.uordblks + after.hblkhd) -
+                      static_cast<double>(before.uordblks + before.hblkhd);
+  EXPECT_NEAR(learner_memory_bytes(learner) / heap, 1.0, kEstimateTolerance)
+      << "estimate " << learner_memory_bytes(learner) << " bytes, heap " << heap;
+}
+TEST(MemoryCheck, LearnerEstimateMatchesTheHeap) {
+  ExpectEstimateMatchesHeap<PendulumSwingUp>(
+      PendulumSwingUp::default_settings(Scheme::kValueGradientRobust));
+  ExpectEstimateMatchesHeap<PendulumSwingUp>(
+      PendulumSwingUp::default_settings(Scheme::kActorDisturberCritic));
+  ExpectEstimateMatchesHeap<CartPoleSwingUp>(
+      CartPoleSwingUp::default_settings(Scheme::kValueGradientRobust));
+}
+#endif
+
+}  // namespace
+}  // namespace rrl::io
