@@ -26,6 +26,11 @@ inline constexpr int kEnvironmentFailure = 1;  ///< a write failed, memory ran o
 inline constexpr int kBadInput = 2;            ///< refused before the work
 inline constexpr int kDiverged = 3;            ///< linear_hinf: a learner diverged
 inline constexpr int kInterrupted = 130;       ///< SIGINT or SIGTERM: what finished is kept
+/// The most threads a program starts (--threads).
+inline constexpr int kMaxThreads = 1024;
+/// The most tests one search may run (--max-evaluations, --global-evaluations): each is a
+/// greedy trial, and each is kept in the result.
+inline constexpr int kMaxEvaluations = 1'000'000;
 /// The most controllers one run may learn (each is a file; all are held in memory, within the
 /// memory check of io/memory.h).
 inline constexpr int kMaxControllers = 100'000;

@@ -166,6 +166,12 @@ int min_gamma(const Options& o) {
   a.scheme = scheme;
   a.settings = rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
   rrl::check_step_counts(task, a.settings, "--setting");
+  // At most one learner per thread is alive, each with its learning curve.
+  rrl::io::check_memory(
+      std::min(o.controllers, threads_of(o)) *
+          (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, a.settings, o.seed)) +
+           16.0 * o.trials),
+      "--trials " + std::to_string(o.trials));
   a.stop = &rrl::cli::stop_requested();
   a.trials = o.trials;
   a.controllers = o.controllers;
@@ -228,7 +234,9 @@ int table1(const Options& o) {
         o.setting);
     rrl::check_step_counts(task, settings, "--setting");
     rrl::io::check_memory(
-        o.controllers * rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, settings, o.seed)),
+        o.controllers *
+            (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, settings, o.seed)) +
+             16.0 * o.trials),
         "--controllers " + std::to_string(o.controllers));
     all_settings.push_back(settings);
   }
@@ -312,9 +320,9 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::finite_number());
   app.add_option("--xtol", o.xtol, "resolution of the search")->check(rrl::cli::positive_number());
   app.add_option("--max-evaluations", o.max_evaluations, "budget of tests in all")
-      ->check(rrl::cli::positive_int());
+      ->check(rrl::cli::whole_in(1, rrl::cli::kMaxEvaluations));
   app.add_option("--global-evaluations", o.global_evaluations, "budget of the DIRECT-L phase")
-      ->check(rrl::cli::positive_int());
+      ->check(rrl::cli::whole_in(1, rrl::cli::kMaxEvaluations));
   app.add_option("--grid-step", o.grid_step, "also scan a grid with this step (max-param)")
       ->check(rrl::cli::positive_number());
   app.add_option("--scheme", o.scheme, "adc or vg-robust (min-gamma)")
@@ -328,8 +336,8 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::positive_int());
   app.add_option("--seed", o.seed, "seed of the first learner (0 to 2^64 - 1)")
       ->check(rrl::cli::seed());
-  app.add_option("--threads", o.threads, "threads (default: all cores)")
-      ->check(rrl::cli::nonnegative_int());
+  app.add_option("--threads", o.threads, "threads (default: all cores; at most 1024)")
+      ->check(rrl::cli::whole_in(0, rrl::cli::kMaxThreads));
   app.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched (min-gamma)")
       ->check(rrl::cli::positive_number());
   app.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (min-gamma)")

@@ -91,8 +91,8 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o) {
   app.add_option("--controllers", o.controllers, "independent controllers (seeds S, S+1, ...)")
       ->check(whole_in(1, kMaxControllers));
   app.add_option("--seed", o.seed, "seed of the first controller (0 to 2^64 - 1)")->check(seed());
-  app.add_option("--threads", o.threads, "threads (default: all cores)")
-      ->check(nonnegative_int());
+  app.add_option("--threads", o.threads, "threads (default: all cores; at most 1024)")
+      ->check(whole_in(0, kMaxThreads));
   app.add_option("--input-gain", o.input_gain,
                  "value-gradient input gain: model (D.9, the default) or exact")
       ->check(CLI::IsMember({"model", "exact"}));

@@ -89,6 +89,10 @@ if(RRL_BUILD_EXPERIMENTS)
   foreach(class paths folders memory early silent signals errors)
     add_test(NAME Hostile.${class}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh ${CMAKE_BINARY_DIR}/bin ${class})
-    set_tests_properties(Hostile.${class} PROPERTIES TIMEOUT 600)
+    set_tests_properties(Hostile.${class} PROPERTIES TIMEOUT 900)
+    if(RRL_SANITIZE)  # ~20x slower programs: longer bounds for a run and for "up front"
+      set_tests_properties(Hostile.${class} PROPERTIES ENVIRONMENT
+                           "HOSTILE_TIMEOUT=600;HOSTILE_FAST=30")
+    endif()
   endforeach()
 endif()

@@ -313,8 +313,8 @@ swing_up_common() {
   expect_error "--setting.*unknown.*bogus" $p "${base[@]}" --setting bogus=1
   expect_error "--setting.*unknown.*scheme" $p "${base[@]}" --setting scheme=1
   expect_error "--setting.*NAME=VALUE" $p "${base[@]}" --setting eta
-  expect_error "--setting eta.*not a finite" $p "${base[@]}" --setting eta=abc
-  expect_error "--setting eta.*not a finite" $p "${base[@]}" --setting eta=inf
+  expect_error "--setting eta.*not a number" $p "${base[@]}" --setting eta=abc
+  expect_error "--setting eta.*not a number" $p "${base[@]}" --setting eta=inf
   expect_error "kappa" $p "${base[@]}" --setting kappa=0
   expect_error "eta" $p "${base[@]}" --setting eta=-1
   expect_error "--setting charge_noise.*true or false" $p "${base[@]}" --setting charge_noise=1
@@ -430,7 +430,7 @@ test_robustness_search() {
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
   bad_sets m l $p "${mg[@]}"
   expect_error "--setting.*unknown.*bogus" $p "${mg[@]}" --setting bogus=1
-  expect_error "--setting sigma_w.*not a finite" $p "${mg[@]}" --setting sigma_w=abc
+  expect_error "--setting sigma_w.*not a number" $p "${mg[@]}" --setting sigma_w=abc
   expect_error "--setting charge_noise.*true or false" $p "${mg[@]}" --setting charge_noise=1
   expect_error "--setting is not used by --search max-param" $p "${mp[@]}" --setting eta=1
   expect_error "--set is not used by --search table1" $p "${t1[@]}" --set mu=0.5

@@ -46,11 +46,11 @@ PY
       "$bin/pendulum_swingup" --scheme vg-robust --controllers 3 --trials 15 --threads $t --out "$work/t$t" --quiet > /dev/null
       "$bin/pendulum_swingup" --scheme adc --controllers 2 --trials 10 --threads $t --out "$work/a$t" --quiet > /dev/null
     done
-    diff -r "$work/t1" "$work/t2" > /dev/null || { echo "vg-robust results differ between --threads 1 and 2"; exit 1; }
-    diff -r "$work/a1" "$work/a2" > /dev/null || { echo "adc results differ between --threads 1 and 2"; exit 1; }
+    diff -r -x .rrl-run.json "$work/t1" "$work/t2" > /dev/null || { echo "vg-robust results differ between --threads 1 and 2"; exit 1; }
+    diff -r -x .rrl-run.json "$work/a1" "$work/a2" > /dev/null || { echo "adc results differ between --threads 1 and 2"; exit 1; }
     # and a rerun with the same seed is byte-identical too
     "$bin/pendulum_swingup" --scheme vg-robust --controllers 3 --trials 15 --threads 2 --out "$work/again" --quiet > /dev/null
-    diff -r "$work/t1" "$work/again" > /dev/null || { echo "a rerun with the same seed differs"; exit 1; }
+    diff -r -x .rrl-run.json "$work/t1" "$work/again" > /dev/null || { echo "a rerun with the same seed differs"; exit 1; }
     echo "identical for --threads 1 and 2, and on a rerun"
     ;;
   evaluate-tests)

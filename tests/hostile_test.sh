@@ -23,7 +23,9 @@
 #            parameter or with a duplicate key is refused.
 #   signals  SIGINT and SIGTERM during linear_hinf, min-gamma, table1 and evaluate --tests: exit
 #            130, "interrupted" on stderr, what finished kept and marked "interrupted": true,
-#            every file present complete; a max-param search over a huge range is not an error.
+#            every file present complete (linear_hinf stopped before a learner finished keeps
+#            nothing and removes the folder it made); a max-param search over a huge range is not
+#            an error.
 #   errors   error lines stay one line (a newline in a path is escaped), numbers with spaces,
 #            underflow and overflow are refused with the right words, range errors are short,
 #            no line leaks "std::", "bad_alloc", "json.exception", "CLI::" or "nlohmann".
@@ -656,10 +658,10 @@ class_folders() {
   d=$c_dir/D
   start_bg -n first pendulum_swingup --scheme vg-robust --controllers 4 --trials 1000 --threads 1 \
     --quiet --out "$d"
-  wait_until 5 test -e "$d/.rrl-run.json"
+  wait_until "$fast_limit" test -e "$d/.rrl-run.json"
   case $? in
     1) problem "the first run ended before .rrl-run.json appeared" ;;
-    2) problem "no .rrl-run.json 5 s into the first run" ;;
+    2) problem "no .rrl-run.json $fast_limit s into the first run" ;;
   esac
   if alive; then
     run -n second pendulum_swingup "${SWING[@]}" --out "$d"

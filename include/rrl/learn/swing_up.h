@@ -16,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -121,8 +122,8 @@ void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Tas
   out->complete = true;
 }
 
-/// Runs `count` jobs over `threads` threads; job i gets index i. Exceptions are rethrown (the
-/// first one by index) after all threads finish.
+/// Runs `count` jobs over `threads` threads (fewer if the system cannot start that many); job i
+/// gets index i. Exceptions are rethrown (the first one by index) after all threads finish.
 inline void parallel_for(int count, int threads, const std::function<void(int)>& job) {
   threads = std::max(1, std::min(threads, count));
   std::atomic<int> next{0};
@@ -137,7 +138,13 @@ inline void parallel_for(int count, int threads, const std::function<void(int)>&
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // the system has no more threads to give: the jobs run on those there are
+    }
+  }
   worker();
   for (auto& t : pool) t.join();
   for (auto& e : errors)
