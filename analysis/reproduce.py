@@ -1394,6 +1394,7 @@ def main(argv=None):
             log(f"[{k}/{len(selected)}] {exp.name}: {exp.title} (whole run: ~{format_seconds(left)} "
                 "left)")
             exp_dir, runs, plots = experiment_commands(exp, ctx)
+            os.makedirs(exp_dir, exist_ok=True)  # a --result file's folder must exist
             for argv, name in zip(runs, log_names(runs)):
                 run_command(argv, os.path.join(exp_dir, name), log)
             for argv, name in zip(plots, log_names(plots, script=True)):
