@@ -108,15 +108,13 @@ inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>&
 inline CLI::Validator number_in(double lo, double hi, bool lo_open = false) {
   return CLI::Validator(
       [=](std::string& s) -> std::string {
-        try {
-          const double v = io::parse_number(s, "value");
-          const bool below = lo_open ? !(v > lo) : !(v >= lo);
-          if (below || !(v <= hi))
-            return io::quoted(s) + " is out of range: must be " + (lo_open ? "> " : ">= ") +
-                   io::shown_number(lo) + " and <= " + io::shown_number(hi);
-        } catch (const std::invalid_argument& e) {
-          return std::string(e.what()).substr(7);  // without "value: "
-        }
+        double v = 0.0;
+        std::string why;
+        if (!io::read_number(s, &v, &why)) return why;
+        const bool below = lo_open ? !(v > lo) : !(v >= lo);
+        if (below || !(v <= hi))
+          return io::quoted(s) + " is out of range: must be " + (lo_open ? "> " : ">= ") +
+                 io::shown_number(lo) + " and <= " + io::shown_number(hi);
         return {};
       },
       "NUMBER");
@@ -130,14 +128,12 @@ inline CLI::Validator positive_number() { return number_in(0.0, 1.7e308, true); 
 inline CLI::Validator whole_in(std::uint64_t lo, std::uint64_t hi) {
   return CLI::Validator(
       [=](std::string& s) -> std::string {
-        try {
-          const std::uint64_t v = io::parse_whole(s, "value");
-          if (v < lo || v > hi)
-            return io::quoted(s) + " is out of range: must be " + std::to_string(lo) + " to " +
-                   std::to_string(hi);
-        } catch (const std::invalid_argument& e) {
-          return std::string(e.what()).substr(7);
-        }
+        std::uint64_t v = 0;
+        std::string why;
+        if (!io::read_whole(s, &v, &why)) return why;
+        if (v < lo || v > hi)
+          return io::quoted(s) + " is out of range: must be " + std::to_string(lo) + " to " +
+                 std::to_string(hi);
         return {};
       },
       "INTEGER");

@@ -72,25 +72,6 @@ nlohmann::json closed_loop(Learner& learner, const State& x) {
           {"poles_imag", im}};
 }
 
-// A greedy trial; one whose state blows up is a failed trial (a result), not an error.
-struct Outcome {
-  rrl::TrialResult trial;
-  std::string divergence;  // empty unless it diverged
-};
-template <class Learner, class State>
-Outcome greedy_trial(Learner& learner, const State& x0,
-                     const typename Learner::Observer& observer, double stop_after) {
-  Outcome o;
-  try {
-    o.trial = learner.run_trial(x0, rrl::Mode::kGreedy, 0, observer, stop_after);
-  } catch (const rrl::DivergenceError& e) {
-    o.divergence = e.what();
-    o.trial.failed = true;
-    o.trial.t_up = 0.0;
-  }
-  return o;
-}
-
 template <class Task>
 int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
   auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
@@ -114,7 +95,7 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     rrl::cli::install_stop_handlers();
     for (; done < o.tests && !rrl::cli::stop_requested().load(); ++done) {
       const auto x0 = task.initial_state(rng);
-      const Outcome r = greedy_trial(learner, x0, {}, stop_after);
+      const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, x0, {}, stop_after);
       successes += r.trial.t_up > task.success_time;
       failures += r.trial.failed;
       diverged += !r.divergence.empty();
@@ -159,8 +140,7 @@ int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
     };
   }
   if (o.linearize) out["closed_loop"] = closed_loop(learner, task.start_at(theta0));
-  const Outcome r = greedy_trial(learner, task.start_at(theta0), observer,
-                                 std::numeric_limits<double>::infinity());
+  const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, task.start_at(theta0), observer);
   if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
   out["theta0"] = theta0;
   out["t_up"] = r.trial.t_up;

@@ -71,8 +71,9 @@ const std::vector<std::string> kTable1Flags = {
     "--search", "--controllers", "--trials", "--seed", "--threads", "--setting", "--result",
     "--quiet", "--xtol", "--max-evaluations", "--global-evaluations"};
 // The sweep tests 1.0, 0.95, ... down to --gamma-lo: NLopt's budget and range are not used.
-const std::vector<std::string> kNloptOnlyFlags = {"--xtol", "--max-evaluations",
-                                                  "--global-evaluations", "--gamma-hi"};
+const std::vector<std::string> kSweepFlags = {
+    "--search", "--scheme", "--method", "--controllers", "--trials", "--required", "--seed",
+    "--threads", "--gamma-lo", "--setting", "--set", "--result", "--quiet"};
 
 // Writes the result to stdout and, with --result, to its file; exit 130 when interrupted.
 int finish(const Options& o, const json& out, const std::string& text) {
@@ -195,18 +196,21 @@ int min_gamma(const Options& o) {
               {"required", o.required}, {"seed", o.seed},
               {"theta0", a.theta0},     {"settings", rrl::io::to_json(a.settings)}};
   rrl::cli::install_stop_handlers();
+  bool interrupted = false;  // a search stopped before its end
   if (o.method == "nlopt" || o.method == "both") {
     runs = 0;
     const auto r = rrl::search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.xtol,
                                           o.global_evaluations, o.max_evaluations, &runs);
+    interrupted = r.interrupted;
     out["nlopt"] = result_json(r);
     out["nlopt"]["learner_runs"] = runs;
     out["nlopt"]["bounds"] = {o.gamma_lo, o.gamma_hi};
     out["nlopt"]["xtol"] = o.xtol;
   }
-  if ((o.method == "sweep" || o.method == "both") && !rrl::cli::stop_requested().load()) {
+  if ((o.method == "sweep" || o.method == "both") && !interrupted) {
     runs = 0;
     const auto r = rrl::search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs);
+    interrupted = r.interrupted;
     out["sweep"] = result_json(r);
     out["sweep"]["learner_runs"] = runs;
     out["sweep"]["start"] = 1.0;
@@ -215,7 +219,7 @@ int min_gamma(const Options& o) {
     const double stop = rrl::search::last_before_first_failure(r.tried);
     out["sweep"]["last_before_first_failure"] = std::isnan(stop) ? json(nullptr) : json(stop);
   }
-  out["interrupted"] = rrl::cli::stop_requested().load();
+  out["interrupted"] = interrupted;
   return finish(o, out, out.dump(1) + "\n");
 }
 
@@ -224,14 +228,15 @@ int table1(const Options& o) {
   json rows = json::array();
   rrl::cli::check_seed_range(o.seed, o.controllers);
   const std::vector<double> gammas = {0.25, 0.5, 1.0, kInf};
+  auto scheme_of = [](double gamma) {  // γ = ∞: the standard scheme
+    return std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard
+                             : rrl::Scheme::kValueGradientRobust;
+  };
   std::vector<rrl::LearnerSettings> all_settings;
   for (double gamma : gammas) {  // every row's settings are checked before any work
     rrl::PendulumSwingUp task;
     const auto settings = rrl::cli::apply_settings(
-        rrl::PendulumSwingUp::default_settings(std::isinf(gamma)
-                                                   ? rrl::Scheme::kValueGradientStandard
-                                                   : rrl::Scheme::kValueGradientRobust),
-        o.setting);
+        rrl::PendulumSwingUp::default_settings(scheme_of(gamma)), o.setting);
     rrl::check_step_counts(task, settings, "--setting");
     rrl::io::check_memory(
         o.controllers *
@@ -245,8 +250,7 @@ int table1(const Options& o) {
   const std::atomic<bool>* stop = &rrl::cli::stop_requested();
   for (size_t row = 0; row < gammas.size() && !stop->load(); ++row) {
     const double gamma = gammas[row];
-    const rrl::Scheme scheme =
-        std::isinf(gamma) ? rrl::Scheme::kValueGradientStandard : rrl::Scheme::kValueGradientRobust;
+    const rrl::Scheme scheme = scheme_of(gamma);
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
     const rrl::LearnerSettings& settings = all_settings[row];
@@ -356,8 +360,7 @@ int main(int argc, char** argv) {
                             : o.search == "min-gamma" ? kMinGammaFlags
                                                       : kTable1Flags);
     if (o.search == "min-gamma" && o.method == "sweep")
-      for (const std::string& flag : kNloptOnlyFlags)
-        if (app.count(flag) > 0) throw std::invalid_argument(flag + " is not used by --method sweep");
+      rrl::cli::refuse_unused(app, "--method sweep", kSweepFlags);
     if (!o.result.empty()) rrl::io::check_result_file(o.result, {}, "--result");
     if (o.search == "max-param") {
       if (o.controller.empty() || o.param.empty())

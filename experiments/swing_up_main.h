@@ -169,6 +169,14 @@ inline LearnerSettings apply_settings(const LearnerSettings& settings,
   return io::settings_from_json(j, "--setting");  // validates
 }
 
+/// The γ a swing-up run learns with: --gamma or the paper's for a robust scheme, ∞ for a
+/// standard one (only for a task with a γ).
+template <class Task>
+double swing_up_gamma(const SwingUpOptions& o, Scheme scheme) {
+  if (!is_robust(scheme)) return std::numeric_limits<double>::infinity();
+  return o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
+}
+
 /// The task of a swing-up run: --set, --gamma and --w-max applied and checked.
 template <class Task>
 Task swing_up_task(const SwingUpOptions& o, Scheme scheme) {
@@ -178,8 +186,7 @@ Task swing_up_task(const SwingUpOptions& o, Scheme scheme) {
     if (o.gamma > 0 && !is_robust(scheme))
       throw std::invalid_argument("--gamma is for the robust schemes (adc, vg-robust): " +
                                   o.scheme + " learns without a disturber");
-    task.set_gamma(is_robust(scheme) ? (o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme))
-                                     : std::numeric_limits<double>::infinity());
+    task.set_gamma(swing_up_gamma<Task>(o, scheme));
   } else if (o.gamma > 0) {
     throw std::invalid_argument(std::string(Task::kName) +
                                 " has no gamma: its disturbance costs set the robustness");
@@ -271,10 +278,10 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["program"] = program;
   summary["task"] = Task::kName;
   summary["scheme"] = o.scheme;
-  double gamma = std::numeric_limits<double>::infinity();
   if constexpr (Task::kHasGamma)
-    if (is_robust(scheme)) gamma = o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
-  summary["gamma"] = Task::kHasGamma ? io::inf_or_number(gamma) : nlohmann::json(nullptr);
+    summary["gamma"] = io::inf_or_number(swing_up_gamma<Task>(o, scheme));
+  else
+    summary["gamma"] = nullptr;
   summary["input_gain"] =
       is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
   summary["trials"] = o.trials;

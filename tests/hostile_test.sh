@@ -948,6 +948,22 @@ expect_interrupted() {
   grep -q -i "interrupted" "$c_err" || problem "no line on stderr says 'interrupted'"
 }
 
+# interrupted_with_json SIGNAL LIMIT COMMAND...: signals the background run once COMMAND holds
+# (or after LIMIT s), then expects exit 130, "interrupted" on stderr and one JSON object on stdout
+# with "interrupted": true. Fails (status 1) if the run ended before it could be signalled.
+interrupted_with_json() {
+  local signal=$1 limit=$2
+  shift 2
+  if ! signal_when_running "$signal" "$limit" "$@"; then
+    wait_bg 5
+    return 1
+  fi
+  wait_bg 60
+  expect_interrupted
+  jcheck "$c_out" 'isinstance(j, dict) and j.get("interrupted") is True'
+  return 0
+}
+
 class_signals() {
   local signal d
   for signal in INT TERM; do
@@ -972,38 +988,21 @@ class_signals() {
     local r=$c_dir/min_gamma.json
     start_bg robustness_search --search min-gamma --scheme vg-robust --controllers 2 --required 1 \
       --trials 300 --threads 1 --method sweep --gamma-lo 0.05 --result "$r"
-    if signal_when_running $signal 3 stderr_has "trials|done"; then
-      wait_bg 60
-      expect_interrupted
-      jcheck "$c_out" 'isinstance(j, dict) and j.get("interrupted") is True'
+    if interrupted_with_json $signal 3 stderr_has "trials|done"; then
       [ ! -e "$r" ] || jcheck "$r" 'j.get("interrupted") is True'
-    else
-      wait_bg 5
     fi
     finish
   done
 
   begin "robustness_search table1, SIGTERM: exit 130, JSON \"interrupted\": true"
   start_bg robustness_search --search table1 --controllers 2 --trials 300 --threads 1 "${SMALL[@]}"
-  if signal_when_running TERM 3 stderr_has "trials|done"; then
-    wait_bg 60
-    expect_interrupted
-    jcheck "$c_out" 'isinstance(j, dict) and j.get("interrupted") is True'
-  else
-    wait_bg 5
-  fi
+  interrupted_with_json TERM 3 stderr_has "trials|done"
   finish
 
   begin "evaluate --tests 1000000, SIGINT: exit 130, JSON \"interrupted\": true"
   if controller_copy; then
     start_bg evaluate --controller "$C" --tests 1000000
-    if signal_when_running INT 1 false; then
-      wait_bg 60
-      expect_interrupted
-      jcheck "$c_out" 'isinstance(j, dict) and j.get("interrupted") is True'
-    else
-      wait_bg 5
-    fi
+    interrupted_with_json INT 1 false
     finish
   fi
 

@@ -17,29 +17,14 @@
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/task/pendulum_swing_up.h"
+#include "test_util.h"
 
 namespace rrl {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ResultFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "rrl_io_test.XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  // Every entry of the folder, hidden ones included.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path dir_;
-};
+using ResultFiles = testing::ScratchFolder;
 
 TEST_F(ResultFiles, WritesAFreshFileAndNothingElse) {
   const std::string path = (dir_ / "a.json").string();

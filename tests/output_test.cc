@@ -20,26 +20,14 @@
 #include "rrl/learn/swing_up.h"
 #include "rrl/task/cart_pole_swing_up.h"
 #include "rrl/task/pendulum_swing_up.h"
+#include "test_util.h"
 
 namespace rrl::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Scratch : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "rrl_output_test.XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
-  void put(const std::string& name, const std::string& text) const {
-    std::ofstream(at(name)) << text;
-  }
-  fs::path dir_;
-};
+using Scratch = rrl::testing::ScratchFolder;
 
 // The message of the std::invalid_argument `f` throws ("" if none).
 template <class F>
@@ -147,8 +135,9 @@ TEST_F(Scratch, ReaderIsBoundedAndNamesWhatItRefuses) {
   put("big", std::string(2000, 'x'));
   EXPECT_TRUE(has(refusal([&] { read_file(at("big"), 1000); }), "larger than"));
   EXPECT_EQ(read_file(at("big"), 2000).size(), 2000u);
-  if (fs::exists("/dev/zero"))
+  if (fs::exists("/dev/zero")) {
     EXPECT_TRUE(has(refusal([&] { read_file("/dev/zero"); }), "device"));
+  }
   // A pipe is read as it comes, and bounded the same way.
   ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
   std::thread writer([&] { std::ofstream(at("fifo")) << std::string(5000, 'y'); });  // < a pipe's buffer
@@ -165,9 +154,14 @@ TEST(NumberRule, AcceptsOnlyPlainDecimalNumbers) {
   EXPECT_TRUE(has(refusal([&] { parse_number("1e-400", "x"); }), "too close to 0"));
   EXPECT_EQ(parse_number("0e-999", "x"), 0.0);
   EXPECT_GT(parse_number("4.9e-324", "x"), 0.0);  // the smallest subnormal is a number
-  EXPECT_EQ(parse_whole("18446744073709551615", "x"), UINT64_MAX);
-  EXPECT_TRUE(has(refusal([&] { parse_whole("18446744073709551616", "x"); }), "too large"));
-  EXPECT_TRUE(has(refusal([&] { parse_whole("-1", "x"); }), "not a whole number"));
+  std::uint64_t whole = 0;
+  std::string why;
+  EXPECT_TRUE(read_whole("18446744073709551615", &whole, &why));
+  EXPECT_EQ(whole, UINT64_MAX);
+  EXPECT_FALSE(read_whole("18446744073709551616", &whole, &why));
+  EXPECT_TRUE(has(why, "too large")) << why;
+  EXPECT_FALSE(read_whole("-1", &whole, &why));
+  EXPECT_TRUE(has(why, "not a whole number")) << why;
 }
 
 TEST(NumberRule, MessagesStayOnOneLine) {

@@ -1,11 +1,17 @@
 #pragma once
-// Shared helpers of the test suite: matrix comparison with a readable failure, and central finite
-// differences of a plant's flow.
+// Shared helpers of the test suite: matrix comparison with a readable failure, central finite
+// differences of a plant's flow, and a scratch folder per test.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "rrl/plant/plant.h"
 
@@ -56,5 +62,32 @@ Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const StateOf<Plan
   }
   return J;
 }
+
+/// A fixture with a fresh scratch folder dir_ (under the system's temporary folder), removed with
+/// everything in it after the test.
+class ScratchFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "rrl_test.XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  /// The path of `name` in the folder.
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  /// Writes `text` to `name` in the folder.
+  void put(const std::string& name, const std::string& text) const {
+    std::ofstream(at(name)) << text;
+  }
+  /// Every entry of the folder, hidden ones included, sorted.
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir_))
+      names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  std::filesystem::path dir_;
+};
 
 }  // namespace rrl::testing

@@ -33,12 +33,7 @@ bool write_all(int fd, const std::string& content) {
   throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
 }
 
-// The folder of `path` ("." for a bare name) and a hidden temporary name beside it.
-std::string folder_of(const std::string& path) {
-  const auto slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
+// A hidden temporary name beside `path`.
 std::string temporary_name(const std::string& path) {
   const auto slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
@@ -116,6 +111,12 @@ void make_directories(const std::string& path) {
   }
   std::filesystem::create_directories(path, ec);
   if (ec) throw std::runtime_error("cannot create folder " + path + ": " + ec.message());
+}
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
 }
 
 std::string non_regular_kind(const std::string& path) {

@@ -19,6 +19,9 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// cannot, or if `path` exists and is not a folder.
 void make_directories(const std::string& path);
 
+/// The folder of `path`: "." for a bare name, "/" for a name in the root.
+std::string folder_of(const std::string& path);
+
 /// What sits at `path` if it is not a regular file ("a symbolic link", "a device", "a FIFO",
 /// "a socket", "a folder"), as words for a message; empty for a regular file or nothing.
 std::string non_regular_kind(const std::string& path);

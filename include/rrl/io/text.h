@@ -14,22 +14,6 @@
 
 namespace rrl::io {
 
-/// `text` as it appears in a message: quoted, control characters escaped, at most 60 characters.
-inline std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (size_t i = 0; i < text.size() && i < 60; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 || c == 0x7f) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\x%02x", c);
-      out += esc;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + (text.size() > 60 ? "...'" : "'");
-}
-
 /// `text` on one line: newlines and other control characters shown escaped (\n, \x1b).
 inline std::string one_line(const std::string& text) {
   std::string out;
@@ -44,6 +28,11 @@ inline std::string one_line(const std::string& text) {
     }
   }
   return out;
+}
+
+/// `text` as it appears in a message: quoted, on one line, at most 60 characters of it.
+inline std::string quoted(const std::string& text) {
+  return "'" + one_line(text.substr(0, 60)) + (text.size() > 60 ? "...'" : "'");
 }
 
 /// Whether `text` is written as the number grammar above.
@@ -69,31 +58,51 @@ inline bool is_number_text(const std::string& text) {
   return i == n;
 }
 
-/// The finite double written in `text`; std::invalid_argument("<what>: ...") unless it follows
-/// the grammar and fits a double (overflow: "too large"; underflow to 0 of a non-zero number:
-/// "too close to 0"; a subnormal is kept).
-inline double parse_number(const std::string& text, const std::string& what) {
-  if (!is_number_text(text)) throw std::invalid_argument(what + ": " + quoted(text) + " is not a number");
+/// Reads the finite double written in `text` into *v; false, with the reason in *why ("'1 ' is
+/// not a number"), unless it follows the grammar and fits a double (overflow: "too large";
+/// underflow to 0 of a non-zero number: "too close to 0"; a subnormal is kept).
+inline bool read_number(const std::string& text, double* v, std::string* why) {
+  if (!is_number_text(text)) {
+    *why = quoted(text) + " is not a number";
+    return false;
+  }
   errno = 0;
-  const double v = std::strtod(text.c_str(), nullptr);
-  if (errno == ERANGE && std::isinf(v))
-    throw std::invalid_argument(what + ": " + quoted(text) + " is too large for a number");
-  if (errno == ERANGE && v == 0.0 && text.find_first_of("123456789") < text.find_first_of("eE"))
-    throw std::invalid_argument(what + ": " + quoted(text) + " is too close to 0 for a number");
-  return v;
+  *v = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE && std::isinf(*v)) {
+    *why = quoted(text) + " is too large for a number";
+    return false;
+  }
+  if (errno == ERANGE && *v == 0.0 && text.find_first_of("123456789") < text.find_first_of("eE")) {
+    *why = quoted(text) + " is too close to 0 for a number";
+    return false;
+  }
+  return true;
 }
 
-/// The whole number written in `text` (digits only), at most `max`.
-inline std::uint64_t parse_whole(const std::string& text, const std::string& what,
-                                 std::uint64_t max = UINT64_MAX) {
+/// Reads the whole number written in `text` (digits only, at most `max`) into *v; false, with
+/// the reason in *why, otherwise.
+inline bool read_whole(const std::string& text, std::uint64_t* v, std::string* why,
+                       std::uint64_t max = UINT64_MAX) {
   bool digits = !text.empty();
   for (const char c : text) digits = digits && c >= '0' && c <= '9';
-  if (!digits) throw std::invalid_argument(what + ": " + quoted(text) + " is not a whole number >= 0");
+  if (!digits) {
+    *why = quoted(text) + " is not a whole number >= 0";
+    return false;
+  }
   errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno == ERANGE || v > max)
-    throw std::invalid_argument(what + ": " + quoted(text) + " is too large (at most " +
-                                std::to_string(max) + ")");
+  *v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || *v > max) {
+    *why = quoted(text) + " is too large (at most " + std::to_string(max) + ")";
+    return false;
+  }
+  return true;
+}
+
+/// read_number, throwing std::invalid_argument("<what>: <reason>") instead of returning false.
+inline double parse_number(const std::string& text, const std::string& what) {
+  double v = 0.0;
+  std::string why;
+  if (!read_number(text, &v, &why)) throw std::invalid_argument(what + ": " + why);
   return v;
 }
 

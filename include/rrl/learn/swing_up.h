@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -120,6 +121,28 @@ void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Tas
     if (on_trial) on_trial(t);
   }
   out->complete = true;
+}
+
+/// What a greedy trial did. A greedy trial whose state blows up (DivergenceError) is a failed
+/// trial with t_up = 0 and the message, not an error: a controller tested on a plant it cannot
+/// handle (evaluate, the searches' probes) has found its limit.
+struct GreedyTrial {
+  TrialResult trial;
+  std::string divergence;  ///< empty unless the trial diverged
+};
+template <class Learner>
+GreedyTrial run_greedy_trial(Learner& learner, const typename Learner::State& x0,
+                             const typename Learner::Observer& observer = {},
+                             double stop_after_t_up = std::numeric_limits<double>::infinity()) {
+  GreedyTrial g;
+  try {
+    g.trial = learner.run_trial(x0, Mode::kGreedy, 0, observer, stop_after_t_up);
+  } catch (const DivergenceError& e) {
+    g.trial = TrialResult{};
+    g.trial.failed = true;
+    g.divergence = e.what();
+  }
+  return g;
 }
 
 /// Runs `count` jobs over `threads` threads (fewer if the system cannot start that many); job i

@@ -27,18 +27,14 @@ namespace rrl::search {
 /// A greedy test trial of `controller` from rest at theta0 on its environment with parameter
 /// `name` = value (the controller is not told: an exact input gain stays the nominal plant's):
 /// passes when t_up > the task's success time; closeness is t_up / trial length. A trial that
-/// diverges fails.
+/// diverges fails (run_greedy_trial).
 template <class Task>
 TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
   NGnetLearner<Task> learner = controller;
   set_parameter(learner.environment(), name, value);
-  try {
-    const TrialResult r = learner.run_trial(learner.task().start_at(theta0), Mode::kGreedy);
-    return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
-  } catch (const DivergenceError&) {
-    return {false, 0.0};  // the state blew up: this plant is not coped with
-  }
+  const TrialResult r = run_greedy_trial(learner, learner.task().start_at(theta0)).trial;
+  return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
 }
 
 /// The largest value of parameter `name` in [lower, upper] at which the controller succeeds
@@ -151,14 +147,8 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
     learn_trials(learner, a.trials, &record, tick, &halt);
     if (halt.load()) return;  // stopped, or finished after the decision: not judged
     bool success = false;
-    if (record.divergence.empty()) {  // diverged: not acquired
-      try {
-        const TrialResult r = learner.run_trial(task.start_at(a.theta0), Mode::kGreedy);
-        success = r.t_up > task.success_time;
-      } catch (const DivergenceError&) {
-        success = false;  // the greedy trial blew up: not acquired
-      }
-    }
+    if (record.divergence.empty())  // diverged (learning or the greedy trial): not acquired
+      success = run_greedy_trial(learner, task.start_at(a.theta0)).trial.t_up > task.success_time;
     std::lock_guard<std::mutex> lock(mutex);
     verdict[k] = success ? kSuccess : kFailure;
     // Extend the judged prefix in seed order until it decides the test.
