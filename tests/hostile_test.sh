@@ -47,6 +47,7 @@ if [ $# -ne 2 ]; then
   exit 64
 fi
 bin=$(cd "$1" && pwd) || exit 64
+here=$(cd "$(dirname "$0")" && pwd)
 case $2 in
   all) classes=("${classes_all[@]}") ;;
   paths | folders | memory | early | silent | signals | errors) classes=("$2") ;;
@@ -303,10 +304,10 @@ jcheck() {
     return 1
   }
 }
-# complete DIR: every file in DIR is complete (JSON parses, CSV whole), no temporary files.
+# complete DIR: every file in DIR is complete, no temporary files (tests/files_complete.py).
 complete() {
   local msg
-  msg=$("$python" "$scratch/tool.py" complete "$1" 2>&1) || problem "$msg"
+  msg=$("$python" "$here/files_complete.py" "$1" 2>&1) || problem "$msg"
 }
 # snapshot DIR: a listing of everything in DIR with types, sizes and checksums.
 snapshot() {
@@ -323,7 +324,7 @@ expect_absent() {
 
 # Python helpers: JSON checks, complete-file checks, controller edits.
 cat > "$scratch/tool.py" << 'PY'
-import csv, json, os, sys
+import json, os, sys
 def load(path):
     with open(path, "rb") as f:
         return json.loads(f.read().decode("utf-8"))
@@ -341,26 +342,6 @@ if mode == "check":  # check FILE EXPR
         print(f"{name}: {expr}: {type(e).__name__}: {e}"); sys.exit(1)
     if not ok:
         print(f"{name}: not {expr}"); sys.exit(1)
-elif mode == "complete":  # complete DIR
-    bad = []
-    for name in sorted(os.listdir(sys.argv[2])):
-        path = os.path.join(sys.argv[2], name)
-        if ".tmp" in name:
-            bad.append(f"{name}: a temporary file"); continue
-        if not os.path.isfile(path):
-            bad.append(f"{name}: not a regular file"); continue
-        text = open(path, encoding="utf-8", errors="replace").read()
-        try:
-            if name.endswith(".json"):
-                json.loads(text)
-            elif name.endswith(".csv"):
-                rows = list(csv.reader(text.splitlines()))
-                if not text.endswith("\n") or len(rows) < 2 or len({len(r) for r in rows}) != 1:
-                    raise ValueError("ragged or truncated CSV")
-        except Exception as e:
-            bad.append(f"{name}: incomplete ({e})")
-    if bad:
-        print("; ".join(bad)); sys.exit(1)
 elif mode == "edit":  # edit IN OUT KIND
     src, dst, kind = sys.argv[2:5]
     text = open(src).read()

@@ -21,6 +21,7 @@ if [ $# -ne 2 ]; then
   exit 64
 fi
 bin=$(cd "$1" && pwd) || exit 64
+here=$(cd "$(dirname "$0")" && pwd)
 case=$2
 prog=pendulum_swingup
 work=$(mktemp -d) || exit 1
@@ -72,34 +73,10 @@ wait_for_finished_controller() {
   return 1
 }
 
-# check_files_complete OUT: every file in OUT (hidden ones included) is complete: JSON parses, CSV has a
-# header and numeric rows of equal width; any other file is a failure.
+# check_files_complete OUT: every file in OUT (hidden ones included) is complete
+# (tests/files_complete.py; a complete temporary left by SIGKILL counts).
 check_files_complete() {
-  /usr/bin/python3 - "$1" <<'PY'
-import csv, json, os, sys
-out = sys.argv[1]
-bad = []
-for name in sorted(os.listdir(out)):
-    path = os.path.join(out, name)
-    text = open(path, encoding="utf-8", errors="replace").read()
-    base = name.lstrip(".").split(".tmp.")[0]
-    try:
-        if base.endswith(".json"):
-            json.loads(text)
-        elif base.endswith(".csv"):
-            rows = list(csv.reader(text.splitlines()))
-            if not text.endswith("\n") or len(rows) < 2 or len({len(r) for r in rows}) != 1:
-                raise ValueError("ragged or truncated CSV")
-            for r in rows[1:]:
-                [float(v) for v in r]
-        else:
-            raise ValueError("unexpected file")
-    except Exception as e:
-        bad.append(f"{name}: {e}")
-if bad:
-    print("incomplete files: " + "; ".join(bad))
-    sys.exit(1)
-PY
+  /usr/bin/python3 "$here/files_complete.py" "$1" --temporaries-allowed
 }
 
 # The interrupted run of SIGNAL with THREADS threads.
