@@ -416,47 +416,61 @@ TABLE1=(--search table1 --controllers 1 --trials 1 --threads 1 --quiet "${SMALL[
 
 # ---------------------------------------------------------------- paths
 
+# make_target KIND PATH: puts at PATH what KIND names (fifo, symlink to a scratch file, device
+# node, empty folder, the controller $C itself, a hard link or a symlink to it); status 1 (the
+# case skipped) where that cannot be made here.
+make_target() {
+  case $1 in
+    fifo) mkfifo "$2" ;;
+    symlink)
+      printf 'keep me\n' > "$c_dir/target.txt"
+      ln -s "$c_dir/target.txt" "$2"
+      ;;
+    device)
+      if [ $is_root = 0 ]; then
+        skip_case "needs root for mknod"
+        return 1
+      fi
+      if ! mknod "$2" c 1 3 2> /dev/null; then
+        skip_case "mknod is not permitted here"
+        return 1
+      fi
+      ;;
+    folder) mkdir "$2" ;;
+    hardlink) ln "$C" "$2" ;;
+    symlink_to_controller) ln -s "$C" "$2" ;;
+  esac
+}
+# target_unchanged KIND PATH: what make_target put at PATH is still there, as it was.
+target_unchanged() {
+  case $1 in
+    fifo) [ -p "$2" ] || problem "$2 is no longer a FIFO" ;;
+    symlink)
+      [ -L "$2" ] || problem "$2 is no longer a symlink"
+      [ "$(cat "$c_dir/target.txt")" = "keep me" ] || problem "the symlink's target was changed"
+      ;;
+    device) [ -c "$2" ] || problem "the device node was replaced" ;;
+    folder) [ -d "$2" ] && [ -z "$(ls -A "$2")" ] || problem "the folder was changed" ;;
+    hardlink) [ "$2" -ef "$C" ] || problem "$2 is no longer a hard link to the controller" ;;
+    symlink_to_controller) [ -L "$2" ] || problem "$2 is no longer a symlink" ;;
+  esac
+}
+
 # trace_case DESCRIPTION KIND: evaluate --trace T with T made by KIND; refused, T as it was.
 trace_case() {
   local kind=$2
   begin "$1"
   controller_copy || return
   local t=$c_dir/T
-  case $kind in
-    fifo) mkfifo "$t" ;;
-    symlink)
-      printf 'keep me\n' > "$c_dir/target.txt"
-      ln -s "$c_dir/target.txt" "$t"
-      ;;
-    device)
-      if [ $is_root = 0 ]; then
-        skip_case "needs root for mknod"
-        return
-      fi
-      if ! mknod "$t" c 1 3 2> /dev/null; then
-        skip_case "mknod is not permitted here"
-        return
-      fi
-      ;;
-    folder) mkdir "$t" ;;
-    self) t=$C ;;
-    hardlink) ln "$C" "$t" ;;
-    symlink_to_controller) ln -s "$C" "$t" ;;
-  esac
+  if [ "$kind" = self ]; then
+    t=$C
+  else
+    make_target "$kind" "$t" || return
+  fi
   run -t $fast_timeout evaluate --controller "$C" --trace "$t"
   expect_refusal "$kind_words|$same_words|--trace"
   controller_unchanged
-  case $kind in
-    fifo) [ -p "$t" ] || problem "T is no longer a FIFO" ;;
-    symlink)
-      [ -L "$t" ] || problem "T is no longer a symlink"
-      [ "$(cat "$c_dir/target.txt")" = "keep me" ] || problem "the symlink's target was changed"
-      ;;
-    device) [ -c "$t" ] || problem "the device node was replaced" ;;
-    folder) [ -d "$t" ] && [ -z "$(ls -A "$t")" ] || problem "the folder was changed" ;;
-    hardlink) [ "$t" -ef "$C" ] || problem "T is no longer a hard link to the controller" ;;
-    symlink_to_controller) [ -L "$t" ] || problem "T is no longer a symlink" ;;
-  esac
+  target_unchanged "$kind" "$t"
   finish
 }
 
@@ -465,25 +479,11 @@ result_case() {
   local kind=$2
   begin "$1"
   local r=$c_dir/R
-  case $kind in
-    fifo) mkfifo "$r" ;;
-    symlink)
-      printf 'keep me\n' > "$c_dir/target.txt"
-      ln -s "$c_dir/target.txt" "$r"
-      ;;
-    folder) mkdir "$r" ;;
-  esac
+  make_target "$kind" "$r" || return
   run -t $fast_timeout robustness_search "${MINGAMMA[@]}" --result "$r"
   expect_refusal "$kind_words|--result" "$unknown_flag"
   expect_fast
-  case $kind in
-    fifo) [ -p "$r" ] || problem "R is no longer a FIFO" ;;
-    symlink)
-      [ -L "$r" ] || problem "R is no longer a symlink"
-      [ "$(cat "$c_dir/target.txt")" = "keep me" ] || problem "the symlink's target was changed"
-      ;;
-    folder) [ -d "$r" ] && [ -z "$(ls -A "$r")" ] || problem "the folder was changed" ;;
-  esac
+  target_unchanged "$kind" "$r"
   finish
 }
 
