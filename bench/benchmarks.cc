@@ -35,15 +35,15 @@
 #include "rrl/approx/ngnet.h"
 #include "rrl/autodiff.h"
 #include "rrl/learn/learner.h"
-#include "rrl/learn/linear_case.h"
-#include "rrl/learn/swing_up.h"
+#include "rrl/recipes/linear_case.h"
+#include "rrl/learn/ngnet_learner.h"
 #include "rrl/plant/cart_pole.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/plant/rk4.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/linear_balance.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/problem/linear_balance.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 namespace {
 
@@ -251,17 +251,19 @@ void BM_NGnetModelValues(benchmark::State& state, std::vector<rrl::Axis> axes, i
 
 // The model's input gain ∂f̂/∂u at (x, u = 0) through Jets (D.9), as act() computes it every
 // step of a value-gradient learner with InputGain::kLearnedModel; model weights N(0, 1).
-template <class Task>
+template <class Recipe>
 void BM_ModelInputGain(benchmark::State& state) {
+  using Task = typename Recipe::Problem;
   Task task;
-  auto learner =
-      rrl::make_ngnet_learner(task, Task::paper_settings(rrl::Scheme::kValueGradientStandard), 1);
+  auto learner = rrl::make_ngnet_learner(
+      task, Recipe::architecture(),
+      Recipe::default_settings(rrl::Scheme::kValueGradientStandard), 1);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> normal(0.0, 1.0);
   Eigen::MatrixXd& w = learner.model()->weights();
   for (int o = 0; o < w.rows(); ++o)
     for (int k = 0; k < w.cols(); ++k) w(o, k) = normal(rng);
-  const std::vector<double> points = RandomPoints(Task::value_grid(), 31);
+  const std::vector<double> points = RandomPoints(Recipe::architecture().value_grid, 31);
   constexpr int n = Task::Plant::kStates;
   int k = 0;
   for (auto _ : state) {
@@ -293,22 +295,22 @@ void RunLearningTrials(benchmark::State& state, L& learner) {
 
 rrl::PendulumSwingUp PendulumTask(rrl::Scheme scheme) {
   rrl::PendulumSwingUp task;
-  task.set_gamma(rrl::is_robust(scheme) ? rrl::PendulumSwingUp::paper_gamma(scheme)
+  task.set_gamma(rrl::is_robust(scheme) ? rrl::PendulumSwingUpRecipe::printed_gamma(scheme)
                                         : std::numeric_limits<double>::infinity());
   return task;
 }
 
 void BM_LearnPendulum(benchmark::State& state, rrl::Scheme scheme, rrl::InputGain gain) {
   const rrl::PendulumSwingUp task = PendulumTask(scheme);
-  rrl::LearnerSettings settings = rrl::PendulumSwingUp::paper_settings(scheme);
+  rrl::LearnerSettings settings = rrl::PendulumSwingUpRecipe::default_settings(scheme);
   settings.input_gain = gain;
-  auto learner = rrl::make_ngnet_learner(task, settings, 1);
+  auto learner = rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings, 1);
   RunLearningTrials(state, learner);
 }
 
 void BM_LearnCartPole(benchmark::State& state, rrl::Scheme scheme) {
   const rrl::CartPoleSwingUp task;
-  auto learner = rrl::make_ngnet_learner(task, rrl::CartPoleSwingUp::paper_settings(scheme), 1);
+  auto learner = rrl::make_ngnet_learner(task, rrl::CartPoleSwingUpRecipe::architecture(), rrl::CartPoleSwingUpRecipe::default_settings(scheme), 1);
   RunLearningTrials(state, learner);
 }
 
@@ -325,11 +327,11 @@ void BM_LearnLinear(benchmark::State& state, bool value_gradient) {
 void BM_PendulumRun(benchmark::State& state, int trials) {
   const rrl::Scheme scheme = rrl::Scheme::kValueGradientRobust;
   const rrl::PendulumSwingUp task = PendulumTask(scheme);
-  rrl::LearnerSettings settings = rrl::PendulumSwingUp::paper_settings(scheme);
+  rrl::LearnerSettings settings = rrl::PendulumSwingUpRecipe::default_settings(scheme);
   settings.input_gain = rrl::InputGain::kLearnedModel;
   double steps = 0.0, up = 0.0;
   for (auto _ : state) {
-    auto learner = rrl::make_ngnet_learner(task, settings, 1);
+    auto learner = rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings, 1);
     for (int t = 0; t < trials; ++t) {
       const auto x0 = learner.task().initial_state(learner.rng());
       const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kLearn, t);
@@ -355,8 +357,8 @@ void RegisterAll() {
   benchmark::RegisterBenchmark("plant/jacobians/linear_pendulum", BM_Jacobians<LinearPendulum>);
   benchmark::RegisterBenchmark("plant/jacobians/cart_pole", BM_Jacobians<CartPole>);
 
-  const std::vector<rrl::Axis> pend = rrl::PendulumSwingUp::value_grid();
-  const std::vector<rrl::Axis> cart = rrl::CartPoleSwingUp::value_grid();
+  const std::vector<rrl::Axis> pend = rrl::PendulumSwingUpRecipe::architecture().value_grid;
+  const std::vector<rrl::Axis> cart = rrl::CartPoleSwingUpRecipe::architecture().value_grid;
   for (int radius : {rrl::NGnet::kDense, rrl::kDefaultWindowRadius}) {
     const std::string w =
         radius == rrl::NGnet::kDense ? "dense" : "window" + std::to_string(radius);
@@ -375,13 +377,13 @@ void RegisterAll() {
   }
 
   benchmark::RegisterBenchmark("ngnet/model_4x4x2/dense/values", BM_NGnetModelValues,
-                               rrl::PendulumSwingUp::model_grid(), rrl::Pendulum::kStates);
+                               rrl::PendulumSwingUpRecipe::architecture().model_grid, rrl::Pendulum::kStates);
   benchmark::RegisterBenchmark("ngnet/model_2x2x4x2x4/dense/values", BM_NGnetModelValues,
-                               rrl::CartPoleSwingUp::model_grid(), rrl::CartPole::kStates);
+                               rrl::CartPoleSwingUpRecipe::architecture().model_grid, rrl::CartPole::kStates);
   benchmark::RegisterBenchmark("model_input_gain/pendulum",
-                               BM_ModelInputGain<rrl::PendulumSwingUp>);
+                               BM_ModelInputGain<rrl::PendulumSwingUpRecipe>);
   benchmark::RegisterBenchmark("model_input_gain/cart_pole",
-                               BM_ModelInputGain<rrl::CartPoleSwingUp>);
+                               BM_ModelInputGain<rrl::CartPoleSwingUpRecipe>);
 
   using rrl::InputGain;
   using rrl::Scheme;

@@ -2,7 +2,7 @@
 // the cart-pole (vg-robust or vg-standard) and writes their learning curves, summary.json and
 // controller-<k>.json, like pendulum_swingup.
 
-#include "rrl/task/cart_pole_swing_up.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
 #include "swing_up_main.h"
 
 int main(int argc, char** argv) {
@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   return rrl::cli::run(app, argc, argv, [&] {
     if (o.scheme != "vg-robust" && o.scheme != "vg-standard")
       throw std::invalid_argument("--scheme must be vg-robust or vg-standard for the cart-pole");
-    return rrl::cli::run_swing_up<rrl::CartPoleSwingUp>("cartpole_swingup", o,
+    return rrl::cli::run_swing_up<rrl::CartPoleSwingUpRecipe>("cartpole_swingup", o,
                                                         [](const auto&, rrl::io::RunFolder&) {});
   });
 }

@@ -27,8 +27,8 @@
 #include "cli.h"
 #include "rrl/io/controller.h"
 #include "rrl/io/output.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 #include "swing_up_main.h"
 
 namespace {

@@ -17,7 +17,8 @@
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/io/output.h"
-#include "rrl/learn/linear_case.h"
+#include "rrl/io/settings.h"
+#include "rrl/recipes/linear_case.h"
 
 namespace {
 
@@ -207,17 +208,15 @@ int main(int argc, char** argv) {
     summary["trials"] = trials;
     summary["seed"] = seed;
     summary["averaged_over_last_trials"] = std::max(1, trials / 4);
-    summary["settings"] = {{"eta", settings.eta},
-                           {"eta_u", settings.eta_u},
-                           {"eta_w", settings.eta_w},
-                           {"eta_model", settings.eta_model},
-                           {"tau", settings.tau},
-                           {"kappa", settings.kappa},
-                           {"tau_n", settings.tau_n},
-                           {"sigma_u", settings.sigma_u},
-                           {"sigma_w", settings.sigma_w},
-                           {"critic_offset", options.critic_offset},
-                           {"dt", settings.dt}};
+    // Both learners' settings but the scheme; critic_offset is the linear critic's own choice.
+    summary["settings"] = rrl::io::to_json(settings);
+    summary["settings"]["critic_offset"] = options.critic_offset;
+    summary["settings"].erase("scheme");
+    const rrl::PrintedSettings printed =
+        rrl::linear_case_printed_settings(rrl::Scheme::kActorDisturberCritic);
+    summary["printed_settings"] = rrl::io::printed_to_json(printed.values, printed.not_printed);
+    summary["printed_settings"]["critic_offset"] = false;  // (4.2): V = -x'Px
+    summary["printed_settings"].erase("scheme");
 
     folder.write("adc.csv", adc_csv);
     folder.write("value_gradient.csv", vg_csv);

@@ -2,7 +2,7 @@
 // scheme on the pendulum, writes their learning curves, summary.json, controller-<k>.json, and
 // the value function, actor and disturber of controller 0 sampled on a grid (surface.csv).
 
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 #include "swing_up_main.h"
 
 namespace {
@@ -34,6 +34,6 @@ int main(int argc, char** argv) {
   rrl::cli::add_swing_up_options(app, o);
   o.arguments = rrl::cli::arguments(argc, argv);
   return rrl::cli::run(app, argc, argv, [&] {
-    return rrl::cli::run_swing_up<rrl::PendulumSwingUp>("pendulum_swingup", o, write_surface);
+    return rrl::cli::run_swing_up<rrl::PendulumSwingUpRecipe>("pendulum_swingup", o, write_surface);
   });
 }

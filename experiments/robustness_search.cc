@@ -32,8 +32,8 @@
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
 #include "rrl/search/robustness.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 #include "swing_up_main.h"
 
 namespace {
@@ -165,12 +165,13 @@ int min_gamma(const Options& o) {
   rrl::cli::apply_sets(task.plant, o.set);
   rrl::search::AcquisitionTest a;
   a.scheme = scheme;
-  a.settings = rrl::cli::apply_settings(rrl::PendulumSwingUp::default_settings(scheme), o.setting);
+  a.architecture = rrl::PendulumSwingUpRecipe::architecture();
+  a.settings = rrl::cli::apply_settings(rrl::PendulumSwingUpRecipe::default_settings(scheme), o.setting);
   rrl::check_step_counts(task, a.settings, "--setting");
   // At most one learner per thread is alive, each with its learning curve.
   rrl::io::check_memory(
       std::min(o.controllers, threads_of(o)) *
-          (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, a.settings, o.seed)) +
+          (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, a.architecture, a.settings, o.seed)) +
            16.0 * o.trials),
       "--trials " + std::to_string(o.trials));
   a.stop = &rrl::cli::stop_requested();
@@ -236,11 +237,12 @@ int table1(const Options& o) {
   for (double gamma : gammas) {  // every row's settings are checked before any work
     rrl::PendulumSwingUp task;
     const auto settings = rrl::cli::apply_settings(
-        rrl::PendulumSwingUp::default_settings(scheme_of(gamma)), o.setting);
+        rrl::PendulumSwingUpRecipe::default_settings(scheme_of(gamma)), o.setting);
     rrl::check_step_counts(task, settings, "--setting");
     rrl::io::check_memory(
         o.controllers *
-            (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, settings, o.seed)) +
+            (rrl::learner_memory_bytes(rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings,
+                                                          o.seed)) +
              16.0 * o.trials),
         "--controllers " + std::to_string(o.controllers));
     all_settings.push_back(settings);
@@ -254,9 +256,15 @@ int table1(const Options& o) {
     rrl::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
     task.set_gamma(gamma);
     const rrl::LearnerSettings& settings = all_settings[row];
-    const auto learned =
-        rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed, threads_of(o),
-                               [&](int, int) { progress.tick(); }, rrl::kDefaultWindowRadius, stop);
+    rrl::LearnOptions learn;
+    learn.trials = o.trials;
+    learn.controllers = o.controllers;
+    learn.seed = o.seed;
+    learn.threads = threads_of(o);
+    learn.on_trial = [&](int, int) { progress.tick(); };
+    learn.stop = stop;
+    const auto learned = rrl::learn_controllers(task, rrl::PendulumSwingUpRecipe::architecture(),
+                                                settings, learn);
     if (stop->load()) break;  // this row is not complete: left out
     std::vector<double> masses(learned.size());
     std::vector<int> evaluations(learned.size());

@@ -17,7 +17,9 @@
 #include "rrl/io/files.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
-#include "rrl/learn/swing_up.h"
+#include "rrl/io/settings.h"
+#include "rrl/learn/ngnet_learner.h"
+#include "rrl/recipes/recipe.h"
 
 namespace rrl::cli {
 
@@ -139,54 +141,42 @@ void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
   }
 }
 
-/// Applies NAME=VALUE assignments to the learner settings of io::to_json except the scheme: numbers
-/// (eta, tau, sigma_u, ...), true/false (charge_noise, ...) and words (noise=inside_output, ...);
-/// the result is validated. std::invalid_argument on a bad one.
+/// Applies NAME=VALUE assignments to the learner settings (io::assign_setting: every settable
+/// field of learn/settings.h) and validates the result. std::invalid_argument on a bad one.
 inline LearnerSettings apply_settings(const LearnerSettings& settings,
                                       const std::vector<std::string>& assignments) {
-  nlohmann::json j = io::to_json(settings);
-  for (const std::string& s : assignments) {
-    const Assignment a = split_assignment(s, "--setting");
-    // The scheme is --scheme's: a learner's networks are built for it.
-    if (!j.contains(a.name) || a.name == "scheme") {
-      std::string known;
-      for (auto it = j.begin(); it != j.end(); ++it)
-        if (it.key() != "scheme") known += (known.empty() ? "" : ", ") + it.key();
-      throw std::invalid_argument("--setting: unknown setting '" + a.name + "' (known: " + known +
-                                  ")");
-    }
-    if (j[a.name].is_string()) {
-      j[a.name] = a.text;  // settings_from_json names the values it accepts
-    } else if (j[a.name].is_boolean()) {
-      if (a.text != "true" && a.text != "false")
-        throw std::invalid_argument("--setting " + a.name + "=" + a.text +
-                                    ": the value must be true or false");
-      j[a.name] = a.text == "true";
-    } else {
-      j[a.name] = assignment_value(a, "--setting");
-    }
+  LearnerSettings s = settings;
+  for (const std::string& text : assignments) {
+    const Assignment a = split_assignment(text, "--setting");
+    io::assign_setting(&s, a.name, a.text, "--setting");
   }
-  return io::settings_from_json(j, "--setting");  // validates
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--setting: ") + e.what());
+  }
+  return s;
 }
 
 /// The γ a swing-up run learns with: --gamma or the paper's for a robust scheme, ∞ for a
 /// standard one (only for a task with a γ).
-template <class Task>
+template <class Recipe>
 double swing_up_gamma(const SwingUpOptions& o, Scheme scheme) {
   if (!is_robust(scheme)) return std::numeric_limits<double>::infinity();
-  return o.gamma > 0 ? o.gamma : Task::paper_gamma(scheme);
+  return o.gamma > 0 ? o.gamma : Recipe::printed_gamma(scheme);
 }
 
 /// The task of a swing-up run: --set, --gamma and --w-max applied and checked.
-template <class Task>
-Task swing_up_task(const SwingUpOptions& o, Scheme scheme) {
+template <class Recipe>
+typename Recipe::Problem swing_up_task(const SwingUpOptions& o, Scheme scheme) {
+  using Task = typename Recipe::Problem;
   Task task;
   apply_sets(task.plant, o.set);
   if constexpr (Task::kHasGamma) {
     if (o.gamma > 0 && !is_robust(scheme))
       throw std::invalid_argument("--gamma is for the robust schemes (adc, vg-robust): " +
                                   o.scheme + " learns without a disturber");
-    task.set_gamma(swing_up_gamma<Task>(o, scheme));
+    task.set_gamma(swing_up_gamma<Recipe>(o, scheme));
   } else if (o.gamma > 0) {
     throw std::invalid_argument(std::string(Task::kName) +
                                 " has no gamma: its disturbance costs set the robustness");
@@ -211,12 +201,12 @@ Task swing_up_task(const SwingUpOptions& o, Scheme scheme) {
 }
 
 /// The learner settings of a swing-up run, checked with the rules of the controller reader.
-template <class Task>
+template <class Recipe, class Task>
 LearnerSettings swing_up_settings(const SwingUpOptions& o, Scheme scheme, const Task& task) {
   if (!o.input_gain.empty() && !is_value_gradient(scheme))
     throw std::invalid_argument("--input-gain is for the value-gradient schemes: " + o.scheme +
                                 " has an actor");
-  LearnerSettings settings = Task::default_settings(scheme);
+  LearnerSettings settings = Recipe::default_settings(scheme);
   settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
   settings = apply_settings(settings, o.setting);
   check_step_counts(task, settings, "--setting");
@@ -225,10 +215,10 @@ LearnerSettings swing_up_settings(const SwingUpOptions& o, Scheme scheme, const 
 
 /// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
 /// learner and its learning curve until the end, and one controller at a time is serialised.
-template <class Task>
+template <class Recipe, class Task>
 void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
                            const LearnerSettings& settings) {
-  const auto one = make_ngnet_learner(task, settings, o.seed);
+  const auto one = make_ngnet_learner(task, Recipe::architecture(), settings, o.seed);
   const double learner = learner_memory_bytes(one);
   // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
   constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
@@ -244,22 +234,28 @@ inline std::vector<std::string> swing_up_outputs() {
 }
 
 /// Learns and writes everything; `extra(controllers, folder)` may add task-specific files.
-template <class Task, class Extra>
+template <class Recipe, class Extra>
 int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
+  using Task = typename Recipe::Problem;
   const Scheme scheme = parse_scheme(o.scheme);
   check_seed_range(o.seed, o.controllers);
-  const Task task = swing_up_task<Task>(o, scheme);
-  const LearnerSettings settings = swing_up_settings(o, scheme, task);
-  check_swing_up_memory(o, task, settings);
+  const Task task = swing_up_task<Recipe>(o, scheme);
+  const LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
+  check_swing_up_memory<Recipe>(o, task, settings);
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   io::RunFolder folder(o.out, {"--out", program, o.arguments, swing_up_outputs(), o.replace});
   Progress progress(program + " " + o.scheme, static_cast<long>(o.trials) * o.controllers, o.quiet);
   install_stop_handlers();
-  auto controllers = learn_controllers(
-      task, settings, o.trials, o.controllers, o.seed, threads, [&](int, int) { progress.tick(); },
-      kDefaultWindowRadius, &stop_requested());
+  LearnOptions learn;
+  learn.trials = o.trials;
+  learn.controllers = o.controllers;
+  learn.seed = o.seed;
+  learn.threads = threads;
+  learn.on_trial = [&](int, int) { progress.tick(); };
+  learn.stop = &stop_requested();
+  auto controllers = learn_controllers(task, Recipe::architecture(), settings, learn);
   // Interrupted: keep the controllers that finished all their trials, and say so. A controller
   // whose learning diverged is reported (summary "diverged", a line on stderr) and left out of
   // the learning curves, the means and the controller files.
@@ -279,7 +275,7 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   summary["task"] = Task::kName;
   summary["scheme"] = o.scheme;
   if constexpr (Task::kHasGamma)
-    summary["gamma"] = io::inf_or_number(swing_up_gamma<Task>(o, scheme));
+    summary["gamma"] = io::inf_or_number(swing_up_gamma<Recipe>(o, scheme));
   else
     summary["gamma"] = nullptr;
   summary["input_gain"] =
@@ -294,6 +290,8 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
     summary["w_max"] = w_max;
   }
   summary["settings"] = io::to_json(settings);
+  const PrintedSettings printed = Recipe::printed_settings(scheme);
+  summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
   nlohmann::json per = nlohmann::json::array();
   double sum_last = 0.0;
   std::string csv = "trial";

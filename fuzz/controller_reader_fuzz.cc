@@ -13,7 +13,7 @@
 #include <string>
 
 #include "rrl/io/controller.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

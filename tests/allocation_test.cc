@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <new>
 
-#include "rrl/learn/linear_case.h"
-#include "rrl/learn/swing_up.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/linear_case.h"
+#include "rrl/learn/ngnet_learner.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 namespace {
 std::atomic<long> allocations{0};
@@ -46,7 +46,7 @@ TEST(Allocation, CounterSeesAllocations) {
   EXPECT_EQ(allocations.load() - before, 1);
   before = allocations.load();
   PendulumSwingUp task;
-  auto learner = make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorCritic), 1);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kActorCritic), 1);
   EXPECT_GT(allocations.load() - before, 10);  // weights, traces, feature buffers
 }
 
@@ -55,11 +55,11 @@ TEST(Allocation, NoneInPendulumLearningSteps) {
                         Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
     for (InputGain gain : {InputGain::kLearnedModel, InputGain::kExact}) {
       PendulumSwingUp task;
-      task.set_gamma(is_robust(scheme) ? PendulumSwingUp::paper_gamma(scheme)
+      task.set_gamma(is_robust(scheme) ? PendulumSwingUpRecipe::printed_gamma(scheme)
                                        : std::numeric_limits<double>::infinity());
-      LearnerSettings s = PendulumSwingUp::paper_settings(scheme);
+      LearnerSettings s = PendulumSwingUpRecipe::default_settings(scheme);
       s.input_gain = gain;
-      auto learner = make_ngnet_learner(task, s, 1);
+      auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
       EXPECT_EQ(AllocationsInTrials(learner, task, 3), 0) << scheme_name(scheme);
     }
   }
@@ -68,7 +68,7 @@ TEST(Allocation, NoneInPendulumLearningSteps) {
 TEST(Allocation, NoneInCartPoleLearningSteps) {
   for (Scheme scheme : {Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
     CartPoleSwingUp task;
-    auto learner = make_ngnet_learner(task, CartPoleSwingUp::paper_settings(scheme), 1);
+    auto learner = make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), CartPoleSwingUpRecipe::default_settings(scheme), 1);
     EXPECT_EQ(AllocationsInTrials(learner, task, 2), 0) << scheme_name(scheme);
   }
 }

@@ -16,7 +16,7 @@
 #include "rrl/io/controller.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 #include "test_util.h"
 
 namespace rrl {
@@ -121,9 +121,9 @@ TEST(NGnetReader, ChecksRowLengthsBeforeAllocating) {
 // build this passes either way; under UBSan (scripts/sanitize.sh) it fails while the NGnet does.
 TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
   PendulumSwingUp task;
-  task.set_gamma(PendulumSwingUp::paper_gamma(Scheme::kValueGradientRobust));
+  task.set_gamma(PendulumSwingUpRecipe::printed_gamma(Scheme::kValueGradientRobust));
   auto learner =
-      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust), 1);
+      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust), 1);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 3, &record);  // a model with a non-zero input gain
   io::json file = io::controller_to_json(learner, 1);

@@ -7,10 +7,10 @@
 #include <limits>
 
 #include "rrl/io/controller.h"
-#include "rrl/learn/linear_case.h"
-#include "rrl/learn/swing_up.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/linear_case.h"
+#include "rrl/learn/ngnet_learner.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 namespace rrl {
 namespace {
@@ -53,9 +53,9 @@ TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
   // (4.9) the opposite sign, on a critic with random weights.
   PendulumSwingUp task;
   task.set_gamma(0.25);
-  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust);
+  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
   settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, settings, 3);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 3);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -81,9 +81,9 @@ TEST(ClosedLoop, ZeroWeightsGiveTheFreePendulumsPoles) {
   // V ≡ 0 gives u* ≡ 0: the closed loop is the free pendulum. At rest at the bottom (θ = π)
   // ml² θ̈ = -μ θ̇ - mgl (θ - π): poles -μ/(2ml²) ± i √(g/l - (μ/2ml²)²).
   PendulumSwingUp task;
-  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, settings, 1);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 1);
   const Eigen::Matrix2d j = learner.closed_loop_jacobian(Eigen::Vector2d(kPi, 0.0));
   const Eigen::Vector2cd poles = j.eigenvalues();
   const double decay = task.plant.mu / (2 * task.plant.m * task.plant.l * task.plant.l);
@@ -101,9 +101,9 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
   // pendulum has no Coulomb friction, so the field is smooth. Both carry O(h²) truncation and
   // O(ε/h) rounding: they agree to 1e-5 relative to the largest entry.
   PendulumSwingUp task;
-  auto settings = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, settings, 2);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 2);
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 0.3);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -141,7 +141,7 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
   task.plant.m = 1.5;
   task.set_gamma(std::numeric_limits<double>::infinity());
   auto learner =
-      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 5);
+      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard), 5);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 400, &record);
   // Over a grid of states a swing-up visits, the mean gain is within 10% and every one within
@@ -170,9 +170,9 @@ TEST(Learner, CriticStartsAtTheInitialValueEverywhere) {
   // the setting existed reads as 0 (4.2.1).
   constexpr double kPartition = 1e-12;
   CartPoleSwingUp task;
-  auto settings = CartPoleSwingUp::default_settings(Scheme::kValueGradientStandard);
+  auto settings = CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   settings.initial_value = -1.0;
-  auto learner = make_ngnet_learner(task, settings, 1);
+  auto learner = make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), settings, 1);
   std::mt19937 rng(9);
   std::normal_distribution<double> normal(0.0, 3.0);
   for (int t = 0; t < 20; ++t) {
@@ -193,7 +193,7 @@ TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {
   // the model (D.9) on the cart-pole's 5-D model with random weights, at random states.
   CartPoleSwingUp task;
   auto learner =
-      make_ngnet_learner(task, CartPoleSwingUp::paper_settings(Scheme::kValueGradientRobust), 3);
+      make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientRobust), 3);
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto& w = learner.model()->weights();
@@ -211,7 +211,7 @@ TEST(ControllerFile, ReloadsToTheSameActions) {
   PendulumSwingUp task;
   task.set_gamma(0.45);
   auto learner =
-      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kActorDisturberCritic), 11);
+      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kActorDisturberCritic), 11);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 5, &record);
   const auto text = io::controller_to_json(learner, 11).dump();
@@ -232,16 +232,16 @@ TEST(ControllerFile, ReloadsToTheSameActions) {
 
 TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
   PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kActorCritic);
-  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()),
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kActorCritic);
+  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUpRecipe::architecture().value_grid),
                                              std::nullopt, std::nullopt, std::nullopt, 1),
                std::invalid_argument);  // actor-critic without an actor
   s.kappa = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
-  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientRobust);
+  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
+  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
   EXPECT_THROW(
-      NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUp::value_grid()), std::nullopt,
-                                    std::nullopt, NGnet(PendulumSwingUp::value_grid(), 2), 1),
+      NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUpRecipe::architecture().value_grid), std::nullopt,
+                                    std::nullopt, NGnet(PendulumSwingUpRecipe::architecture().value_grid, 2), 1),
       std::invalid_argument);  // a model over (x) instead of (x, u)
 }
 
@@ -249,15 +249,15 @@ TEST(Learner, RejectsSettingsBeforeUsingThem) {
   // Settings are validated before the trace and the noise are built from them: κ = 0 would
   // make the trace's decay -∞ (its epoch length a float-to-int overflow), τ_n = 0 the noise's.
   PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.kappa = 1e-300;
-  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
-  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
+  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.tau_n = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
-  s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
+  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.state_bound = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, s, 1), std::invalid_argument);
+  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
   EXPECT_THROW(LazyTdTrace(10, 1.0, 0.01), std::invalid_argument);
   EXPECT_THROW(LazyTdTrace(10, 0.5, 0.0), std::invalid_argument);
 }
@@ -265,9 +265,9 @@ TEST(Learner, RejectsSettingsBeforeUsingThem) {
 TEST(Learner, RejectsTrialsTooLongToCount) {
   // trial_duration / Δt beyond an int's range is an error, not a wrapped step count.
   PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, s, 1);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
   learner.task().trial_duration = 1e12;
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), Mode::kGreedy), std::invalid_argument);
   learner.task().trial_duration = std::nan("");
@@ -279,10 +279,10 @@ TEST(Learner, StateBeyondTheBoundIsDivergence) {
   // untrained pendulum falls from θ = 0.9 rad past θ = 1 within a few steps. A start outside
   // the bound is bad input.
   PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.input_gain = InputGain::kExact;
   s.state_bound = 1.0;
-  auto learner = make_ngnet_learner(task, s, 1);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), Mode::kLearn), DivergenceError);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), Mode::kGreedy), std::invalid_argument);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), Mode::kGreedy),
@@ -294,10 +294,10 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
   // the trial and the step, not carry NaN on.
   PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.eta = 1e9;
   s.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, s, 1);
+  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
   try {
     for (int t = 0; t < 20; ++t)
       learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
@@ -314,18 +314,23 @@ TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
   // stops that learner (complete = false); a learner that does not diverge finishes.
   PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  LearnerSettings s = PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard);
+  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
   s.input_gain = InputGain::kExact;
   s.eta = 1e9;
+  LearnOptions options;
+  options.trials = 20;
+  options.controllers = 2;
+  options.threads = 2;
   std::vector<LearnedController<PendulumSwingUp>> out;
-  ASSERT_NO_THROW(out = learn_controllers(task, s, 20, 2, 1, 2));
+  ASSERT_NO_THROW(out = learn_controllers(task, PendulumSwingUpRecipe::architecture(), s, options));
   for (const auto& c : out) {
     EXPECT_FALSE(c.complete);
     EXPECT_NE(c.divergence.find("trial "), std::string::npos) << c.divergence;
     EXPECT_LT(c.t_up.size(), 20u);
   }
   s.eta = 10.0;
-  out = learn_controllers(task, s, 3, 2, 1, 2);
+  options.trials = 3;
+  out = learn_controllers(task, PendulumSwingUpRecipe::architecture(), s, options);
   for (const auto& c : out) {
     EXPECT_TRUE(c.complete);
     EXPECT_TRUE(c.divergence.empty());

@@ -10,8 +10,8 @@
 
 #include "rrl/autodiff.h"
 #include "rrl/reward/costs.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 namespace rrl {
 namespace {
@@ -339,7 +339,7 @@ TEST(NGnet, SharesFeaturesOnlyWithTheSameGridAndWindow) {
 }
 
 TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
-  // The reason the cart-pole learns with η = 100 (CartPoleSwingUp::default_settings): a TD step
+  // The reason the cart-pole learns with η = 100 (CartPoleSwingUpRecipe::default_settings): a TD step
   // moves V(x) by η κ δ |φ(x)|², and the mean |φ|² over the box is 0.162 for the pendulum's
   // 21×21 critic but 0.029 for the cart-pole's 7×7×21×21 (each axis contributes Σ_j β_j² ≈ 0.4
   // with widths equal to the spacing). 4000 uniform points in each box; the sampling error of
@@ -358,13 +358,13 @@ TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
     }
     return sum / kPoints;
   };
-  const double pendulum = mean_energy(PendulumSwingUp::value_grid());
-  const double cart_pole = mean_energy(CartPoleSwingUp::value_grid());
+  const double pendulum = mean_energy(PendulumSwingUpRecipe::architecture().value_grid);
+  const double cart_pole = mean_energy(CartPoleSwingUpRecipe::architecture().value_grid);
   EXPECT_NEAR(pendulum, 0.162, kTolerance);
   EXPECT_NEAR(cart_pole, 0.029, kTolerance);
   // η|φ|²: pendulum 10 × 0.162 = 1.6; cart-pole 20 × 0.029 = 0.58 as printed, 100 × 0.029 = 2.9.
   EXPECT_LT(20.0 * cart_pole, 0.5 * 10.0 * pendulum);
-  EXPECT_GT(CartPoleSwingUp::default_settings(Scheme::kValueGradientStandard).eta * cart_pole,
+  EXPECT_GT(CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientStandard).eta * cart_pole,
             10.0 * pendulum);
 }
 

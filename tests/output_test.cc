@@ -17,9 +17,9 @@
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
 #include "rrl/io/text.h"
-#include "rrl/learn/swing_up.h"
-#include "rrl/task/cart_pole_swing_up.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/learn/ngnet_learner.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 #include "test_util.h"
 
 namespace rrl::io {
@@ -182,12 +182,12 @@ TEST(MemoryCheck, RefusesBeyondHalfOfWhatIsAvailable) {
 // learner_memory_bytes against the allocator's count of what constructing a learner and running
 // a trial took (mallinfo2: heap chunks and mmapped blocks). kEstimateTolerance: the estimate
 // leaves out the small vectors (axes, geometry) and the allocator's chunk overhead.
-template <class Task>
+template <class Recipe>
 void ExpectEstimateMatchesHeap(const LearnerSettings& settings) {
   constexpr double kEstimateTolerance = 0.2;
-  Task task;
+  typename Recipe::Problem task;
   const auto before = ::mallinfo2();
-  auto learner = make_ngnet_learner(task, settings, 1);
+  auto learner = make_ngnet_learner(task, Recipe::architecture(), settings, 1);
   learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, 0);
   const auto after = ::mallinfo2();
   const double heap = static_cast<double>(after.uordblks + after.hblkhd) -
@@ -196,12 +196,12 @@ void ExpectEstimateMatchesHeap(const LearnerSettings& settings) {
       << "estimate " << learner_memory_bytes(learner) << " bytes, heap " << heap;
 }
 TEST(MemoryCheck, LearnerEstimateMatchesTheHeap) {
-  ExpectEstimateMatchesHeap<PendulumSwingUp>(
-      PendulumSwingUp::default_settings(Scheme::kValueGradientRobust));
-  ExpectEstimateMatchesHeap<PendulumSwingUp>(
-      PendulumSwingUp::default_settings(Scheme::kActorDisturberCritic));
-  ExpectEstimateMatchesHeap<CartPoleSwingUp>(
-      CartPoleSwingUp::default_settings(Scheme::kValueGradientRobust));
+  ExpectEstimateMatchesHeap<PendulumSwingUpRecipe>(
+      PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust));
+  ExpectEstimateMatchesHeap<PendulumSwingUpRecipe>(
+      PendulumSwingUpRecipe::default_settings(Scheme::kActorDisturberCritic));
+  ExpectEstimateMatchesHeap<CartPoleSwingUpRecipe>(
+      CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientRobust));
 }
 #endif
 

@@ -168,7 +168,7 @@ TEST(CartPoleJacobian, ExactCartInputGainDiffersFromPrintedC5) {
     // ∂θ̈/∂F = -cosθ/(mc+mp) / (l (4/3 - mp cos²θ/(mc+mp)))   (row 4 of C.5, correct as printed)
     const double dtheta = -c / total / (cp.l * (4.0 / 3.0 - cp.mp * c * c / total));
     EXPECT_NEAR(jac.dfdu(3, 0), dtheta, 1e-14);
-    // ∂ẍ/∂F = (1 - mp l cosθ ∂θ̈/∂F)/(mc+mp)   (NOTES.md), not the printed 1/(mc+mp)
+    // ∂ẍ/∂F = (1 - mp l cosθ ∂θ̈/∂F)/(mc+mp) (docs/PAPER_NOTES.md#cart-pole-input-gain)
     const double dcart = (1.0 - cp.mp * cp.l * c * dtheta) / total;
     EXPECT_NEAR(jac.dfdu(1, 0), dcart, 1e-14);
     if (std::abs(c) > 0.1) {

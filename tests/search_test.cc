@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "rrl/search/robustness.h"
-#include "rrl/task/pendulum_swing_up.h"
+#include "rrl/recipes/pendulum_swing_up.h"
 
 namespace rrl::search {
 namespace {
@@ -60,7 +60,8 @@ TEST(AcquisitionTest, StopsAtTheLearnerThatDecidesItForAnyThreadCount) {
   // soon as the verdict is certain: the 3rd failure when 4 of 6 are required, the 4th success.
   PendulumSwingUp task;
   AcquisitionTest a;
-  a.settings = PendulumSwingUp::default_settings(Scheme::kValueGradientRobust);
+  a.settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
+  a.architecture = PendulumSwingUpRecipe::architecture();
   a.trials = 3;
   a.controllers = 6;
   a.required = 4;
@@ -93,7 +94,7 @@ TEST(MaxParameter, AgreesWithAFineGridScanOfTheSameController) {
   PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
   auto learner =
-      make_ngnet_learner(task, PendulumSwingUp::paper_settings(Scheme::kValueGradientStandard), 2);
+      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard), 2);
   LearnedController<PendulumSwingUp> record;
   learn_trials(learner, 150, &record);
   BoundarySearchOptions o;

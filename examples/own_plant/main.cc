@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
-#include "rrl/learn/swing_up.h"
+#include "rrl/learn/ngnet_learner.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/plant/plant.h"
 #include "rrl/plant/rk4.h"
 #include "rrl/search/robustness.h"
-#include "rrl/task/task.h"
+#include "rrl/problem/problem.h"
 
 namespace own {
 
@@ -125,16 +125,6 @@ struct LinkageSwingUp {
     return Eigen::Vector2d(u(rng), 0.0);
   }
   Eigen::Vector2d start_at(double theta0) const { return Eigen::Vector2d(theta0, 0.0); }
-
-  /// Critic grid: 21×21 over (θ, θ̇), θ periodic over [-π, π), θ̇ over [-2π, 2π].
-  static std::vector<rrl::Axis> value_grid() {
-    return {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
-  }
-  /// Model grid: 4×4×2 over (θ, θ̇, u); four periodic centres on θ are enough for the cos θ of
-  /// the gain, two on u make the model near-linear in u over the torques used.
-  static std::vector<rrl::Axis> model_grid() {
-    return {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10.0, 10.0, 2, false}};
-  }
 
   void validate() const {
     rrl::validate_parameters(plant);  // the lower bounds of parameters()
@@ -335,8 +325,19 @@ std::vector<Row> learn_and_search(const LinkageSwingUp& nominal, rrl::Scheme sch
   settings.scheme = scheme;
   settings.input_gain = o.exact_gain ? rrl::InputGain::kExact          // the plant's, via Jets
                                      : rrl::InputGain::kLearnedModel;  // the model's (D.9)
-  const auto learned =
-      rrl::learn_controllers(task, settings, o.trials, o.controllers, o.seed, o.threads);
+  // Critic grid: 21×21 over (θ, θ̇), θ periodic over [-π, π), θ̇ over [-2π, 2π]. Model grid:
+  // 4×4×2 over (θ, θ̇, u); four periodic centres on θ are enough for the cos θ of the gain, two
+  // on u make the model near-linear in u over the torques used.
+  rrl::NGnetArchitecture architecture;
+  architecture.value_grid = {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
+  architecture.model_grid = {
+      {-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10.0, 10.0, 2, false}};
+  rrl::LearnOptions learn;
+  learn.trials = o.trials;
+  learn.controllers = o.controllers;
+  learn.seed = o.seed;
+  learn.threads = o.threads;
+  const auto learned = rrl::learn_controllers(task, architecture, settings, learn);
   for (const auto& c : learned)  // a diverged learner has no usable controller to test
     if (!c.divergence.empty()) throw rrl::DivergenceError(c.divergence);
 

@@ -15,9 +15,9 @@ namespace rrl {
 /// (p11, p12, ..., p1n, p22, ...), then c if `with_offset`; the features are φ_ii = -x_i²,
 /// φ_ij = -2 x_i x_j (i < j) and φ_c = 1.
 ///
-/// The offset is not in the paper's (4.2). It matters when learning with exploration noise: the
-/// noise adds a state-independent term to the value of the exploring policy (the running cost of
-/// the noise, discounted), which a pure quadratic form can only absorb by distorting P.
+/// The offset is not in the paper's (4.2) (docs/DEVIATIONS.md#critic_offset). With exploration
+/// noise the value of the exploring policy has a state-independent term (the discounted running
+/// cost of the noise), which a pure quadratic form can only absorb by distorting P.
 class QuadraticForm {
  public:
   explicit QuadraticForm(int dims, bool with_offset = false) : dims_(dims), offset_(with_offset) {

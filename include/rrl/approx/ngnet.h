@@ -6,9 +6,9 @@
 ///   out(x) = Σ_k W_k b_k(x),  b_k(x) = a_k(x) / Σ_l a_l(x),  a_k(x) = exp(-‖s_k ∘ (x - c_k)‖²)
 ///                                                                         (D.1, D.2, also 4.1)
 ///
-/// Centres lie on a grid over a box, one Axis per input dimension; the size s_k of every basis
-/// is 1/σ_d per dimension with σ_d the grid spacing of that axis. Because the centres form a grid
-/// and s_k is diagonal, a_k is a product of per-axis factors and so is the normaliser, hence
+/// Centres lie on a grid over a box, one Axis per input dimension; every basis has the size
+/// s_k = 1/σ_d on axis d, σ_d its grid spacing (docs/DEVIATIONS.md#basis-widths). As the grid is
+/// regular and s_k diagonal, a_k is a product of per-axis factors, as is the normaliser, hence
 ///
 ///   b_k(x) = Π_d β_{d,i_d(k)}(x_d),   β_{d,i}(x_d) = α_{d,i}(x_d) / Σ_j α_{d,j}(x_d)
 ///
@@ -18,10 +18,10 @@
 /// Periodic axes (angles) place `count` centres over one period [lo, hi) and measure x_d - c
 /// modulo the period (the nearest image), so the network is periodic in x_d.
 ///
-/// Truncation: α decays like exp(-(distance/σ)²). With `window_radius` r > 0 only the 2r + 1
-/// centres nearest to x_d on each axis are evaluated (all of them when the axis has fewer); the
-/// neglected factors are below exp(-(r + 1/2)²) relative to the nearest one (r = 4: 1.6e-9).
-/// window_radius = 0 evaluates every basis (the exact, dense network).
+/// Truncation (docs/DEVIATIONS.md#window_radius): α decays like exp(-(distance/σ)²). With
+/// `window_radius` r > 0 only the 2r + 1 centres nearest to x_d on each axis are evaluated (all
+/// when the axis has fewer); the neglected factors are below exp(-(r + 1/2)²) relative to the
+/// nearest one (r = 4: 1.6e-9). window_radius = 0 evaluates every basis (the exact network).
 
 #include <ceres/jet.h>
 

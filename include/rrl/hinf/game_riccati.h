@@ -3,12 +3,12 @@
 /// Linear-quadratic differential game (H-infinity state feedback) for the robust reinforcement
 /// learning setting of Morimoto & Doya (2005), section 3 (linear case).
 ///
-/// Convention used throughout (it is the one of the paper, with its eq. 3.24 corrected):
+/// Convention used throughout (the paper's, corrected: docs/PAPER_NOTES.md#sign-conventions):
 ///  - plant  xdot = A x + B1 u + B2 w   (n states, m controls, l disturbances);
 ///  - reward q(x, u, w) = -x'Qx - u'Ru + gamma^2 w'w, discounted with time constant tau;
 ///  - value  V(x) = -x'Px, P symmetric positive semidefinite;
 ///  - S = B1 R^-1 B1' - gamma^-2 B2 B2';
-///  - discounted game Riccati equation (corrected eq. 3.24):
+///  - discounted game Riccati equation (corrected eq. 3.24, docs/PAPER_NOTES.md#game-riccati):
 ///        A'P + PA - P S P + Q = P / tau,
 ///    which is the undiscounted game ARE for the shifted matrix A_s = A - I / (2 tau):
 ///        A_s'P + P A_s - P S P + Q = 0;

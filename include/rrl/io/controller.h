@@ -14,7 +14,8 @@
 
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
-#include "rrl/learn/swing_up.h"
+#include "rrl/io/settings.h"
+#include "rrl/learn/ngnet_learner.h"
 
 namespace rrl::io {
 

@@ -26,7 +26,7 @@ std::string folder_of(const std::string& path);
 /// "a socket", "a folder"), as words for a message; empty for a regular file or nothing.
 std::string non_regular_kind(const std::string& path);
 
-/// The most an input file may hold (a controller file of the paper's cart-pole is about 1 MiB).
+/// The most an input file may hold (a controller file of the paper's cart-pole is about 0.5 MB).
 inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
 
 /// The whole content of `path`, a regular file or a pipe of at most `max_bytes`; throws

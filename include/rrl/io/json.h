@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// JSON forms of rrl's objects (NGnet, costs, learner settings, plant parameters), with readers
+/// JSON forms of rrl's objects (NGnet, costs, plant parameters; settings: io/settings.h), with readers
 /// that check everything they read and say what is wrong in one line (std::invalid_argument).
 
 #include <Eigen/Core>
@@ -10,7 +10,6 @@
 #include <string>
 
 #include "rrl/approx/ngnet.h"
-#include "rrl/learn/learner.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/reward/costs.h"
 
@@ -182,72 +181,6 @@ void parameters_from_json(const json& j, Plant* plant, const std::string& where)
   // Every parameter is given: a file without one must not run on a default silently.
   for (const auto& p : Plant::parameters())
     if (!j.contains(p.name)) bad(where, std::string("missing parameter \"") + p.name + "\"");
-}
-
-// ---- learner settings ----
-inline json to_json(const LearnerSettings& s) {
-  return {
-      {"scheme", scheme_name(s.scheme)},
-      {"input_gain", s.input_gain == InputGain::kExact ? "exact" : "model"},
-      {"actor_output", s.actor_output == ActorOutput::kIdentity ? "identity" : "greedy_inverse"},
-      {"noise", s.noise == NoisePlacement::kOnAction ? "on_action" : "inside_output"},
-      {"dt", s.dt},
-      {"tau", s.tau},
-      {"kappa", s.kappa},
-      {"eta", s.eta},
-      {"eta_u", s.eta_u},
-      {"eta_w", s.eta_w},
-      {"eta_model", s.eta_model},
-      {"tau_n", s.tau_n},
-      {"sigma_u", s.sigma_u},
-      {"sigma_w", s.sigma_w},
-      {"modulate_noise", s.modulate_noise},
-      {"charge_noise", s.charge_noise},
-      {"v0", s.v0},
-      {"v1", s.v1},
-      {"initial_value", s.initial_value}};
-}
-inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
-  LearnerSettings s;
-  try {
-    s.scheme = parse_scheme(string(j, "scheme", where));
-  } catch (const std::invalid_argument& e) {
-    bad(where, e.what());
-  }
-  const std::string gain = string(j, "input_gain", where);
-  if (gain != "exact" && gain != "model")
-    bad(where, "\"input_gain\" must be \"exact\" or \"model\"");
-  s.input_gain = gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
-  const std::string out = string(j, "actor_output", where);
-  if (out != "identity" && out != "greedy_inverse")
-    bad(where, "\"actor_output\" must be \"identity\" or \"greedy_inverse\"");
-  s.actor_output = out == "identity" ? ActorOutput::kIdentity : ActorOutput::kGreedyInverse;
-  const std::string noise = string(j, "noise", where);
-  if (noise != "on_action" && noise != "inside_output")
-    bad(where, "\"noise\" must be \"on_action\" or \"inside_output\"");
-  s.noise = noise == "on_action" ? NoisePlacement::kOnAction : NoisePlacement::kInsideOutput;
-  s.dt = number(j, "dt", where);
-  s.tau = number(j, "tau", where);
-  s.kappa = number(j, "kappa", where);
-  s.eta = number(j, "eta", where);
-  s.eta_u = number(j, "eta_u", where);
-  s.eta_w = number(j, "eta_w", where);
-  s.eta_model = number(j, "eta_model", where);
-  s.tau_n = number(j, "tau_n", where);
-  s.sigma_u = number(j, "sigma_u", where);
-  s.sigma_w = number(j, "sigma_w", where);
-  s.modulate_noise = boolean(j, "modulate_noise", where);
-  s.charge_noise = boolean(j, "charge_noise", where);
-  s.v0 = number(j, "v0", where);
-  s.v1 = number(j, "v1", where);
-  // Files written before initial_value existed were learned from V ≡ 0.
-  s.initial_value = j.contains("initial_value") ? number(j, "initial_value", where) : 0.0;
-  try {
-    s.validate();
-  } catch (const std::invalid_argument& e) {
-    bad(where, e.what());
-  }
-  return s;
 }
 
 }  // namespace rrl::io

@@ -13,15 +13,15 @@ namespace rrl {
 /// Cart-pole swing-up plant (appendix C). State x = (x, v, θ, θ̇): cart position [m] and
 /// velocity [m/s], pole angle from upright [rad] and its rate [rad/s]. Control u = F, the force
 /// on the cart [N]. Disturbance w = (w1, w2): w1 adds to the cart acceleration, w2 to the pole's
-/// angular acceleration (B2 of eq. C.6).
+/// angular acceleration (B2 of eq. C.6; docs/PAPER_NOTES.md#cart-pole-disturbance).
 ///
 ///   θ̈ = [g sinθ + cosθ (μc sgn(ẋ) - F - mp l θ̇² sinθ)/(mc+mp) - μp θ̇/(mp l)]
 ///        / [l (4/3 - mp cos²θ/(mc+mp))]                                           (C.1)
 ///   ẍ = [F + mp l (θ̇² sinθ - θ̈ cosθ) - μc sgn(ẋ)] / (mc+mp)                      (C.2)
 ///
-/// The system is input-affine in F and w (C.3). The input gain printed in (C.5) is garbled (see
-/// NOTES.md): take it from plant_jacobians() instead. The track (±`track`) is enforced by the
-/// swing-up task, not by the dynamics.
+/// The system is input-affine in F and w (C.3). The input gain printed in (C.5) is garbled
+/// (docs/PAPER_NOTES.md#cart-pole-input-gain): take it from plant_jacobians() instead. The track
+/// (±`track`) is enforced by the swing-up task, not by the dynamics.
 struct CartPole {
   static constexpr int kStates = 4;
   static constexpr int kControls = 1;

@@ -18,7 +18,7 @@ namespace rrl {
 ///   m l² θ̈ = -μ θ̇ + m g l sin θ + T                                          (A.1)
 ///   ẋ = (θ̇, (g/l) sin θ - μ/(m l²) θ̇)' + (0, 1/(m l²))' u + (0, 1)' w          (A.2)
 ///
-/// θ is not wrapped here: a trial ends on over-rotation |θ| > 5π (section 4.2.1).
+/// θ is not wrapped: a trial ends when |θ| > 5π (4.2.1; docs/PAPER_NOTES.md#pendulum-task).
 struct Pendulum {
   static constexpr int kStates = 2;
   static constexpr int kControls = 1;

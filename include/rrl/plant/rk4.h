@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Classical fourth-order Runge-Kutta over any plant (section 4, "Simulation setup"): u and w are
-/// held constant over the step. The paper's step is Δt = 0.01 s.
+/// held constant over the step. The paper's Δt is 0.01 s (docs/PAPER_NOTES.md#td-discretisation).
 
 #include "rrl/plant/plant.h"
 

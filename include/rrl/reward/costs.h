@@ -16,7 +16,7 @@ namespace rrl {
 inline constexpr double kPi = 3.14159265358979323846;
 
 /// The saturating sigmoid s(x) = (2/π) atan(πx/2): s(0) = 0, s'(0) = 1, range (-1, 1).
-/// (The printed C.10 swaps 2/π and π/2; NOTES.md.)
+/// (The printed C.10 swaps 2/π and π/2: docs/PAPER_NOTES.md#sigmoid.)
 inline double sigmoid(double x) { return (2.0 / kPi) * std::atan(0.5 * kPi * x); }
 /// s⁻¹(y) = (2/π) tan(πy/2) for |y| < 1.
 inline double sigmoid_inverse(double y) { return (2.0 / kPi) * std::tan(0.5 * kPi * y); }

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "rrl/learn/swing_up.h"
+#include "rrl/learn/ngnet_learner.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/search/boundary.h"
 
@@ -93,11 +93,12 @@ BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
   return r;
 }
 
-/// What "the scheme acquires the task with γ" means: of `controllers` learners (seeds seed,
-/// seed + 1, ...) trained for `trials` trials, at least `required` swing up greedily from
-/// theta0 on the nominal plant (t_up > success time).
+/// What "the scheme acquires the task with γ" means (docs/DEVIATIONS.md#acquisition): of
+/// `controllers` learners (seeds seed, seed + 1, ...) trained for `trials` trials, at least
+/// `required` swing up greedily from theta0 on the nominal plant (t_up > success time).
 struct AcquisitionTest {
   Scheme scheme = Scheme::kValueGradientRobust;
+  NGnetArchitecture architecture;  ///< the learners' networks (a recipe's architecture())
   LearnerSettings settings;
   int trials = 1000;
   int controllers = 10;
@@ -142,7 +143,8 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
   };
   parallel_for(a.controllers, a.threads, [&](int k) {
     if (halt.load()) return;
-    auto learner = make_ngnet_learner(task, a.settings, a.seed + static_cast<std::uint64_t>(k));
+    auto learner = make_ngnet_learner(task, a.architecture, a.settings,
+                                      a.seed + static_cast<std::uint64_t>(k));
     LearnedController<Task> record;
     learn_trials(learner, a.trials, &record, tick, &halt);
     if (halt.load()) return;  // stopped, or finished after the decision: not judged

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// The task concept: a plant together with the reward and the trial protocol a learner needs.
+/// The problem concept: a plant together with the reward and the trial protocol. A problem knows
+/// no learner: the recipes (include/rrl/recipes/) say how the paper learns each one.
 ///
-/// A task T provides
+/// A problem T (called `Task` in the learners' template parameters) provides
 ///   - `using Plant = ...;` a plant (plant/plant.h), and `Plant plant;`
 ///   - `static constexpr const char* kName;`
 ///   - the augmented reward of (3.15), q = L(x) - Σ_i S_i(u_i) + Σ_j Ω_j(w_j):
@@ -19,10 +20,9 @@
 ///   `double success_time;` (a test succeeds when t_up exceeds it), `double test_angle;`,
 ///   `StateOf<Plant> start_at(double theta0) const;` (at rest with the angle at theta0) and
 ///   `static constexpr int kAngle;` (the angle's index in the state), and
-///   `static LearnerSettings paper_settings(Scheme)` (as printed) and `default_settings(Scheme)`
-///   (what the swing-up programs learn with; each deviation documented beside it).
-/// Tasks of the paper: task/linear_balance.h (4.1), task/pendulum_swing_up.h (4.2),
-/// task/cart_pole_swing_up.h (4.3).
+///   `static constexpr bool kHasGamma;` (whether Ω(w) = γ² w², with gamma() and set_gamma()).
+/// Problems of the paper: problem/linear_balance.h (4.1), problem/pendulum_swing_up.h (4.2),
+/// problem/cart_pole_swing_up.h (4.3).
 
 #include <cmath>
 

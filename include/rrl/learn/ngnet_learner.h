@@ -1,12 +1,9 @@
 #pragma once
 /// \file
-/// Learners on normalized Gaussian networks for any task that names its grids (the nonlinear
-/// experiments of sections 4.2 and 4.3, and a user's own plant), and a runner that learns many
-/// independent controllers over threads with results that do not depend on the thread count.
-///
-/// A task used here provides, besides the task concept (task/task.h),
-///   `static std::vector<Axis> value_grid();`  the state grid of critic, actor and disturber
-///   `static std::vector<Axis> model_grid();`  the (x, u) grid of the dynamics model (D.7)
+/// Learners on normalized Gaussian networks for any problem (the nonlinear experiments of
+/// sections 4.2 and 4.3, and a user's own plant), built from an NGnetArchitecture, and a runner
+/// that learns many independent controllers over threads with results that do not depend on the
+/// thread count.
 
 #include <algorithm>
 #include <atomic>
@@ -33,23 +30,36 @@ using NGnetLearner = Learner<Task, NGnet, NGnet, NGnet>;
 /// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/ngnet_test.cc).
 inline constexpr int kDefaultWindowRadius = 4;
 
+/// The networks of an NGnet learner: critic, actor and disturber share the state grid; the
+/// dynamics model (D.7) has its own grid over (x, u) and is dense.
+struct NGnetArchitecture {
+  std::vector<Axis> value_grid;  ///< over the state
+  std::vector<Axis> model_grid;  ///< over (x, u)
+  int window_radius = kDefaultWindowRadius;
+};
+
 /// A fresh learner: the critic's weights settings.initial_value (4.2.1: v = 0), the others zero
 /// (v^u = 0, v^w = 0, v^M = 0).
 template <class Task>
-NGnetLearner<Task> make_ngnet_learner(const Task& task, const LearnerSettings& settings,
-                                      std::uint64_t seed,
-                                      int window_radius = kDefaultWindowRadius) {
+NGnetLearner<Task> make_ngnet_learner(const Task& task, const NGnetArchitecture& architecture,
+                                      const LearnerSettings& settings, std::uint64_t seed) {
   using Plant = typename Task::Plant;
   task.validate();
-  NGnet critic(Task::value_grid(), 1, window_radius);
+  if (architecture.value_grid.empty())
+    throw std::invalid_argument("the NGnet architecture has no value grid");
+  if (is_value_gradient(settings.scheme) && settings.input_gain == InputGain::kLearnedModel &&
+      architecture.model_grid.empty())
+    throw std::invalid_argument("the NGnet architecture has no model grid");
+  const int radius = architecture.window_radius;
+  NGnet critic(architecture.value_grid, 1, radius);
   critic.weights().setConstant(settings.initial_value);
   std::optional<NGnet> actor, disturber, model;
   if (!is_value_gradient(settings.scheme)) {
-    actor = NGnet(Task::value_grid(), Plant::kControls, window_radius);
+    actor = NGnet(architecture.value_grid, Plant::kControls, radius);
     if (settings.scheme == Scheme::kActorDisturberCritic)
-      disturber = NGnet(Task::value_grid(), Plant::kDisturbances, window_radius);
+      disturber = NGnet(architecture.value_grid, Plant::kDisturbances, radius);
   } else if (settings.input_gain == InputGain::kLearnedModel) {
-    model = NGnet(Task::model_grid(), Plant::kStates, NGnet::kDense);
+    model = NGnet(architecture.model_grid, Plant::kStates, NGnet::kDense);
   }
   return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
                             std::move(disturber), std::move(model), seed);
@@ -174,30 +184,42 @@ inline void parallel_for(int count, int threads, const std::function<void(int)>&
     if (e) std::rethrow_exception(e);
 }
 
-/// Learns `count` independent controllers with seeds seed, seed + 1, ... over `threads` threads.
-/// Each controller depends on its seed only, so the results are identical for any thread count.
-/// `on_trial(controller, trial)` may be called from several threads at once. When `*stop` becomes
-/// true the controllers still learning stop (complete = false) and no new one starts.
+/// How learn_controllers runs.
+struct LearnOptions {
+  int trials = 1;          ///< learning trials per controller
+  int controllers = 1;     ///< independent controllers, seeds seed, seed + 1, ...
+  std::uint64_t seed = 1;  ///< the first controller's seed
+  int threads = 1;         ///< threads to learn them over
+  /// Called as on_trial(controller, trial) after each trial, possibly from several threads at
+  /// once.
+  std::function<void(int, int)> on_trial;
+  /// When it becomes true the controllers still learning stop (complete = false) and no new one
+  /// starts.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// Learns options.controllers independent controllers over options.threads threads. Each
+/// controller depends on its seed only, so the results are identical for any thread count.
 template <class Task>
-std::vector<LearnedController<Task>> learn_controllers(
-    const Task& task, const LearnerSettings& settings, int trials, int count, std::uint64_t seed,
-    int threads, const std::function<void(int, int)>& on_trial = {},
-    int window_radius = kDefaultWindowRadius, const std::atomic<bool>* stop = nullptr) {
-  if (trials < 1) throw std::invalid_argument("trials must be >= 1");
-  if (count < 1) throw std::invalid_argument("controllers must be >= 1");
-  std::vector<LearnedController<Task>> out(count);
-  parallel_for(count, threads, [&](int k) {
+std::vector<LearnedController<Task>> learn_controllers(const Task& task,
+                                                       const NGnetArchitecture& architecture,
+                                                       const LearnerSettings& settings,
+                                                       const LearnOptions& o) {
+  if (o.trials < 1) throw std::invalid_argument("trials must be >= 1");
+  if (o.controllers < 1) throw std::invalid_argument("controllers must be >= 1");
+  std::vector<LearnedController<Task>> out(o.controllers);
+  parallel_for(o.controllers, o.threads, [&](int k) {
     auto& c = out[k];
-    c.seed = seed + static_cast<std::uint64_t>(k);
-    if (stop && stop->load()) return;  // stopped before it started: nothing allocated
-    c.learner.emplace(make_ngnet_learner(task, settings, c.seed, window_radius));
-    c.t_up.reserve(trials);
+    c.seed = o.seed + static_cast<std::uint64_t>(k);
+    if (o.stop && o.stop->load()) return;  // stopped before it started: nothing allocated
+    c.learner.emplace(make_ngnet_learner(task, architecture, settings, c.seed));
+    c.t_up.reserve(o.trials);
     learn_trials(
-        *c.learner, trials, &c,
+        *c.learner, o.trials, &c,
         [&](int t) {
-          if (on_trial) on_trial(k, t);
+          if (o.on_trial) o.on_trial(k, t);
         },
-        stop);
+        o.stop);
   });
   return out;
 }

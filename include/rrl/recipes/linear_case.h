@@ -9,7 +9,8 @@
 #include "rrl/approx/linear.h"
 #include "rrl/hinf/game_riccati.h"
 #include "rrl/learn/learner.h"
-#include "rrl/task/linear_balance.h"
+#include "rrl/problem/linear_balance.h"
+#include "rrl/recipes/recipe.h"
 
 namespace rrl {
 
@@ -27,24 +28,36 @@ struct LinearCaseOptions {
   bool critic_offset = true;
 };
 
-/// The paper's learning parameters of 4.1 (η = 1, η_u = η_w = 0.1, τ = 1, κ = 0.1, σ_u = 3,
-/// σ_w = 2, no modulation) for the actor-disturber-critic or the value-gradient scheme.
-inline LearnerSettings linear_case_settings(Scheme scheme, const LinearCaseOptions& options) {
-  LearnerSettings s;
+/// The settings of 4.1 as printed: η = 1, η_u = η_w = 0.1, τ = 1, κ = 0.1, τ_n = 0.02, σ_u = 3,
+/// σ_w = 2 without modulation; η_M = 10 (D.8); Δt = 0.01 s; identity outputs ("The output
+/// functions s_u() and s_w() are identities"). The linear critic has no V0, V1 or initial V.
+inline PrintedSettings linear_case_printed_settings(Scheme scheme) {
+  PrintedSettings p;
+  LearnerSettings& s = p.values;
   s.scheme = scheme;
   s.input_gain = InputGain::kLearnedModel;
-  s.actor_output =
-      ActorOutput::kIdentity;  // "The output functions s_u() and s_w() are identities."
+  s.actor_output = ActorOutput::kIdentity;
+  s.noise = NoisePlacement::kInsideOutput;
   s.tau = 1.0;
   s.kappa = 0.1;
   s.eta = 1.0;
   s.eta_u = 0.1;
   s.eta_w = 0.1;
   s.eta_model = 10.0;
-  s.tau_n = options.tau_n;
+  s.tau_n = 0.02;
   s.sigma_u = 3.0;
   s.sigma_w = 2.0;
   s.modulate_noise = false;
+  p.not_printed = {"v0", "v1", "initial_value"};
+  return p;
+}
+
+/// What linear_hinf learns with: the printed settings with the noise on the action and
+/// `options`' τ_n (docs/DEVIATIONS.md#noise, #tau_n).
+inline LearnerSettings linear_case_settings(Scheme scheme, const LinearCaseOptions& options) {
+  LearnerSettings s = linear_case_printed_settings(scheme).values;
+  s.noise = NoisePlacement::kOnAction;
+  s.tau_n = options.tau_n;
   return s;
 }
 

@@ -10,7 +10,7 @@
 
 #include "rrl/plant/pendulum.h"
 #include "rrl/reward/costs.h"
-#include "rrl/task/task.h"
+#include "rrl/problem/problem.h"
 
 namespace rrl {
 

@@ -1,0 +1,116 @@
+#pragma once
+/// \file
+/// The learner settings in JSON and as `NAME=VALUE` text, all over the one field list of
+/// learn/settings.h: numbers as numbers, true/false as booleans, choices by name.
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "rrl/io/json.h"
+#include "rrl/io/text.h"
+#include "rrl/learn/settings.h"
+
+namespace rrl::io {
+
+namespace internal {
+template <class T>
+json setting_json(const T& value) {
+  if constexpr (std::is_enum_v<T>)
+    return choice_name(value);
+  else
+    return value;
+}
+template <class T>
+void read_setting(const json& j, const char* key, const std::string& where, T* value) {
+  if constexpr (std::is_same_v<T, double>) {
+    *value = number(j, key, where);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    *value = boolean(j, key, where);
+  } else {
+    const std::string text = string(j, key, where);
+    try {
+      *value = parse_choice<T>(text, key);
+    } catch (const std::invalid_argument& e) {
+      bad(where, e.what());
+    }
+  }
+}
+}  // namespace internal
+
+/// The settings that files hold, as a JSON object (every field with in_files).
+inline json to_json(const LearnerSettings& s) {
+  json j = json::object();
+  visit_settings(s, [&](const SettingInfo& info, const auto& value) {
+    if (info.in_files) j[info.name] = internal::setting_json(value);
+  });
+  return j;
+}
+
+/// Printed settings as to_json gives them, with null for what the paper does not print.
+inline json printed_to_json(const LearnerSettings& values,
+                            const std::vector<std::string>& not_printed) {
+  json j = to_json(values);
+  for (const std::string& name : not_printed)
+    if (j.contains(name)) j[name] = nullptr;
+  return j;
+}
+
+/// Reads and validates the settings of a file; a setting with optional_in_files may be absent
+/// (files written before it existed) and then keeps its default.
+inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
+  LearnerSettings s;
+  visit_settings(s, [&](const SettingInfo& info, auto& value) {
+    if (!info.in_files || (info.optional_in_files && j.is_object() && !j.contains(info.name)))
+      return;
+    internal::read_setting(j, info.name, where, &value);
+  });
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    bad(where, e.what());
+  }
+  return s;
+}
+
+/// The names `--setting` accepts, comma-separated.
+inline std::string settable_names() {
+  std::string names;
+  const LearnerSettings defaults;
+  visit_settings(defaults, [&](const SettingInfo& info, const auto&) {
+    if (info.settable) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  });
+  return names;
+}
+
+/// Sets the setting `name` from `text` (a number of io/text.h's rule, true/false, or a choice's
+/// name); throws std::invalid_argument("<flag>...") for an unknown or unsettable name or a bad
+/// value. Does not validate the whole: call validate() after the last assignment.
+inline void assign_setting(LearnerSettings* s, const std::string& name, const std::string& text,
+                           const std::string& flag) {
+  bool found = false;
+  visit_settings(*s, [&](const SettingInfo& info, auto& value) {
+    if (found || !info.settable || name != info.name) return;
+    found = true;
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, double>) {
+      value = parse_number(text, flag + " " + name);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (text != "true" && text != "false")
+        throw std::invalid_argument(flag + " " + name + "=" + text +
+                                    ": the value must be true or false");
+      value = text == "true";
+    } else {
+      try {
+        value = parse_choice<T>(text, name);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(flag + ": " + e.what());
+      }
+    }
+  });
+  if (!found)
+    throw std::invalid_argument(flag + ": unknown setting '" + name + "' (known: " +
+                                settable_names() + ")");
+}
+
+}  // namespace rrl::io

@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// Section 4.3's recipe for the cart-pole swing-up: the networks and the settings of 4.3.
+
+#include "rrl/learn/ngnet_learner.h"
+#include "rrl/problem/cart_pole_swing_up.h"
+#include "rrl/recipes/recipe.h"
+
+namespace rrl {
+
+struct CartPoleSwingUpRecipe {
+  using Problem = CartPoleSwingUp;
+
+  /// 7×7×21×21 = 21,609 bases over (x, v, θ, θ̇): x over the track [-3.6, 3.6] m, v over
+  /// [-3, 3] m/s, θ periodic with 21 centres over [-π, π), θ̇ over [-3π, 3π] rad/s; the model's
+  /// 2×2×4×2×4 bases over (x, v, θ, θ̇, u), u over ±u_max.
+  static NGnetArchitecture architecture() {
+    NGnetArchitecture a;
+    a.value_grid = {{-3.6, 3.6, 7, false},
+                    {-3.0, 3.0, 7, false},
+                    {-kPi, kPi, 21, true},
+                    {-3 * kPi, 3 * kPi, 21, false}};
+    a.model_grid = {{-3.6, 3.6, 2, false},
+                    {-3.0, 3.0, 2, false},
+                    {-kPi, kPi, 4, true},
+                    {-3 * kPi, 3 * kPi, 2, false},
+                    {-20.0, 20.0, 4, false}};
+    return a;
+  }
+
+  /// 4.3 (value-gradient schemes only): η = 20, τ = 1, κ = 0.3, η_M = 10, τ_n = 0.2, σ_u = 2 and
+  /// σ_w = 2 modulated between V0 = -1 and V1 = 0; Δt = 0.01 s; u = s(z + n) (D.5). Not printed:
+  /// the initial V (rrl: 0 as in 4.2.1) and the model-free schemes' η_u, η_w.
+  static PrintedSettings printed_settings(Scheme scheme) {
+    PrintedSettings p;
+    LearnerSettings& s = p.values;
+    s.scheme = scheme;
+    s.noise = NoisePlacement::kInsideOutput;
+    s.eta = 20.0;
+    s.tau = 1.0;
+    s.kappa = 0.3;
+    s.eta_model = 10.0;
+    s.tau_n = 0.2;
+    s.sigma_u = 2.0;
+    s.sigma_w = 2.0;
+    s.v0 = -1.0;
+    s.v1 = 0.0;
+    p.not_printed = {"initial_value", "eta_u", "eta_w"};
+    return p;
+  }
+
+  /// What cartpole_swingup learns with: the printed settings with four changes
+  /// (docs/DEVIATIONS.md#noise, #eta, #sigma_w, #charge_noise).
+  static LearnerSettings default_settings(Scheme scheme) {
+    LearnerSettings s = printed_settings(scheme).values;
+    s.noise = NoisePlacement::kOnAction;
+    s.eta = 100.0;
+    if (is_robust(scheme)) s.sigma_w = 0.5;
+    if (is_value_gradient(scheme)) s.charge_noise = false;
+    return s;
+  }
+};
+
+}  // namespace rrl

@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// The recipe concept: how one section of the paper learns one problem. A recipe R provides
+///   - `using Problem = ...;` the problem (include/rrl/problem/),
+///   - `static NGnetArchitecture architecture();` the networks' grids (the paper gives only the
+///     numbers of bases; the ranges are rrl's, docs/DEVIATIONS.md#grids),
+///   - `static PrintedSettings printed_settings(Scheme);` the learning settings as the section
+///     prints them,
+///   - `static LearnerSettings default_settings(Scheme);` what rrl learns with: the printed
+///     settings with each deviation of docs/DEVIATIONS.md applied,
+///   - for a problem with a γ, `static double printed_gamma(Scheme);`.
+/// Recipes sit above the learners and below the searches and programs: mechanisms know no recipe.
+
+#include <string>
+#include <vector>
+
+#include "rrl/learn/settings.h"
+
+namespace rrl {
+
+/// Settings as a section of the paper prints them. The paper leaves some unprinted (e.g. Δt in
+/// 4.2.1); `values` holds rrl's choice for those, and `not_printed` names them.
+struct PrintedSettings {
+  LearnerSettings values;
+  std::vector<std::string> not_printed;
+
+  bool printed(const std::string& name) const {
+    for (const std::string& n : not_printed)
+      if (n == name) return false;
+    return true;
+  }
+};
+
+}  // namespace rrl

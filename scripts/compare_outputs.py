@@ -1,0 +1,271 @@
+#!/usr/bin/python3
+"""Compare the OLD and NEW output folders of scripts/compare_outputs.sh.
+
+    compare_outputs.py OLD NEW [--strict-images] [--failures FILE]
+                       [--old-path NAME=PATH]... [--new-path NAME=PATH]...
+
+Prints one line per file of OLD (and per file only in NEW), then the summary
+"N files compared, N identical, N with added keys, N differ". Exit status 0 only if no learned
+file differs and no command failed (FILE: one line per failed command, written by the shell
+script). --old-path/--new-path name folders of each side (checkout, binaries) that may appear in
+outputs; they are replaced by <NAME> before comparing, as OLD and NEW themselves are by <OUT>.
+"""
+
+import argparse
+import difflib
+import fnmatch
+import json
+import math
+import os
+import re
+import sys
+
+# ============================================================================================
+# WHAT IS IGNORED, AND WHY: the one place to edit.
+# --------------------------------------------------------------------------------------------
+# Files that record only how a run was made (command line, paths, timing), never compared.
+SKIPPED_FILES = [
+    ".rrl-run.json",  # run record of every program's --out folder: arguments and file list
+]
+# JSON keys that name the run itself rather than what was learned: ignored wherever they occur
+# (a changed or missing value is not a difference; a new one is not an added key).
+RUN_KEYS = {
+    "version", "program_version", "commit", "provenance",  # which build made the file
+    "command", "commands", "arguments",                     # command lines (contain paths)
+    "elapsed", "seconds", "started", "generated",           # wall-clock time
+}
+# Output-folder, checkout and binary paths differ between OLD and NEW: every string and text
+# line has them replaced by <OUT>, <SRC>, <BIN> (see --old-path/--new-path) before comparing.
+#
+# Learned data: keys added inside it fail the comparison (elsewhere they are only listed).
+LEARNED_FILES = ["controller-*.json"]                    # a learned controller, whole
+LEARNED_KEYS = {"critic", "actor", "disturber", "model", "weights"}  # learned approximators
+#
+# Text reports of analysis/reproduce.py: compared after the path replacement, with the
+# "[  12.3 s] " prefix of run.log lines removed and timing lines dropped; a difference is shown
+# ("text differs", short diff) but is no learned-output failure.
+TEXT_FILES = ["report.md", "*.log"]
+TIMING_PREFIX = re.compile(r"^\[\s*[0-9.ms ]+\] ")
+TIMING_LINES = re.compile(
+    r"\d+ s elapsed"            # a program's progress line
+    r"|\b(ok|done) in \d"       # reproduce.py: "ok in 0.3 s", "fig3 done in 1.8 s"
+    r"|whole run: ~|started \d{4}-|^- generated: |^Run time \d"
+    r"|^- commit: |, commit ")  # the checkout's revision, which is the point of the comparison
+# PNG images: matplotlib may embed metadata, so a byte difference fails only with
+# --strict-images.
+IMAGE_FILES = ["*.png"]
+# ============================================================================================
+
+DIFF_LINES = 40       # lines of a text file's unified diff shown
+DIFF_WIDTH = 150      # characters shown of each of them
+DETAILS_SHOWN = 3     # differences shown per JSON file
+
+
+def matches(name, patterns):
+    return any(fnmatch.fnmatch(name, p) for p in patterns)
+
+
+def files_under(root):
+    """Relative paths of all files under root, sorted."""
+    out = []
+    for folder, dirs, files in os.walk(root):
+        dirs.sort()
+        out += [os.path.relpath(os.path.join(folder, f), root) for f in files]
+    return sorted(out)
+
+
+class Paths:
+    """Replaces one side's folders by their placeholders (longest first)."""
+
+    def __init__(self, pairs):
+        expanded = []
+        for name, path in pairs:
+            for p in {os.path.abspath(path), os.path.realpath(path)}:
+                expanded.append((p, f"<{name}>"))
+        self.pairs = sorted(expanded, key=lambda pair: -len(pair[0]))
+
+    def __call__(self, text):
+        for path, placeholder in self.pairs:
+            text = text.replace(path, placeholder)
+        return text
+
+
+# --- JSON ------------------------------------------------------------------------------------
+
+class JsonDiff:
+    def __init__(self):
+        self.differences = []   # "where: what"
+        self.added = []         # key paths only in NEW (list indices as [])
+        self.learned_added = []  # the part of added inside learned data
+
+
+def load_json(path):
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def same_scalar(a, b):
+    """Exact equality: a bool is no number; numbers equal as Python values; NaN equals NaN."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return type(a) is type(b) and a == b
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return a == b or (isinstance(a, float) and isinstance(b, float)
+                          and math.isnan(a) and math.isnan(b))
+    return type(a) is type(b) and a == b
+
+
+def show(value):
+    text = json.dumps(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def compare_json(old, new, where, learned, diff, old_paths, new_paths):
+    """Every key of old must be in new with an identical value (RUN_KEYS aside)."""
+    def at(key):
+        return f"{where}.{key}" if where else str(key)
+
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key, value in old.items():
+            if key in RUN_KEYS:
+                continue
+            if key not in new:
+                diff.differences.append(f"{at(key)}: missing in NEW")
+            else:
+                compare_json(value, new[key], at(key), learned or key in LEARNED_KEYS, diff,
+                             old_paths, new_paths)
+        for key in new:
+            if key not in old and key not in RUN_KEYS:
+                name = re.sub(r"\[\d+\]", "[]", at(key))
+                if name not in diff.added:
+                    diff.added.append(name)
+                    if learned or key in LEARNED_KEYS:
+                        diff.learned_added.append(name)
+    elif isinstance(old, list) and isinstance(new, list):
+        if len(old) != len(new):
+            diff.differences.append(f"{where}: {len(old)} elements, NEW has {len(new)}")
+        for i, (a, b) in enumerate(zip(old, new)):
+            compare_json(a, b, f"{where}[{i}]", learned, diff, old_paths, new_paths)
+    elif isinstance(old, str) and isinstance(new, str):
+        if old_paths(old) != new_paths(new):
+            diff.differences.append(f"{where}: {show(old)} -> {show(new)}")
+    elif not same_scalar(old, new):
+        diff.differences.append(f"{where or 'value'}: {show(old)} -> {show(new)}")
+
+
+# --- text reports ----------------------------------------------------------------------------
+
+def normalized_lines(path, paths):
+    with open(path, encoding="utf-8", errors="replace") as f:
+        lines = [TIMING_PREFIX.sub("", paths(line.rstrip("\n"))) for line in f]
+    return [line for line in lines if not TIMING_LINES.search(line)]
+
+
+# --- one file --------------------------------------------------------------------------------
+
+def compare_file(rel, old_root, new_root, old_paths, new_paths):
+    """(kind, status text, extra lines); kind: same | added | differs | image | text."""
+    old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
+    if not os.path.isfile(new):
+        return "differs", "DIFFERS: missing in NEW", []
+    with open(old, "rb") as f:
+        old_bytes = f.read()
+    with open(new, "rb") as f:
+        new_bytes = f.read()
+    name = os.path.basename(rel)
+    if rel.endswith(".json"):
+        try:
+            a, b = load_json(old), load_json(new)
+        except (ValueError, UnicodeDecodeError) as e:
+            if old_bytes == new_bytes:
+                return "same", "same", []
+            return "differs", f"DIFFERS: not comparable as JSON ({e})", []
+        diff = JsonDiff()
+        compare_json(a, b, "", matches(name, LEARNED_FILES), diff, old_paths, new_paths)
+        if diff.differences or diff.learned_added:
+            problems = diff.differences + [f"{k}: added inside learned data"
+                                           for k in diff.learned_added]
+            more = len(problems) - DETAILS_SHOWN
+            text = "; ".join(problems[:DETAILS_SHOWN]) + (f"; (+{more} more)" if more > 0 else "")
+            return "differs", f"DIFFERS: {text}", []
+        if diff.added:
+            return "added", f"same (keys added: {', '.join(diff.added)})", []
+        return "same", "same", []
+    if old_bytes == new_bytes:
+        return "same", "same", []
+    if matches(name, IMAGE_FILES):
+        return "image", "differs (image)", []
+    if matches(name, TEXT_FILES):
+        a, b = normalized_lines(old, old_paths), normalized_lines(new, new_paths)
+        if a == b:
+            return "same", "same", []
+        lines = list(difflib.unified_diff(a, b, "OLD/" + rel, "NEW/" + rel, n=1, lineterm=""))
+        shown = ["    " + (line if len(line) <= DIFF_WIDTH else line[:DIFF_WIDTH - 3] + "...")
+                 for line in lines[:DIFF_LINES]]
+        if len(lines) > DIFF_LINES:
+            shown.append(f"    ... ({len(lines) - DIFF_LINES} more diff lines)")
+        return "text", "text differs (not counted)", shown
+    return "differs", f"DIFFERS: {first_difference(old_bytes, new_bytes)}", []
+
+
+def first_difference(old_bytes, new_bytes):
+    """Where two files first differ: the line and both versions of it."""
+    a, b = old_bytes.splitlines(), new_bytes.splitlines()
+    for i, (x, y) in enumerate(zip(a, b)):
+        if x != y:
+            return f"line {i + 1}: {show(x.decode(errors='replace'))} -> " \
+                   f"{show(y.decode(errors='replace'))}"
+    return f"{len(a)} lines, NEW has {len(b)}" if len(a) != len(b) else "line endings differ"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old")
+    parser.add_argument("new")
+    parser.add_argument("--strict-images", action="store_true")
+    parser.add_argument("--failures", help="file with one line per failed command")
+    parser.add_argument("--old-path", action="append", default=[], metavar="NAME=PATH")
+    parser.add_argument("--new-path", action="append", default=[], metavar="NAME=PATH")
+    args = parser.parse_args()
+    old_paths = Paths([("OUT", args.old)] + [p.split("=", 1) for p in args.old_path])
+    new_paths = Paths([("OUT", args.new)] + [p.split("=", 1) for p in args.new_path])
+
+    failures = []
+    if args.failures and os.path.isfile(args.failures):
+        with open(args.failures, encoding="utf-8", errors="replace") as f:
+            failures = [line.rstrip("\n") for line in f if line.strip()]
+    for line in failures:  # "SIDE NAME (exit N): last line of its stderr"
+        print(f"COMMAND FAILED: {line if len(line) <= 300 else line[:297] + '...'}")
+
+    old_files = [f for f in files_under(args.old) if not matches(os.path.basename(f),
+                                                                  SKIPPED_FILES)]
+    new_only = [f for f in files_under(args.new) if not matches(os.path.basename(f),
+                                                                 SKIPPED_FILES)
+                and not os.path.isfile(os.path.join(args.old, f))]
+    width = max([len(f) for f in old_files + new_only] + [10])
+    counts = {"same": 0, "added": 0, "differs": 0, "image": 0, "text": 0}
+    for rel in old_files:
+        kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths)
+        if kind == "image" and args.strict_images:
+            status = "DIFFERS (image, --strict-images)"
+        counts[kind] += 1
+        print(f"{rel:<{width}}  {status}")
+        for line in extra:
+            print(line)
+    for rel in new_only:
+        print(f"{rel:<{width}}  new file (not in OLD)")
+    skipped = len(files_under(args.old)) - len(old_files)
+
+    failed = counts["differs"] + (counts["image"] if args.strict_images else 0)
+    print()
+    print(f"{len(old_files)} files compared, {counts['same']} identical, "
+          f"{counts['added']} with added keys, {failed} differ")
+    print(f"(not counted: {counts['text']} text reports differ, "
+          f"{0 if args.strict_images else counts['image']} images differ; {skipped} run records "
+          f"skipped; {len(new_only)} files only in NEW; {len(failures)} commands failed)")
+    ok = failed == 0 and not failures
+    print("RESULT: learned outputs identical" if ok else "RESULT: LEARNED OUTPUTS DIFFER")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
