@@ -284,7 +284,7 @@ void RunLearningTrials(benchmark::State& state, L& learner) {
   int trial = 0;
   for (auto _ : state) {
     const auto x0 = learner.task().initial_state(learner.rng());
-    const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kLearn, trial++);
+    const rrl::TrialResult r = learner.run_trial(x0, {rrl::Mode::kLearn, trial++});
     benchmark::DoNotOptimize(r);
     steps += static_cast<double>(std::lround(r.duration / dt));
   }
@@ -334,7 +334,7 @@ void BM_PendulumRun(benchmark::State& state, int trials) {
     auto learner = rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings, 1);
     for (int t = 0; t < trials; ++t) {
       const auto x0 = learner.task().initial_state(learner.rng());
-      const rrl::TrialResult r = learner.run_trial(x0, rrl::Mode::kLearn, t);
+      const rrl::TrialResult r = learner.run_trial(x0, {rrl::Mode::kLearn, t});
       steps += static_cast<double>(std::lround(r.duration / settings.dt));
       if (t == trials - 1) up += r.t_up;
     }

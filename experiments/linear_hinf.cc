@@ -89,7 +89,7 @@ std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int tr
   csv += csv_row(0, snapshot(learner, task), model);
   for (int t = 0; t < trials; ++t) {
     if (rrl::cli::stop_requested().load()) return "";
-    learner.run_trial(task.initial_state(learner.rng()), rrl::Mode::kLearn, t);
+    learner.run_trial(task.initial_state(learner.rng()), {rrl::Mode::kLearn, t});
     const Snapshot s = snapshot(learner, task);
     if ((t + 1) % every == 0 || t + 1 == trials) csv += csv_row(t + 1, s, model);
     if (t >= first_averaged) {

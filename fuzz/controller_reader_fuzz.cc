@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto& task = learner->task();
   task.trial_duration = 0.2;
   try {
-    learner->run_trial(task.start_at(task.test_angle), rrl::Mode::kGreedy);
+    learner->run_trial(task.start_at(task.test_angle), {rrl::Mode::kGreedy});
   } catch (const rrl::DivergenceError&) {
     // A valid file may hold a controller that blows the plant up (huge weights): the documented
     // outcome of a run (evaluate exits with code 3), not a reader bug.

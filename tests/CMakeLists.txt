@@ -19,6 +19,7 @@ add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/install_consumer)
 rrl_add_test(learner_test)
+rrl_add_test(step_api_test)
 rrl_add_test(trace_test)
 rrl_add_test(allocation_test)
 

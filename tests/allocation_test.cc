@@ -30,11 +30,11 @@ namespace {
 // Allocations made by `trials` learning trials and one greedy trial after a warm-up trial.
 template <class Learner, class Task>
 long AllocationsInTrials(Learner& learner, const Task& task, int trials) {
-  learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, 0);
+  learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, 0});
   const long before = allocations.load();
   for (int t = 1; t <= trials; ++t)
-    learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
-  learner.run_trial(task.initial_state(learner.rng()), Mode::kGreedy, 0);
+    learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t});
+  learner.run_trial(task.initial_state(learner.rng()), {Mode::kGreedy, 0});
   return allocations.load() - before;
 }
 

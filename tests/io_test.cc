@@ -133,7 +133,7 @@ TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
   loaded.task().trial_duration = 0.2;
   try {
     const TrialResult r =
-        loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), Mode::kGreedy);
+        loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), {Mode::kGreedy});
     EXPECT_TRUE(r.failed);
   } catch (const DivergenceError&) {
   }

@@ -21,7 +21,7 @@ constexpr double kGainAgreement = 1e-12;
 double MeanAbsTd(LinearLearner& learner, const LinearBalance& task, int trials) {
   double s = 0.0;
   for (int t = 0; t < trials; ++t)
-    s += learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t).mean_abs_td;
+    s += learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t}).mean_abs_td;
   return s / trials;
 }
 
@@ -269,9 +269,9 @@ TEST(Learner, RejectsTrialsTooLongToCount) {
   s.input_gain = InputGain::kExact;
   auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
   learner.task().trial_duration = 1e12;
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), Mode::kGreedy), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {Mode::kGreedy}), std::invalid_argument);
   learner.task().trial_duration = std::nan("");
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), Mode::kGreedy), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {Mode::kGreedy}), std::invalid_argument);
 }
 
 TEST(Learner, StateBeyondTheBoundIsDivergence) {
@@ -283,9 +283,9 @@ TEST(Learner, StateBeyondTheBoundIsDivergence) {
   s.input_gain = InputGain::kExact;
   s.state_bound = 1.0;
   auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), Mode::kLearn), DivergenceError);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), Mode::kGreedy), std::invalid_argument);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), Mode::kGreedy),
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), {Mode::kLearn}), DivergenceError);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), {Mode::kGreedy}), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), {Mode::kGreedy}),
                std::invalid_argument);
 }
 
@@ -300,7 +300,7 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
   auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
   try {
     for (int t = 0; t < 20; ++t)
-      learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, t);
+      learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t});
     FAIL() << "no divergence detected";
   } catch (const DivergenceError& e) {
     const std::string what = e.what();

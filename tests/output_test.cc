@@ -188,7 +188,7 @@ void ExpectEstimateMatchesHeap(const LearnerSettings& settings) {
   typename Recipe::Problem task;
   const auto before = ::mallinfo2();
   auto learner = make_ngnet_learner(task, Recipe::architecture(), settings, 1);
-  learner.run_trial(task.initial_state(learner.rng()), Mode::kLearn, 0);
+  learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, 0});
   const auto after = ::mallinfo2();
   const double heap = static_cast<double>(after.uordblks + after.hblkhd) -
                       static_cast<double>(before.uordblks + before.hblkhd);

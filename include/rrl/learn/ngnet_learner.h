@@ -121,7 +121,7 @@ void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Tas
     const auto x0 = learner.task().initial_state(learner.rng());
     TrialResult r;
     try {
-      r = learner.run_trial(x0, Mode::kLearn, t);
+      r = learner.run_trial(x0, {Mode::kLearn, t});
     } catch (const DivergenceError& e) {
       out->divergence = e.what();
       return;
@@ -146,7 +146,10 @@ GreedyTrial run_greedy_trial(Learner& learner, const typename Learner::State& x0
                              double stop_after_t_up = std::numeric_limits<double>::infinity()) {
   GreedyTrial g;
   try {
-    g.trial = learner.run_trial(x0, Mode::kGreedy, 0, observer, stop_after_t_up);
+    TrialOptions options;
+    options.mode = Mode::kGreedy;
+    options.stop_after_t_up = stop_after_t_up;
+    g.trial = learner.run_trial(x0, options, observer);
   } catch (const DivergenceError& e) {
     g.trial = TrialResult{};
     g.trial.failed = true;

@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// The TD critic (3.7-3.10): a linear-in-parameters approximator of V, its eligibility trace and
+/// the features of the current and the next state. Over the transition x_k → x_{k+1} with
+/// augmented reward q_k (Euler steps of the learning dynamics, docs/PAPER_NOTES.md#td-discretisation):
+///   δ_k = q_k - V(x_{k+1})/τ + (V(x_{k+1}) - V(x_k))/Δt          (3.7)
+///   e ← (1 - Δt/κ) e + Δt ∂V(x_k)/∂v                              (3.10)
+///   v ← v + Δt η δ_k e                                              (3.9)
+/// Both values in δ_k use the current weights; the lazy trace (trace.h) makes a step cost
+/// O(active features).
+
+#include <utility>
+
+#include "rrl/approx/features.h"
+#include "rrl/learn/trace.h"
+
+namespace rrl {
+
+template <class Approx, int n>
+class TdCritic {
+ public:
+  /// `eta` and `tau` are η and τ; the trace decays by 1 - Δt/κ per step of Δt.
+  TdCritic(Approx approx, double dt, double kappa, double eta, double tau)
+      : approx_(std::move(approx)),
+        trace_(approx_.size(), 1.0 - dt / kappa, dt),
+        step_scale_(dt * eta),
+        tau_(tau) {
+    phi_ = approx_.make_features();
+    phi_next_ = approx_.make_features();
+    // ∂V/∂x is read only through value_at (weighted_sums), so the approximator may store ∂φ/∂x
+    // factored: the same numbers, a fraction of the memory traffic.
+    phi_.factored_gradient = phi_next_.factored_gradient = true;
+  }
+
+  const Approx& approximator() const { return approx_; }
+  Approx& approximator() { return approx_; }
+  /// The features of the current state (an actor on the critic's grid reads them).
+  const Features& features() const { return phi_; }
+
+  /// Start of a trial at x: a zero trace and the features of x (with ∂φ/∂x if `gradient`).
+  void begin(const double* x, bool gradient) {
+    trace_.reset();
+    approx_.features(x, &phi_, gradient);
+  }
+  /// Moves to state x without learning (a greedy trial's step).
+  void move_to(const double* x, bool gradient) { approx_.features(x, &phi_, gradient); }
+
+  /// V at the current state with the weights as updated so far in this trial, and ∂V/∂x into
+  /// `grad` unless it is null. One pass: each effective weight is read once for both.
+  double value_at(double* grad) const {
+    if (!grad) return value_of(phi_);
+    const double* folded = approx_.weights().data();
+    return weighted_sums<n>(
+        phi_, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
+  }
+  /// V(x_{k+1}) with the current weights; keeps its features for advance().
+  double next_value(const double* next, bool gradient) {
+    approx_.features(next, &phi_next_, gradient);
+    return value_of(phi_next_);
+  }
+  /// (3.9, 3.10) with the TD error δ of the transition from the current state.
+  void learn(double td) { trace_.step(phi_, step_scale_ * td, approx_.weights()); }
+  /// The next state becomes the current one.
+  void advance() { std::swap(phi_, phi_next_); }
+  /// The terminal phase after a failure: `steps` updates at the frozen state with reward
+  /// `reward` and V̇ = 0, δ = reward - V/τ.
+  void learn_terminal(double reward, int steps) {
+    for (int t = 0; t < steps; ++t) learn(reward - value_of(phi_) / tau_);
+  }
+  /// Writes every pending update into the weights (trace.h); true if they are all finite.
+  bool fold() {
+    trace_.fold(approx_.weights());
+    return approx_.weights().allFinite();
+  }
+
+  /// V(x) and ∂V/∂x outside a trial (the weights are folded then), in the current-state buffer.
+  double value(const double* x) {
+    approx_.features(x, &phi_, false);
+    return approx_.value(phi_);
+  }
+  double value_and_gradient(const double* x, double* grad) {
+    approx_.features(x, &phi_);
+    return value_at(grad);
+  }
+
+  /// The heap memory of the trace [bytes]: two values per weight.
+  double trace_bytes() const { return 2.0 * sizeof(double) * approx_.size(); }
+
+ private:
+  // V with the weights as updated so far in this trial (rows = 1: contiguous).
+  double value_of(const Features& f) const {
+    return trace_.dot(approx_.weights().data(), f, f.b.data(), 1);
+  }
+
+  Approx approx_;
+  LazyTdTrace trace_;
+  Features phi_, phi_next_;
+  double step_scale_;  // Δt η
+  double tau_;
+};
+
+}  // namespace rrl

@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// The value-gradient policies (3.18-3.21, 4.8-4.11, D.5, D.6): greedy in V through the input
+/// gain ∂f/∂u, which comes from the learned dynamics model (D.9) or the exact plant,
+///   u = s_u(∂f/∂u' ∂V/∂x' + n_u),   w = s_w(-∂f/∂w' ∂V/∂x' + n_w)   (robust scheme)
+/// with s = S'⁻¹ (Ω'⁻¹) of the problem's costs, and its standard counterpart (w = 0).
+
+#include <Eigen/Core>
+
+#include "rrl/learn/actor_disturber.h"
+#include "rrl/learn/settings.h"
+#include "rrl/plant/jacobian.h"
+
+namespace rrl {
+
+template <class Task>
+class ValueGradientPolicy {
+ public:
+  using Plant = typename Task::Plant;
+  static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
+  using State = StateOf<Plant>;
+  using Control = ControlOf<Plant>;
+  using Disturbance = DisturbanceOf<Plant>;
+
+  explicit ValueGradientPolicy(const LearnerSettings& s) : s_(s) {}
+
+  /// The action at x with value gradient dv = ∂V/∂x and noise nu, nw; `robust`: whether the
+  /// disturbance acts. `model`: the learned model when it is the input-gain source, else null
+  /// (the problem's plant gives ∂f/∂u). Keeps the plant's gains at x and the greedy actions.
+  template <class Model>
+  void act(const Task& task, const State& x, const double* dv_data, bool robust,
+           const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw,
+           Model* model, Control* u, Disturbance* w) {
+    gains_ = plant_jacobians(task.plant, x, Control::Zero(), Disturbance::Zero());
+    const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(dv_data);
+    const Eigen::Matrix<double, n, m> gu = model ? model->input_gain_from_features(x) : gains_.dfdu;
+    for (int i = 0; i < m; ++i) u_greedy_[i] = task.control_cost[i].greedy(gu.col(i).dot(dv));
+    for (int j = 0; j < l; ++j)
+      w_greedy_[j] = robust ? task.disturbance_cost[j].greedy(-gains_.dfdw.col(j).dot(dv)) : 0.0;
+    for (int i = 0; i < m; ++i)  // (3.18, 3.20, D.5)
+      (*u)[i] = task.control_cost[i].admissible(
+          with_noise(s_.noise, gu.col(i).dot(dv), nu[i], task.control_cost[i].curvature(),
+                     [&](double z) { return task.control_cost[i].greedy(z); }));
+    for (int j = 0; j < l; ++j)  // (3.19, 3.21, D.6)
+      (*w)[j] = robust ? task.disturbance_cost[j].admissible(with_noise(
+                             s_.noise, -gains_.dfdw.col(j).dot(dv), nw[j],
+                             task.disturbance_cost[j].curvature(),
+                             [&](double z) { return task.disturbance_cost[j].greedy(z); }))
+                       : 0.0;
+  }
+
+  /// The plant's gains at the state of the last act() (∂f/∂w for the model's target).
+  const PlantJacobians<Plant>& gains() const { return gains_; }
+  /// The actions of the last act() without their noise.
+  const Control& greedy_control() const { return u_greedy_; }
+  const Disturbance& greedy_disturbance() const { return w_greedy_; }
+
+ private:
+  LearnerSettings s_;
+  PlantJacobians<Plant> gains_;
+  Control u_greedy_ = Control::Zero();
+  Disturbance w_greedy_ = Disturbance::Zero();
+};
+
+}  // namespace rrl
