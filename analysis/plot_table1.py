@@ -15,129 +15,23 @@ targets: do the means fall as γ grows, ratio of the γ = 0.25 and γ = ∞ mean
 other failure; the PNG is written atomically.
 """
 
-import argparse
-import json
-import math
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pendulum_common as pc  # noqa: E402
+from rrl_analysis import cli, tasks
+from rrl_analysis.files import save_figure, write_json
+from rrl_analysis.table1 import GAMMAS, LABELS as GAMMA_LABELS, read, stats
 
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-PROGRAM = "plot_table1.py"
-GAMMAS = ("0.25", "0.5", "1.0", "inf")          # the paper's columns, keys of "paper"
-GAMMA_LABELS = {"0.25": "0.25", "0.5": "0.5", "1.0": "1.0", "inf": "∞"}
-# The mass range robustness_search --search table1 searches: [m, 10 m] with the training m = 1 kg
-# (experiments/robustness_search.cc); a value at the top end is a lower bound only.
-SEARCH_UPPER = 10.0
 
 
-def gamma_key(g):
-    """The paper key of a row's gamma: 0.25 -> '0.25', 1.0 -> '1.0', 'inf' -> 'inf'."""
-    if isinstance(g, str):
-        if g.strip().lower() in ("inf", "infinity", "∞"):
-            return "inf"
-        g = float(g)
-    if isinstance(g, (int, float)) and not isinstance(g, bool):
-        if math.isinf(g):
-            return "inf"
-        for k in GAMMAS[:-1]:
-            if abs(float(k) - g) < 1e-9:
-                return k
-        return repr(float(g))
-    raise ValueError(f"gamma {g!r}")
-
-
-def _num(x, what, path):
-    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-        raise pc.InputError(f"{path}: {what} is not a finite number ({x!r})")
-    return float(x)
-
-
-def read_table1(folder):
-    """table1.json of `folder`, checked; rows as dicts keyed by the paper's γ keys."""
-    path = os.path.join(folder, "table1.json")
-    try:
-        with open(path, encoding="utf-8") as f:
-            data = json.load(f)
-    except FileNotFoundError:
-        raise pc.InputError(f"{path} not found (run robustness_search --search table1 --result "
-                            f"{path})")
-    except (OSError, ValueError) as e:
-        raise pc.InputError(f"cannot read {path}: {e}")
-    if not isinstance(data, dict) or data.get("search") != "table1":
-        raise pc.InputError(f"{path}: not the output of --search table1")
-    for key in ("trials", "controllers", "seed", "rows"):
-        if key not in data:
-            raise pc.InputError(f"{path}: missing {key}")
-    rows = {}
-    for i, r in enumerate(data["rows"]):
-        try:
-            k = gamma_key(r["gamma"])
-            per = [{"seed": c["seed"], "max_m": _num(c["max_m"], f"rows.{i} max_m", path),
-                    "evaluations": int(c["evaluations"])} for c in r["controllers"]]
-            rows[k] = {"gamma": k, "scheme": r.get("scheme"),
-                       "mean": _num(r["mean_max_m"], f"rows.{i}.mean_max_m", path),
-                       "std": _num(r["std_max_m"], f"rows.{i}.std_max_m", path),
-                       "controllers": per}
-        except (KeyError, TypeError, ValueError) as e:
-            raise pc.InputError(f"{path}: malformed rows.{i} ({type(e).__name__}: {e})")
-        if not per:
-            raise pc.InputError(f"{path}: rows.{i} has no controllers")
-    missing = [GAMMA_LABELS[k] for k in GAMMAS if k not in rows]
-    if missing:
-        raise pc.InputError(f"{path}: no row for γ = {', '.join(missing)}")
-    data["by_gamma"] = rows
-    data["path"] = path
-    return data
-
-
-def table1_stats(data):
-    """The numbers that reproduce.py reports (also drawn): per γ and the two targets."""
-    rows, paper = data["by_gamma"], data.get("paper") or {}
-    per_gamma = {}
-    for k in GAMMAS:
-        per = rows[k]["controllers"]
-        m = [c["max_m"] for c in per]
-        up = [x for x in m if x > 0]
-        per_gamma[k] = {
-            "label": GAMMA_LABELS[k], "scheme": rows[k]["scheme"], "paper": paper.get(k),
-            "mean": rows[k]["mean"], "std": rows[k]["std"], "controllers": len(m),
-            "seeds": [c["seed"] for c in per], "max_m": m,
-            "failed_nominal": len(m) - len(up),
-            "at_upper_end": sum(1 for x in m if x >= SEARCH_UPPER - 1e-6),
-            "mean_of_successful": sum(up) / len(up) if up else None,
-            "min": min(m), "max": max(m),
-            "evaluations_mean": sum(c["evaluations"] for c in per) / len(per),
-            "evaluations": [c["evaluations"] for c in per],
-        }
-    pairs = []
-    for a, b in zip(GAMMAS, GAMMAS[1:]):
-        ma, mb = per_gamma[a]["mean"], per_gamma[b]["mean"]
-        pairs.append({"from": GAMMA_LABELS[a], "to": GAMMA_LABELS[b], "mean_from": ma,
-                      "mean_to": mb, "falls": mb < ma})
-    inf_mean = per_gamma["inf"]["mean"]
-    ratio = per_gamma["0.25"]["mean"] / inf_mean if inf_mean > 0 else None
-    p_ratio = (paper["0.25"] / paper["inf"]
-               if isinstance(paper.get("0.25"), (int, float)) and paper.get("inf") else None)
-    return {"file": os.path.abspath(data["path"]), "trials": data["trials"],
-            "controllers": data["controllers"], "seed": data["seed"], "xtol": data.get("xtol"),
-            "theta0": data.get("theta0"), "mu": data.get("mu"), "gammas": per_gamma,
-            "checks": {"adjacent_pairs": pairs,
-                       "means_fall": all(p["falls"] for p in pairs),
-                       "ratio_025_inf": ratio, "ratio_target": 1.5,
-                       "ratio_met": ratio is not None and ratio >= 1.5,
-                       "paper_ratio_025_inf": p_ratio}}
-
-
-def draw(data, png):
+def draw(data):
     rows = data["by_gamma"]
     paper = data.get("paper") or {}
     fig, ax = plt.subplots(figsize=(7.6, 5.0), constrained_layout=True)
@@ -166,9 +60,9 @@ def draw(data, png):
         fails = int((~ok).sum())
         labels.append(f"γ = {GAMMA_LABELS[k]}\n{text}\n{n - fails}/{n} with max m > 0")
         bottom = min(bottom, rows[k]["mean"] - rows[k]["std"])
-    if top >= SEARCH_UPPER - 1e-6:
-        ax.axhline(SEARCH_UPPER, color="tab:red", ls="--", lw=1)
-        ax.text(-0.55, SEARCH_UPPER, "upper end of the search (10 kg)", ha="left", va="bottom",
+    if top >= tasks.TABLE1_SEARCH_UPPER - 1e-6:
+        ax.axhline(tasks.TABLE1_SEARCH_UPPER, color="tab:red", ls="--", lw=1)
+        ax.text(-0.55, tasks.TABLE1_SEARCH_UPPER, "upper end of the search (10 kg)", ha="left", va="bottom",
                 fontsize=8, color="tab:red")
     ax.axhline(1.0, color="0.6", ls=":", lw=1)
     ax.text(-0.55, 1.0, "training mass 1 kg", ha="left", va="bottom", fontsize=8,
@@ -187,26 +81,17 @@ def draw(data, png):
                  f"(seeds {data['seed']}..{data['seed'] + data['controllers'] - 1}), "
                  f"{data['trials']} learning trials each", fontsize=10.5)
     ax.legend(loc="upper center", ncol=2, fontsize=8.5, framealpha=0.9)
-    pc.save_png(fig, png)
-    plt.close(fig)
+    return fig
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="Draw Table 1 (max m per γ).")
-    parser.add_argument("folder", metavar="DIR", help="folder with table1.json")
-    parser.add_argument("--png", metavar="PATH", help="output PNG (default: DIR/table1.png)")
-    args = parser.parse_args(argv)
-
-    def body():
-        data = read_table1(args.folder)
-        png = args.png or os.path.join(args.folder, "table1.png")
-        pc.check_png_folder(png)
-        draw(data, png)
-        pc.write_json(os.path.splitext(png)[0] + "_stats.json", table1_stats(data))
-        print(png)
-        return 0
-
-    return pc.run_main(PROGRAM, body)
+@cli.script(__file__, __doc__, [("folder", dict(metavar="DIR", help="folder with table1.json"))],
+            png="DIR/table1.png")
+def main(args):
+    png = cli.output_png(args.png, os.path.join(args.folder, "table1.png"))
+    data = read(args.folder)
+    save_figure(draw(data), png)
+    write_json(cli.stem(png) + "_stats.json", stats(data))
+    return png
 
 
 if __name__ == "__main__":

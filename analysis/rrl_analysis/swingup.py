@@ -1,23 +1,17 @@
-"""Shared helpers of the swing-up figures (Figs. 4-9 of Morimoto & Doya, 2005).
+"""Readers and statistics of the swing-up runs (Figs. 4-9 of Morimoto & Doya, 2005).
 
-Reads the output folders of build/bin/pendulum_swingup and cartpole_swingup (summary.json, learning_curves.csv,
-surface.csv), computes the statistics that the plot scripts draw and that reproduce.py reports,
-and writes files atomically. Standard library and numpy only (matplotlib is imported by the
-plot scripts themselves).
-
-Every reader raises InputError (exit status 2 of the plot scripts) for a missing or malformed
-input; `run_main` turns it into a one-line message without a traceback.
+Reads the output folders of build/bin/pendulum_swingup and cartpole_swingup (summary.json,
+learning_curves.csv, surface.csv, controller-<k>.json) and computes the statistics that the plot
+scripts draw and write and that reproduce.py reports. Every reader raises InputError for a
+missing or malformed input.
 """
 
-import csv
-import json
 import math
 import os
-import subprocess
-import sys
-import tempfile
 
 import numpy as np
+
+from .files import InputError, is_number, load_object, read_csv
 
 # The four learning schemes in the order of the panels of the paper's Fig. 4.
 SCHEMES = ("adc", "ac", "vg-robust", "vg-standard")
@@ -27,12 +21,16 @@ SCHEME_TITLES = {
     "vg-robust": "value-gradient robust policy",
     "vg-standard": "value-gradient standard policy",
 }
-ROBUST_OF = {"ac": "adc", "vg-standard": "vg-robust"}  # standard scheme -> its robust version
+# In the report's sentences.
+SCHEME_NAMES = {"adc": "actor-disturber-critic", "ac": "actor-critic",
+                "vg-robust": "value-gradient robust", "vg-standard": "value-gradient standard"}
+PAIR_SCHEMES = ("vg-robust", "vg-standard")  # robust and standard value-gradient (Figs. 5, 7-9)
+PAIR_NAMES = {"vg-robust": "robust", "vg-standard": "standard"}
+PAIR_COLORS = {"vg-robust": "C0", "vg-standard": "C1"}
 
 # Fig. 4 smoothing and the "learned" threshold of the report.
 SMOOTH_WINDOW = 20       # trials of the trailing moving average
 UP_THRESHOLD = 10.0      # s: the trial at which the (smoothed) mean curve first exceeds this
-T_UP_MAX = 20.0          # s: trial length
 
 # Regions of the state space used for the statistics of Figs. 5 and 6 (θ wrapped to [-π, π]).
 UPRIGHT_THETA = math.pi / 4       # |θ| <= π/4 (the t_up region)
@@ -40,157 +38,16 @@ BOTTOM_THETA = 3 * math.pi / 4    # |θ| >= 3π/4
 SLOW_THETA_DOT = math.pi / 2      # |θ̇| <= π/2 rad/s in both regions
 
 
-class InputError(Exception):
-    """A missing or malformed input file or folder (exit status 2)."""
-
-
-# --------------------------------------------------------------------------------------------
-# files
-
-
-def _replace_into(tmp, path):
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)
-    os.replace(tmp, path)
-
-
-def write_text(path, text):
-    """Write `text` to `path` through a temporary file in the same folder, then os.replace."""
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
-                               dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
-        _replace_into(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
-def write_json(path, obj):
-    write_text(path, json.dumps(obj, indent=1, sort_keys=True, allow_nan=False) + "\n")
-
-
-def save_png(fig, png, dpi=120):
-    """Save a matplotlib figure as PNG through a temporary file next to `png`."""
-    folder = os.path.dirname(os.path.abspath(png))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(png) + ".", suffix=".tmp",
-                               dir=folder)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=dpi)
-        _replace_into(tmp, png)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
-def check_png_folder(png):
-    folder = os.path.dirname(os.path.abspath(png))
-    if not os.path.isdir(folder):
-        raise InputError(f"folder of the output {png} does not exist")
-
-
-def run_main(program, body):
-    """Run body() -> exit status; InputError -> status 2, ToolError and anything else -> status 1,
-    one line."""
-    try:
-        return body()
-    except InputError as e:
-        print(f"{program}: error: {e}", file=sys.stderr)
-        return 2
-    except ToolError as e:
-        print(f"{program}: error: {e}", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print(f"{program}: interrupted", file=sys.stderr)
-        return 130
-    except Exception as e:  # still one line, no traceback
-        print(f"{program}: error: {type(e).__name__}: {e}", file=sys.stderr)
-        return 1
-
-
-class ToolError(Exception):
-    """A program the script runs failed (exit status 1)."""
-
-
-def run_evaluate(evaluate, controller, params, options=(), trace=None):
-    """Run build/bin/evaluate on `controller` with --set NAME=VALUE for each of `params` and the
-    extra `options`; with `trace`, --trace is written atomically to that path. Returns the JSON
-    result line, with "command" added."""
-    tmp = None
-    argv = [evaluate, "--controller", controller] + list(options)
-    for name, value in params.items():
-        argv += ["--set", f"{name}={value!r}"]
-    if trace:
-        folder = os.path.dirname(os.path.abspath(trace))
-        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(trace) + ".", suffix=".tmp",
-                                   dir=folder)
-        os.close(fd)
-        argv += ["--trace", tmp]
-    try:
-        try:
-            proc = subprocess.run(argv, capture_output=True, text=True, errors="replace")
-        except OSError as e:
-            raise ToolError(f"cannot run {evaluate}: {e}")
-        if proc.returncode != 0:
-            last = (proc.stderr.strip() or proc.stdout.strip()).splitlines()
-            raise ToolError(f"'{' '.join(argv)}' failed with exit code {proc.returncode}"
-                            + (f": {last[-1]}" if last else ""))
-        try:
-            result = json.loads(proc.stdout.strip().splitlines()[-1])
-            result["t_up"]
-        except (ValueError, IndexError, KeyError, TypeError):
-            raise ToolError(f"'{' '.join(argv)}' printed no JSON result line with t_up")
-        if tmp:
-            _replace_into(tmp, trace)
-            tmp = None
-    finally:
-        if tmp and os.path.exists(tmp):
-            os.unlink(tmp)
-    result["command"] = " ".join(argv[:-2] + ["--trace", trace] if trace else argv)
-    return result
-
-
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-PAIR_SCHEMES = ("vg-robust", "vg-standard")  # robust and standard value-gradient (Figs. 5, 7-9)
-
-
-def add_pair_arguments(parser, program):
-    """ROBUST_DIR, STANDARD_DIR (output folders of `program`) and --evaluate."""
-    parser.add_argument("robust", metavar="ROBUST_DIR", help=f"{program} folder, vg-robust")
-    parser.add_argument("standard", metavar="STANDARD_DIR", help=f"{program} folder, vg-standard")
-    parser.add_argument("--evaluate", metavar="PATH",
-                        default=os.path.join(REPO, "build", "bin", "evaluate"),
-                        help="the evaluate program (default: build/bin/evaluate of this repository)")
-
-
 def read_pair(robust, standard, task=None):
     """{scheme: (summary, controller_files)} of a vg-robust and a vg-standard folder, each checked
     for its scheme and, when given, its task."""
     out = {}
     for scheme, d in zip(PAIR_SCHEMES, (robust, standard)):
-        s = read_summary(d)
-        if s["scheme"] != scheme:
-            raise InputError(f"{d} holds scheme {s['scheme']}, expected {scheme}")
+        s = read_summary(d, scheme)
         if task is not None and s.get("task") != task:
             raise InputError(f"{d} holds task {s.get('task')}, not {task}")
         out[scheme] = (s, controller_files(d, s))
     return out
-
-
-def check_evaluate(path):
-    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
-        raise InputError(f"evaluate program {path} not found "
-                         "(build: cmake --build build --target evaluate)")
 
 
 def controller_files(folder, summary):
@@ -208,35 +65,26 @@ def controller_files(folder, summary):
 # readers
 
 
-def _is_num(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-
-
-def read_summary(folder):
-    """summary.json of a pendulum_swingup or cartpole_swingup folder, checked for the keys the figures use."""
+def read_summary(folder, scheme=None):
+    """summary.json of a pendulum_swingup or cartpole_swingup folder, checked for the keys the
+    figures use (and, when given, for its scheme)."""
     if not os.path.isdir(folder):
         raise InputError(f"no such folder {folder}")
     path = os.path.join(folder, "summary.json")
-    if not os.path.isfile(path):
-        raise InputError(f"missing file {path}")
-    try:
-        with open(path, encoding="utf-8") as f:
-            s = json.load(f)
-    except (OSError, UnicodeDecodeError, ValueError) as e:
-        raise InputError(f"cannot parse {path}: {e}")
-    if not isinstance(s, dict):
-        raise InputError(f"{path} is not a JSON object")
+    s = load_object(path)
     for key in ("scheme", "trials", "controllers", "seed", "per_controller"):
         if key not in s:
             raise InputError(f"{path}: missing key {key}")
     if s["scheme"] not in SCHEMES:
         raise InputError(f"{path}: unknown scheme {s['scheme']!r}")
+    if scheme is not None and s["scheme"] != scheme:
+        raise InputError(f"{folder} holds scheme {s['scheme']}, expected {scheme}")
     per = s["per_controller"]
     if not isinstance(per, list) or not per:
         raise InputError(f"{path}: per_controller is not a non-empty list")
     for k, c in enumerate(per):
-        if not isinstance(c, dict) or not _is_num(c.get("seed")) or \
-                not isinstance(c.get("t_up"), list) or not all(map(_is_num, c["t_up"])):
+        if not isinstance(c, dict) or not is_number(c.get("seed")) or \
+                not isinstance(c.get("t_up"), list) or not all(map(is_number, c["t_up"])):
             raise InputError(f"{path}: per_controller[{k}] lacks a seed or a list of numbers t_up")
     s["_path"] = path
     return s
@@ -246,7 +94,7 @@ def gamma_text(summary):
     g = summary.get("gamma")
     if g in ("inf", None) or (isinstance(g, float) and math.isinf(g)):
         return "∞"
-    return f"{g:g}" if _is_num(g) else str(g)
+    return f"{g:g}" if is_number(g) else str(g)
 
 
 def seeds_text(summary):
@@ -257,37 +105,10 @@ def seeds_text(summary):
     return ("seed " if len(seeds) == 1 else "seeds ") + ", ".join(map(str, seeds))
 
 
-def _read_csv(path, required):
-    """Return (header, float array rows × columns) of a numeric CSV with `required` columns."""
-    if not os.path.isfile(path):
-        raise InputError(f"missing file {path}")
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
-    except (OSError, UnicodeDecodeError, csv.Error) as e:
-        raise InputError(f"cannot read {path}: {e}")
-    if len(rows) < 2:
-        raise InputError(f"{path} has no data rows")
-    header = [h.strip() for h in rows[0]]
-    missing = [c for c in required if c not in header]
-    if missing:
-        raise InputError(f"{path} lacks column(s) {', '.join(missing)}")
-    data = np.empty((len(rows) - 1, len(header)))
-    for i, row in enumerate(rows[1:]):
-        if len(row) != len(header):
-            raise InputError(f"{path}:{i + 2}: {len(row)} fields, header has {len(header)}")
-        for j, cell in enumerate(row):
-            try:
-                data[i, j] = float(cell) if cell.strip() else math.nan
-            except ValueError:
-                raise InputError(f"{path}:{i + 2}: not a number: {cell!r}")
-    return header, data
-
-
 def read_learning_curves(folder):
     """(trials [N], t_up [N × K]) from learning_curves.csv (columns trial, c0..c{K-1}, mean)."""
     path = os.path.join(folder, "learning_curves.csv")
-    header, data = _read_csv(path, ["trial", "c0"])
+    header, data = read_csv(path, ["trial", "c0"])
     cols = [j for j, h in enumerate(header) if h.startswith("c") and h[1:].isdigit()]
     trials, t_up = data[:, header.index("trial")], data[:, cols]
     if not np.all(np.isfinite(trials)) or np.any(np.diff(trials) <= 0):
@@ -301,7 +122,7 @@ def read_surface(folder):
     """surface.csv on its grid: dict theta [nθ], theta_dot [nθ̇], V/u/w [nθ̇ × nθ]."""
     path = os.path.join(folder, "surface.csv")
     names = ["theta", "theta_dot", "V", "u", "w"]
-    header, data = _read_csv(path, names)
+    header, data = read_csv(path, names)
     col = {n: data[:, header.index(n)] for n in names}
     theta = np.unique(col["theta"])
     theta_dot = np.unique(col["theta_dot"])
@@ -435,3 +256,9 @@ def policy_stats(surface):
 def region_text():
     return ("near upright: |θ| ≤ π/4, |θ̇| ≤ π/2; near the bottom: |θ| ≥ 3π/4, |θ̇| ≤ π/2 "
             "(θ wrapped)")
+
+
+def surface_facts(summary, folder):
+    """What the statistics of a surface.csv (Figs. 5, 6) are of: controller 0 of the run."""
+    return {"folder": os.path.abspath(folder), "gamma": gamma_text(summary), "controller": 0,
+            "seed": summary["per_controller"][0]["seed"], "trials": summary["trials"]}

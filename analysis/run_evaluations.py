@@ -1,0 +1,62 @@
+#!/usr/bin/python3
+"""Run the evaluate runs that plot_fig7.py, plot_fig8.py or plot_fig9.py read.
+
+    run_evaluations.py fig7|fig8|fig9 ARGUMENTS OF THE PLOT SCRIPT [--jobs J]
+
+reproduce.py runs them itself; this is for folders of your own (e.g. a cartpole_swingup run by
+hand, or Fig. 8 with another --seed). It takes the plot script's arguments (the same folders,
+--evaluate, --png, and for Fig. 8 --masses, --tests, --seed, for Fig. 9 --tests, --seed), makes
+the same command lines the plot script reads the results of, and runs them from the current
+folder, J at once (default: all cores), the output of all in <stem>_runs.log next to the PNG.
+Then run the plot script with the same arguments.
+
+Exit status: 0 success, 2 missing or malformed input, 1 a run failed.
+"""
+
+import argparse
+import os
+import sys
+
+import plot_fig7
+import plot_fig8
+import plot_fig9
+from rrl_analysis import cli, evaluations
+from rrl_analysis.runner import Failure, run_batch
+
+PROGRAM = "run_evaluations.py"
+FIGURES = {"fig7": plot_fig7, "fig8": plot_fig8, "fig9": plot_fig9}
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] not in FIGURES:
+        print(f"usage: {PROGRAM} fig7|fig8|fig9 ARGUMENTS OF THE PLOT SCRIPT [--jobs J]",
+              file=sys.stderr)
+        return 2
+    module = FIGURES[argv[0]]
+    parser = argparse.ArgumentParser(prog=f"{PROGRAM} {argv[0]}",
+                                     description=f"Run the evaluate runs of plot_{argv[0]}.py.")
+    module.arguments(parser)
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="evaluate processes at once (default: all cores)")
+    args = parser.parse_args(argv[1:])
+
+    def body():
+        _, runs, png = module.runs(args)
+        runs = runs if isinstance(runs, list) else [r for part in runs for r in part]
+        for folder in evaluations.folders(runs):
+            os.makedirs(folder, exist_ok=True)
+        try:
+            run_batch([r.argv for r in runs], [r.result for r in runs],
+                      cli.stem(png) + "_runs.log", lambda message: print(message, flush=True),
+                      max(1, args.jobs), cwd=os.getcwd())
+        except Failure as e:
+            print(f"{PROGRAM}: error: {e}", file=sys.stderr)
+            return 1
+        return 0
+
+    return cli.run_main(PROGRAM, body)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
