@@ -28,11 +28,17 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(NLopt 2.6 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# CLI11 for rrl_cli (src/cli/), which the programs and examples/own_plant (built by the tests
+# against the installed package) use.
+if(RRL_BUILD_EXPERIMENTS OR RRL_BUILD_TESTS)
+  find_package(CLI11 REQUIRED)
+else()
+  find_package(CLI11 QUIET)
+endif()
 
 add_subdirectory(src)
 
 if(RRL_BUILD_EXPERIMENTS)
-  find_package(CLI11 REQUIRED)
   add_subdirectory(experiments)
 endif()
 
@@ -58,6 +64,10 @@ install(TARGETS rrl EXPORT rrlTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT rrlTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+if(TARGET rrl_cli)  # rrl::cli, found with find_package(rrl CONFIG COMPONENTS cli)
+  install(TARGETS rrl_cli EXPORT rrlCliTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT rrlCliTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+endif()
 configure_package_config_file(cmake/rrlConfig.cmake.in ${CMAKE_BINARY_DIR}/rrlConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake

@@ -36,7 +36,7 @@
 #include "rrl/autodiff.h"
 #include "rrl/learn/learner.h"
 #include "rrl/recipes/linear_case.h"
-#include "rrl/learn/ngnet_learner.h"
+#include "rrl/learn/controllers.h"
 #include "rrl/plant/cart_pole.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/pendulum.h"

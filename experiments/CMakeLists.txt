@@ -1,15 +1,17 @@
 # `cmake --build build --target experiments` builds just these (scripts/reproduce.sh).
 add_custom_target(experiments)
 
+# rrl_add_experiment(NAME [SOURCE...]): the program NAME from NAME.cc and the other sources.
 function(rrl_add_experiment name)
-  add_executable(${name} ${name}.cc)
+  add_executable(${name} ${name}.cc ${ARGN})
   add_dependencies(experiments ${name})
-  target_link_libraries(${name} PRIVATE rrl::rrl CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE rrl::cli)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endfunction()
 
 rrl_add_experiment(linear_hinf)
 rrl_add_experiment(pendulum_swingup)
 rrl_add_experiment(evaluate)
-rrl_add_experiment(robustness_search)
+rrl_add_experiment(robustness_search search_max_param.cc search_min_gamma.cc search_table1.cc
+                   search_common.cc)
 rrl_add_experiment(cartpole_swingup)

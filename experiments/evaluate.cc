@@ -19,19 +19,25 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli.h"
-#include "rrl/io/controller.h"
+#include "recipes.h"
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/format.h"
+#include "rrl/cli/program.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/validators.h"
 #include "rrl/io/output.h"
-#include "rrl/recipes/cart_pole_swing_up.h"
-#include "rrl/recipes/pendulum_swing_up.h"
-#include "swing_up_main.h"
+#include "rrl/learn/controllers.h"
 
 namespace {
+
+using nlohmann::json;
+using rrl::cli::format_double;
 
 struct EvaluateOptions {
   std::string controller;
@@ -47,7 +53,7 @@ struct EvaluateOptions {
 
 // V, ∂V/∂x, u*(x), the closed-loop Jacobian (rows) and its eigenvalues at x, by real part.
 template <class Learner, class State>
-nlohmann::json closed_loop(Learner& learner, const State& x) {
+json closed_loop(Learner& learner, const State& x) {
   const auto jacobian = learner.closed_loop_jacobian(x);
   const auto poles = Eigen::EigenSolver<std::decay_t<decltype(jacobian)>>(jacobian, false);
   std::vector<std::pair<double, double>> eig;
@@ -56,7 +62,7 @@ nlohmann::json closed_loop(Learner& learner, const State& x) {
   std::sort(eig.begin(), eig.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second > b.second;
   });
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+  json re = json::array(), im = json::array();
   for (const auto& e : eig) {
     re.push_back(e.first);
     im.push_back(e.second);
@@ -72,94 +78,114 @@ nlohmann::json closed_loop(Learner& learner, const State& x) {
           {"poles_imag", im}};
 }
 
-template <class Task>
-int evaluate(const nlohmann::json& file, const EvaluateOptions& o) {
-  auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
-  Task& task = learner.task();
-  rrl::cli::apply_sets(learner.environment(), o.set);
-  if (o.duration > 0) {
-    rrl::check_trial_steps(o.duration, learner.settings().dt, "--duration");
-    task.trial_duration = o.duration;
+// --trace: t, the state and u of every step, from the start state (no u there).
+template <class Learner>
+class Trace {
+ public:
+  explicit Trace(const typename Learner::State& x0) {
+    using Plant = typename Learner::Plant;
+    csv_ = "t";
+    for (const char* name : Plant::state_names()) csv_ += std::string(",") + name;
+    for (int i = 0; i < Plant::kControls; ++i) csv_ += ",u" + std::to_string(i);
+    csv_ += "\n0";
+    for (int i = 0; i < x0.size(); ++i) csv_ += "," + format_double(x0[i]);
+    for (int i = 0; i < Plant::kControls; ++i) csv_ += ",";
+    csv_ += "\n";
   }
-  nlohmann::json out = {{"controller", o.controller},
-                        {"task", Task::kName},
-                        {"scheme", rrl::scheme_name(learner.settings().scheme)},
-                        {"parameters", rrl::io::parameters_to_json(learner.environment())},
-                        {"duration", task.trial_duration}};
-  if (o.tests > 0) {
-    std::mt19937_64 rng(o.seed);
-    nlohmann::json theta0s = nlohmann::json::array(), t_ups = nlohmann::json::array();
-    int successes = 0, failures = 0, diverged = 0, done = 0;
-    const double stop_after =
-        o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
-    rrl::cli::install_stop_handlers();
-    for (; done < o.tests && !rrl::cli::stop_requested().load(); ++done) {
-      const auto x0 = task.initial_state(rng);
-      const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, x0, {}, stop_after);
-      successes += r.trial.t_up > task.success_time;
-      failures += r.trial.failed;
-      diverged += !r.divergence.empty();
-      theta0s.push_back(x0[Task::kAngle]);
-      t_ups.push_back(r.trial.t_up);
-    }
-    const bool interrupted = done < o.tests;
-    out["tests"] = o.tests;
-    out["completed"] = done;
-    out["interrupted"] = interrupted;
-    out["diverged"] = diverged;  // trials whose state blew up: failed, not an error
-    out["seed"] = o.seed;
-    out["successes"] = successes;
-    out["success_rate"] = done > 0 ? static_cast<double>(successes) / done : 0.0;
-    out["failures"] = failures;  // trials ended by the task's failure (track end, over-rotation)
-    out["stop_at_success"] = o.stop_at_success;
-    out["theta0"] = theta0s;
-    out["t_up"] = t_ups;
-    rrl::cli::print_result(out.dump() + "\n");
-    if (interrupted)
-      std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", done, o.tests);
-    return interrupted ? rrl::cli::kInterrupted : 0;
-  }
-  const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
-  std::string csv;
-  typename rrl::NGnetLearner<Task>::Observer observer;  // none unless --trace
-  if (!o.trace.empty()) {
-    csv = "t";
-    for (const char* name : Task::Plant::state_names()) csv += std::string(",") + name;
-    for (int i = 0; i < Task::Plant::kControls; ++i) csv += ",u" + std::to_string(i);
-    csv += "\n";
-    auto x0 = task.start_at(theta0);
-    csv += "0";
-    for (int i = 0; i < x0.size(); ++i) csv += "," + rrl::cli::format_double(x0[i]);
-    for (int i = 0; i < Task::Plant::kControls; ++i) csv += ",";
-    csv += "\n";
-    observer = [&](double t, const auto& x, const auto& u, const auto&) {
-      csv += rrl::cli::format_double(t);
-      for (int i = 0; i < x.size(); ++i) csv += "," + rrl::cli::format_double(x[i]);
-      for (int i = 0; i < u.size(); ++i) csv += "," + rrl::cli::format_double(u[i]);
-      csv += "\n";
+  typename Learner::Observer observer() {
+    return [this](double t, const auto& x, const auto& u, const auto&) {
+      csv_ += format_double(t);
+      for (int i = 0; i < x.size(); ++i) csv_ += "," + format_double(x[i]);
+      for (int i = 0; i < u.size(); ++i) csv_ += "," + format_double(u[i]);
+      csv_ += "\n";
     };
   }
-  if (o.linearize) out["closed_loop"] = closed_loop(learner, task.start_at(theta0));
-  const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, task.start_at(theta0), observer);
-  if (!o.trace.empty()) rrl::write_file_atomically(o.trace, csv);
+  const std::string& csv() const { return csv_; }
+
+ private:
+  std::string csv_;
+};
+
+// One greedy trial from rest at --theta0; --trace and --linearize.
+template <class Learner>
+int evaluate_trial(Learner& learner, const EvaluateOptions& o, json out) {
+  const auto& task = learner.task();
+  const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
+  const auto x0 = task.start_at(theta0);
+  Trace<Learner> trace(x0);
+  if (o.linearize) out["closed_loop"] = closed_loop(learner, x0);
+  const rrl::GreedyTrial r = rrl::run_greedy_trial(
+      learner, x0, o.trace.empty() ? typename Learner::Observer() : trace.observer());
+  if (!o.trace.empty()) rrl::write_file_atomically(o.trace, trace.csv());
   out["theta0"] = theta0;
   out["t_up"] = r.trial.t_up;
   out["failed"] = r.trial.failed;
   out["success"] = r.trial.t_up > task.success_time;
-  out["diverged"] = r.divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.divergence);
+  out["diverged"] = r.divergence.empty() ? json(nullptr) : json(r.divergence);
   rrl::cli::print_result(out.dump() + "\n");
   return 0;
 }
 
-}  // namespace
+// --tests N: N greedy trials from the task's random initial states; the success rate.
+template <class Learner>
+int evaluate_tests(Learner& learner, const EvaluateOptions& o, json out) {
+  using Task = std::decay_t<decltype(learner.task())>;
+  const Task& task = learner.task();
+  std::mt19937_64 rng(o.seed);
+  json theta0s = json::array(), t_ups = json::array();
+  int successes = 0, failures = 0, diverged = 0, done = 0;
+  const double stop_after =
+      o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
+  rrl::cli::install_stop_handlers();
+  for (; done < o.tests && !rrl::cli::stop_requested().load(); ++done) {
+    const auto x0 = task.initial_state(rng);
+    const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, x0, {}, stop_after);
+    successes += r.trial.t_up > task.success_time;
+    failures += r.trial.failed;
+    diverged += !r.divergence.empty();
+    theta0s.push_back(x0[Task::kAngle]);
+    t_ups.push_back(r.trial.t_up);
+  }
+  const bool interrupted = done < o.tests;
+  out.update({{"tests", o.tests},
+              {"completed", done},
+              {"interrupted", interrupted},
+              {"diverged", diverged},  // trials whose state blew up: failed, not an error
+              {"seed", o.seed},
+              {"successes", successes},
+              {"success_rate", done > 0 ? static_cast<double>(successes) / done : 0.0},
+              {"failures", failures},  // ended by the task's failure (track end, over-rotation)
+              {"stop_at_success", o.stop_at_success},
+              {"theta0", theta0s},
+              {"t_up", t_ups}});
+  rrl::cli::print_result(out.dump() + "\n");
+  if (interrupted)
+    std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", done, o.tests);
+  return interrupted ? rrl::cli::kInterrupted : 0;
+}
 
-int main(int argc, char** argv) {
-  CLI::App app{"Run a saved controller greedily and report t_up", "evaluate"};
-  EvaluateOptions o;
+template <class Recipe>
+int evaluate(const json& file, const EvaluateOptions& o) {
+  using Task = typename Recipe::Problem;
+  auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
+  rrl::cli::apply_sets(learner.environment(), o.set);
+  if (o.duration > 0) {
+    rrl::check_trial_steps(o.duration, learner.settings().dt, "--duration");
+    learner.task().trial_duration = o.duration;
+  }
+  const json out = {{"controller", o.controller},
+                    {"task", Task::kName},
+                    {"scheme", rrl::scheme_name(learner.settings().scheme)},
+                    {"parameters", rrl::io::parameters_to_json(learner.environment())},
+                    {"duration", learner.task().trial_duration}};
+  return o.tests > 0 ? evaluate_tests(learner, o, out) : evaluate_trial(learner, o, out);
+}
+
+void add_options(CLI::App& app, EvaluateOptions& o) {
   app.add_option("--controller", o.controller, "controller file (controller-<k>.json)")
       ->required()
       ->check(rrl::cli::non_empty());
-  app.add_option("--set", o.set, "plant parameter NAME=VALUE (repeatable)");
+  rrl::cli::add_set_flag(app, o.set);
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
       ->check(rrl::cli::number_in(-100.0, 100.0));
   app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
@@ -180,13 +206,18 @@ int main(int argc, char** argv) {
   app.add_flag("--linearize", o.linearize,
                "also report the greedy closed loop's Jacobian and poles at the start state");
   tests->excludes("--theta0")->excludes("--trace")->excludes("--linearize");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run a saved controller greedily and report t_up", "evaluate"};
+  EvaluateOptions o;
+  add_options(app, o);
   return rrl::cli::run(app, argc, argv, [&] {
     if (!o.trace.empty()) rrl::io::check_result_file(o.trace, {o.controller}, "--trace");
-    const nlohmann::json file =
-        rrl::io::parse_controller_text(rrl::read_file(o.controller), o.controller);
-    const std::string task = rrl::io::controller_task(file, o.controller);
-    if (task == rrl::PendulumSwingUp::kName) return evaluate<rrl::PendulumSwingUp>(file, o);
-    if (task == rrl::CartPoleSwingUp::kName) return evaluate<rrl::CartPoleSwingUp>(file, o);
-    throw std::invalid_argument(o.controller + ": unknown task " + task);
+    return rrl::programs::with_controller_file(o.controller, [&](auto recipe, const json& file) {
+      return evaluate<typename decltype(recipe)::type>(file, o);
+    });
   });
 }

@@ -12,7 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "cli.h"
+#include "rrl/cli/program.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/validators.h"
 #include "rrl/hinf/game_riccati.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
@@ -130,99 +132,137 @@ json snapshot_json(const Snapshot& s, bool model) {
   return j;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Fig. 3: online learning of the linear H-infinity controller", "linear_hinf"};
+struct Options {
   std::string out;
   bool replace = false;
   int trials = 30000;
   std::uint64_t seed = 1;
-  rrl::LinearCaseOptions options;
+  rrl::LinearCaseOptions learner;
   bool no_offset = false;
-  app.add_option("--out", out, "results folder (created; must not hold an earlier run)")
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
       ->required()
       ->check(rrl::cli::non_empty());
-  app.add_flag("--replace", replace,
+  app.add_flag("--replace", o.replace,
                "replace the earlier run in --out (its files only; other files stay)");
-  app.add_option("--trials", trials, "learning trials of each learner")
+  app.add_option("--trials", o.trials, "learning trials of each learner")
       ->check(rrl::cli::positive_int());
-  app.add_option("--seed", seed, "random seed (0 to 2^64 - 1)")->check(rrl::cli::seed());
-  app.add_option("--tau-n", options.tau_n, "exploration-noise time constant [s] (paper: 0.02)")
+  app.add_option("--seed", o.seed, "random seed (0 to 2^64 - 1)")->check(rrl::cli::seed());
+  app.add_option("--tau-n", o.learner.tau_n, "exploration-noise time constant [s] (paper: 0.02)")
       ->check(rrl::cli::positive_number());
-  app.add_flag("--no-offset", no_offset, "critic V = -x'Px exactly as (4.2), without the offset c");
-  return rrl::cli::run(app, argc, argv, [&] {
-    options.critic_offset = !no_offset;
-    const rrl::LinearBalance task;
-    task.validate();
-    const auto settings = rrl::linear_case_settings(rrl::Scheme::kActorDisturberCritic, options);
-    const rrl::hinf::GameProblem game = rrl::linear_game(task, settings.tau);
-    const rrl::hinf::GameSolution exact = rrl::hinf::solve_game_riccati(game);
-    const double gamma_star = rrl::hinf::critical_gamma(game, 0.0, game.gamma, 1e-9);
+  app.add_flag("--no-offset", o.no_offset,
+               "critic V = -x'Px exactly as (4.2), without the offset c");
+}
 
-    LinearLearner adc = rrl::make_linear_adc(task, options, seed);
-    LinearLearner vg = rrl::make_linear_value_gradient(task, options, seed);
-    rrl::io::RunFolder folder(out, {"--out", "linear_hinf", rrl::cli::arguments(argc, argv),
-                                    {"adc.csv", "value_gradient.csv", "summary.json"}, replace});
-    rrl::cli::install_stop_handlers();
-    Snapshot adc_avg, adc_final, vg_avg, vg_final;
-    const std::string adc_csv = learn(adc, task, trials, false, &adc_avg, &adc_final);
-    const std::string vg_csv = learn(vg, task, trials, true, &vg_avg, &vg_final);
-    if (vg_csv.empty()) {  // stopped: keep the learner that finished, and say so
-      if (!adc_csv.empty()) folder.write("adc.csv", adc_csv);
-      if (!adc_csv.empty()) folder.finish("interrupted");
-      std::fprintf(stderr, "linear_hinf: interrupted: %s\n",
-                   adc_csv.empty() ? "no learner finished, nothing kept"
-                                   : ("kept the actor-disturber-critic's adc.csv in " + out).c_str());
-      return rrl::cli::kInterrupted;
-    }
+// The analytic solution of the game Riccati equation and its checks.
+json analytic_json(const rrl::hinf::GameProblem& game, const rrl::hinf::GameSolution& exact,
+                   double gamma_star) {
+  return {{"P", matrix_json(exact.P)},
+          {"K_u", matrix_json(exact.K_u)},
+          {"K_w", matrix_json(exact.K_w)},
+          {"gamma_star", gamma_star},
+          {"residual", exact.residual},
+          {"symmetry_error", exact.symmetry_error},
+          {"min_eig_P", exact.min_eig_P},
+          {"shifted_game_closed_loop_max_re", exact.max_re_game_shifted},
+          {"game_closed_loop_max_re", exact.max_re_game},
+          {"control_closed_loop_max_re", exact.max_re_control},
+          {"hinf_norm_shifted", closed_loop_norm(game, exact.K_u)}};
+}
 
-    const Eigen::Vector2d b1 = task.plant.B1();
-    json summary;
-    summary["analytic"] = {{"P", matrix_json(exact.P)},
-                           {"K_u", matrix_json(exact.K_u)},
-                           {"K_w", matrix_json(exact.K_w)},
-                           {"gamma_star", gamma_star},
-                           {"residual", exact.residual},
-                           {"symmetry_error", exact.symmetry_error},
-                           {"min_eig_P", exact.min_eig_P},
-                           {"shifted_game_closed_loop_max_re", exact.max_re_game_shifted},
-                           {"game_closed_loop_max_re", exact.max_re_game},
-                           {"control_closed_loop_max_re", exact.max_re_control},
-                           {"hinf_norm_shifted", closed_loop_norm(game, exact.K_u)}};
-    summary["adc"] = snapshot_json(adc_avg, false);
-    summary["adc"]["final"] = snapshot_json(adc_final, false);
-    summary["adc"]["hinf_norm_shifted"] = closed_loop_norm(game, adc_avg.K_u);
-    summary["value_gradient"] = snapshot_json(vg_avg, true);
-    summary["value_gradient"]["final"] = snapshot_json(vg_final, true);
-    summary["value_gradient"]["hinf_norm_shifted"] = closed_loop_norm(game, vg_avg.K_u);
-    auto errors = [&](const Snapshot& s) {
-      return json{{"P", max_relative_error(s.P, exact.P)},
-                  {"K_u", max_relative_error(s.K_u, exact.K_u)},
-                  {"K_w", max_relative_error(s.K_w, exact.K_w)}};
-    };
-    summary["relative_errors"] = {{"adc", errors(adc_avg)}, {"value_gradient", errors(vg_avg)}};
-    summary["relative_errors"]["value_gradient"]["B1_hat"] =
-        (vg_avg.B1_hat - b1).cwiseAbs().maxCoeff() / b1.cwiseAbs().maxCoeff();
-    summary["gamma"] = game.gamma;
-    summary["trials"] = trials;
-    summary["seed"] = seed;
-    summary["averaged_over_last_trials"] = std::max(1, trials / 4);
-    // Both learners' settings but the scheme; critic_offset is the linear critic's own choice.
-    summary["settings"] = rrl::io::to_json(settings);
-    summary["settings"]["critic_offset"] = options.critic_offset;
-    summary["settings"].erase("scheme");
-    const rrl::PrintedSettings printed =
-        rrl::linear_case_printed_settings(rrl::Scheme::kActorDisturberCritic);
-    summary["printed_settings"] = rrl::io::printed_to_json(printed.values, printed.not_printed);
-    summary["printed_settings"]["critic_offset"] = false;  // (4.2): V = -x'Px
-    summary["printed_settings"].erase("scheme");
+// One learner's averaged and final iterates and its closed loop's H∞ norm.
+json learned_json(const rrl::hinf::GameProblem& game, const Snapshot& average,
+                  const Snapshot& final, bool model) {
+  json j = snapshot_json(average, model);
+  j["final"] = snapshot_json(final, model);
+  j["hinf_norm_shifted"] = closed_loop_norm(game, average.K_u);
+  return j;
+}
 
+json relative_errors(const Snapshot& s, const rrl::hinf::GameSolution& exact) {
+  return {{"P", max_relative_error(s.P, exact.P)},
+          {"K_u", max_relative_error(s.K_u, exact.K_u)},
+          {"K_w", max_relative_error(s.K_w, exact.K_w)}};
+}
+
+// Both learners' settings but the scheme, learned with and as printed; critic_offset is the
+// linear critic's own choice.
+void add_settings(json* summary, const rrl::LearnerSettings& settings, bool critic_offset) {
+  json& learned = (*summary)["settings"] = rrl::io::to_json(settings);
+  learned["critic_offset"] = critic_offset;
+  learned.erase("scheme");
+  const rrl::PrintedSettings printed =
+      rrl::linear_case_printed_settings(rrl::Scheme::kActorDisturberCritic);
+  json& paper = (*summary)["printed_settings"] =
+      rrl::io::printed_to_json(printed.values, printed.not_printed);
+  paper["critic_offset"] = false;  // (4.2): V = -x'Px
+  paper.erase("scheme");
+}
+
+// Stopped by a signal: keeps the learner that finished, and says so.
+int interrupted(rrl::io::RunFolder& folder, const std::string& adc_csv, const std::string& out) {
+  if (!adc_csv.empty()) {
     folder.write("adc.csv", adc_csv);
-    folder.write("value_gradient.csv", vg_csv);
-    folder.write("summary.json", summary.dump(2) + "\n");
-    folder.finish("complete");
-    rrl::cli::print_result(summary["relative_errors"].dump() + "\n");
-    return 0;
-  });
+    folder.finish("interrupted");
+  }
+  std::fprintf(stderr, "linear_hinf: interrupted: %s\n",
+               adc_csv.empty() ? "no learner finished, nothing kept"
+                               : ("kept the actor-disturber-critic's adc.csv in " + out).c_str());
+  return rrl::cli::kInterrupted;
+}
+
+int run(const Options& o, const std::vector<std::string>& arguments) {
+  rrl::LinearCaseOptions options = o.learner;
+  options.critic_offset = !o.no_offset;
+  const rrl::LinearBalance task;
+  task.validate();
+  const auto settings = rrl::linear_case_settings(rrl::Scheme::kActorDisturberCritic, options);
+  const rrl::hinf::GameProblem game = rrl::linear_game(task, settings.tau);
+  const rrl::hinf::GameSolution exact = rrl::hinf::solve_game_riccati(game);
+  const double gamma_star = rrl::hinf::critical_gamma(game, 0.0, game.gamma, 1e-9);
+  LinearLearner adc = rrl::make_linear_adc(task, options, o.seed);
+  LinearLearner vg = rrl::make_linear_value_gradient(task, options, o.seed);
+  rrl::io::RunFolder folder(o.out, {"--out",
+                                    "linear_hinf",
+                                    arguments,
+                                    {"adc.csv", "value_gradient.csv", "summary.json"},
+                                    o.replace});
+  rrl::cli::install_stop_handlers();
+  Snapshot adc_avg, adc_final, vg_avg, vg_final;
+  const std::string adc_csv = learn(adc, task, o.trials, false, &adc_avg, &adc_final);
+  const std::string vg_csv = learn(vg, task, o.trials, true, &vg_avg, &vg_final);
+  if (vg_csv.empty()) return interrupted(folder, adc_csv, o.out);
+
+  const Eigen::Vector2d b1 = task.plant.B1();
+  json summary = {{"analytic", analytic_json(game, exact, gamma_star)},
+                  {"adc", learned_json(game, adc_avg, adc_final, false)},
+                  {"value_gradient", learned_json(game, vg_avg, vg_final, true)},
+                  {"relative_errors",
+                   {{"adc", relative_errors(adc_avg, exact)},
+                    {"value_gradient", relative_errors(vg_avg, exact)}}},
+                  {"gamma", game.gamma},
+                  {"trials", o.trials},
+                  {"seed", o.seed},
+                  {"averaged_over_last_trials", std::max(1, o.trials / 4)}};
+  summary["relative_errors"]["value_gradient"]["B1_hat"] =
+      (vg_avg.B1_hat - b1).cwiseAbs().maxCoeff() / b1.cwiseAbs().maxCoeff();
+  add_settings(&summary, settings, options.critic_offset);
+  folder.write("adc.csv", adc_csv);
+  folder.write("value_gradient.csv", vg_csv);
+  folder.write("summary.json", summary.dump(2) + "\n");
+  folder.finish("complete");
+  rrl::cli::print_result(summary["relative_errors"].dump() + "\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fig. 3: online learning of the linear H-infinity controller", "linear_hinf"};
+  Options o;
+  add_options(app, o);
+  const std::vector<std::string> arguments = rrl::cli::arguments(argc, argv);
+  return rrl::cli::run(app, arguments, [&] { return run(o, arguments); });
 }

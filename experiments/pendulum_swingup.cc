@@ -2,10 +2,14 @@
 // scheme on the pendulum, writes their learning curves, summary.json, controller-<k>.json, and
 // the value function, actor and disturber of controller 0 sampled on a grid (surface.csv).
 
+#include "rrl/cli/format.h"
+#include "rrl/cli/program.h"
 #include "rrl/recipes/pendulum_swing_up.h"
-#include "swing_up_main.h"
+#include "swing_up_run.h"
 
 namespace {
+
+using rrl::cli::format_double;
 
 // V, the greedy control and the scheme's disturbance on a 61×61 grid over (θ, θ̇) (Figs. 5, 6).
 void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp>>& controllers,
@@ -19,9 +23,9 @@ void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp
       const double rate = -2 * rrl::kPi + 4 * rrl::kPi * j / (kPoints - 1);
       const Eigen::Vector2d x(theta, rate);
       const auto [u, w] = learner.greedy_action(x);
-      csv += rrl::cli::format_double(theta) + "," + rrl::cli::format_double(rate) + "," +
-             rrl::cli::format_double(learner.value(x)) + "," + rrl::cli::format_double(u[0]) + "," +
-             rrl::cli::format_double(w[0]) + "\n";
+      csv += format_double(theta) + "," + format_double(rate) + "," +
+             format_double(learner.value(x)) + "," + format_double(u[0]) + "," +
+             format_double(w[0]) + "\n";
     }
   folder.write("surface.csv", csv);
 }
@@ -30,10 +34,11 @@ void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp
 
 int main(int argc, char** argv) {
   CLI::App app{"Pendulum swing-up (section 4.2): learn controllers", "pendulum_swingup"};
-  rrl::cli::SwingUpOptions o;
-  rrl::cli::add_swing_up_options(app, o);
+  rrl::programs::SwingUpOptions o;
+  rrl::programs::add_swing_up_options(app, o, {"adc", "ac", "vg-robust", "vg-standard"});
   o.arguments = rrl::cli::arguments(argc, argv);
-  return rrl::cli::run(app, argc, argv, [&] {
-    return rrl::cli::run_swing_up<rrl::PendulumSwingUpRecipe>("pendulum_swingup", o, write_surface);
+  return rrl::cli::run(app, o.arguments, [&] {
+    return rrl::programs::run_swing_up<rrl::PendulumSwingUpRecipe>("pendulum_swingup", o,
+                                                                   write_surface);
   });
 }

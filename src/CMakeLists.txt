@@ -12,3 +12,24 @@ target_include_directories(rrl PUBLIC
 target_link_libraries(rrl PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_features(rrl PUBLIC cxx_std_17)
 target_compile_options(rrl PRIVATE -Wall -Wextra)
+
+# rrl_cli (rrl::cli when installed): the programs' command-line pieces, include/rrl/cli/ —
+# the program frame and exit codes, flags and the number rule, stop handling, progress, the
+# report of a learning run, the recipe dispatcher. Built where CLI11 is found.
+if(TARGET CLI11::CLI11)
+  add_library(rrl_cli STATIC
+    cli/assignments.cc
+    cli/format.cc
+    cli/learn_flags.cc
+    cli/program.cc
+    cli/progress.cc
+    cli/run_report.cc
+    cli/stop.cc
+    cli/subcommand_alias.cc
+    cli/validators.cc
+  )
+  add_library(rrl::cli ALIAS rrl_cli)
+  set_target_properties(rrl_cli PROPERTIES EXPORT_NAME cli)
+  target_link_libraries(rrl_cli PUBLIC rrl CLI11::CLI11)
+  target_compile_options(rrl_cli PRIVATE -Wall -Wextra)
+endif()

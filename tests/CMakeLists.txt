@@ -97,3 +97,13 @@ if(RRL_BUILD_EXPERIMENTS)
     endif()
   endforeach()
 endif()
+
+# The library's layers run one way (tests/layers_test.py has the order).
+add_test(NAME Layers.IncludesRunDownTheLayers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.CheckerCatchesAnUpwardInclude
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py --self-test)
+
+# The analysis package's own unit tests (no programs run).
+add_test(NAME Analysis.UnitTests
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/analysis/tests)

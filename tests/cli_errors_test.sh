@@ -387,23 +387,25 @@ test_robustness_search() {
   expect_help $p
   make_controller_files || return 0
   local small=(--max-evaluations 2 --global-evaluations 1)
-  local mp=(--search max-param --controller "$REAL" --param m "${small[@]}")
-  local mg=(--search min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json)
-  local t1=(--search table1 --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}")
+  local mp=(max-param --controller "$REAL" --param m "${small[@]}")
+  local mg=(min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json)
+  local t1=(table1 --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}")
   expect_error "--bogus" $p "${mp[@]}" --bogus
-  expect_error "--search" $p --controller "$REAL" --param m
-  expect_error "--search" $p --search bogus --controller "$REAL" --param m
+  expect_error "subcommand is required: max-param, min-gamma or table1" $p --controller "$REAL" --param m
+  expect_error "unknown subcommand 'bogus': expected max-param" $p bogus --controller "$REAL" --param m
+  expect_error "--search: bogus not in .max-param,min-gamma,table1" $p --search bogus --controller "$REAL" --param m
+  expect_error "--search" $p --search
   # max-param
-  expect_error "--param" $p --search max-param --controller "$REAL" "${small[@]}"
-  expect_error "--controller" $p --search max-param --param m "${small[@]}"
-  expect_error "bogus" $p --search max-param --controller "$REAL" --param bogus "${small[@]}"
-  expect_error "--param|''|parameter" $p --search max-param --controller "$REAL" --param "" "${small[@]}"
+  expect_error "max-param: --param is required" $p max-param --controller "$REAL" "${small[@]}"
+  expect_error "max-param: --controller is required" $p max-param --param m "${small[@]}"
+  expect_error "bogus" $p max-param --controller "$REAL" --param bogus "${small[@]}"
+  expect_error "--param|''|parameter" $p max-param --controller "$REAL" --param "" "${small[@]}"
   bad_numbers number --xtol $p "${mp[@]}"
   bad_numbers number --grid-step $p "${mp[@]}"
   expect_error "--grid-step.*points" $p "${mp[@]}" --grid-step 1e-300
   expect_error "--grid-step.*points" $p "${mp[@]}" --grid-step 1e-9
-  bad_numbers integer --max-evaluations $p --search max-param --controller "$REAL" --param m --global-evaluations 1
-  bad_numbers integer --global-evaluations $p --search max-param --controller "$REAL" --param m --max-evaluations 2
+  bad_numbers integer --max-evaluations $p max-param --controller "$REAL" --param m --global-evaluations 1
+  bad_numbers integer --global-evaluations $p max-param --controller "$REAL" --param m --max-evaluations 2
   expect_error "--lower" $p "${mp[@]}" --lower abc
   expect_error "--lower" $p "${mp[@]}" --lower nan
   expect_error "--upper" $p "${mp[@]}" --upper nan
@@ -415,16 +417,16 @@ test_robustness_search() {
   expect_error "--theta0" $p "${mp[@]}" --theta0 nan
   expect_error "--theta0" $p "${mp[@]}" --theta0 inf
   bad_sets m l $p "${mp[@]}"
-  bad_controller_files $p --search max-param --controller @FILE@ --param m "${small[@]}"
+  bad_controller_files $p max-param --controller @FILE@ --param m "${small[@]}"
   # min-gamma (--out given: nothing may be written for bad input)
   expect_error "--scheme" $p "${mg[@]}" --scheme bogus
   expect_error "--scheme|adc|vg-robust" $p "${mg[@]}" --scheme vg-standard
   expect_error "--method" $p "${mg[@]}" --method bogus
-  bad_numbers integer --controllers $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
-  bad_numbers integer --trials $p --search min-gamma --controllers 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
-  bad_numbers integer --required $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json
-  expect_error "--required" $p --search min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json --required 2
-  expect_error "--controllers" $p --search min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json --controllers 99999999
+  bad_numbers integer --controllers $p min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
+  bad_numbers integer --trials $p min-gamma --controllers 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json
+  bad_numbers integer --required $p min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json
+  expect_error "--required" $p min-gamma --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/mg.json --required 2
+  expect_error "--controllers" $p min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json --controllers 99999999
   bad_numbers number --gamma-lo $p "${mg[@]}"
   bad_numbers number --gamma-hi $p "${mg[@]}"
   expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
@@ -432,16 +434,23 @@ test_robustness_search() {
   expect_error "--setting.*unknown.*bogus" $p "${mg[@]}" --setting bogus=1
   expect_error "--setting sigma_w.*not a number" $p "${mg[@]}" --setting sigma_w=abc
   expect_error "--setting charge_noise.*true or false" $p "${mg[@]}" --setting charge_noise=1
-  expect_error "--setting is not used by --search max-param" $p "${mp[@]}" --setting eta=1
-  expect_error "--set is not used by --search table1" $p "${t1[@]}" --set mu=0.5
-  expect_error "--grid-step is not used by --search min-gamma" $p "${mg[@]}" --grid-step 0.1
+  # each search refuses the flags it does not read: CLI11's error, naming the subcommand
+  expect_error "max-param: .*not expected: eta=1 --setting" $p "${mp[@]}" --setting eta=1
+  expect_error "table1: .*not expected: mu=0.5 --set" $p "${t1[@]}" --set mu=0.5
+  expect_error "min-gamma: .*not expected: 0.1 --grid-step" $p "${mg[@]}" --grid-step 0.1
+  expect_error "table1: .*not expected: max-param" $p "${t1[@]}" max-param
   expect_error "--xtol is not used by --method sweep" $p "${mg[@]}" --method sweep --xtol 0.1
   expect_error "--out" $p "${mg[@]}" --out @OUT@
+  # the old form --search NAME (anywhere, or --search=NAME): the same search, the same rules
+  expect_error "max-param: .*not expected: eta=1 --setting" $p --controller "$REAL" --search max-param --param m "${small[@]}" --setting eta=1
+  expect_error "table1: .*not expected: mu=0.5 --set" $p --search=table1 "${t1[@]:1}" --set mu=0.5
+  expect_error "--xtol is not used by --method sweep" $p --search min-gamma "${mg[@]:1}" --method sweep --xtol 0.1
+  expect_error "max-param: --param is required" $p --search max-param --controller "$REAL" "${small[@]}"
   # table1
   expect_error "--setting.*unknown.*bogus" $p "${t1[@]}" --setting bogus=1
   expect_error "kappa" $p "${t1[@]}" --setting kappa=0
-  bad_numbers integer --controllers $p --search table1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
-  bad_numbers integer --trials $p --search table1 --controllers 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
+  bad_numbers integer --controllers $p table1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
+  bad_numbers integer --trials $p table1 --controllers 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
   expect_error "--xtol" $p "${t1[@]}" --xtol 0
 }
 

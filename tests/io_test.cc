@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rrl/io/controller.h"
+#include "rrl/learn/controllers.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/recipes/pendulum_swing_up.h"

@@ -8,7 +8,7 @@
 
 #include "rrl/io/controller.h"
 #include "rrl/recipes/linear_case.h"
-#include "rrl/learn/ngnet_learner.h"
+#include "rrl/learn/controllers.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 

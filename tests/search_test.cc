@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "rrl/learn/controllers.h"
 #include "rrl/search/robustness.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 

@@ -1,6 +1,7 @@
 # An outside project that uses rrl only through its installed package: a plant rrl does not ship
-# (a pendulum driven through a linkage whose torque gain depends on the angle), its task, robust
-# and standard value-gradient learners, and the maximum-mass search on both.
+# (a pendulum driven through a linkage whose torque gain depends on the angle), its problem and
+# recipe, robust and standard value-gradient learners, and the maximum-mass search on both; its
+# command line through the package's component cli (rrl::cli, which needs CLI11).
 #
 #   cmake --install RRL_BUILD --prefix PREFIX
 #   cmake -S examples/own_plant -B BUILD -DCMAKE_PREFIX_PATH=PREFIX
@@ -13,7 +14,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-find_package(rrl CONFIG REQUIRED)
+find_package(rrl CONFIG REQUIRED COMPONENTS cli)
 add_executable(own_plant main.cc)
-target_link_libraries(own_plant PRIVATE rrl::rrl)
+target_link_libraries(own_plant PRIVATE rrl::rrl rrl::cli)
 target_compile_options(own_plant PRIVATE -Wall -Wextra)

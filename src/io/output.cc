@@ -108,8 +108,22 @@ void check_result_file(const std::string& path, const std::vector<std::string>& 
 
 RunFolder::RunFolder(const std::string& path, Options options)
     : path_(path), options_(std::move(options)) {
+  if (path_.empty()) throw std::invalid_argument(options_.flag + " must not be empty");
+  open_or_create();
+  try {
+    lock();
+    check_folder_writable(path_, options_.flag);
+    replace_earlier_run();
+    record("running");
+  } catch (...) {
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+    remove_created_folders();
+    throw;
+  }
+}
+
+void RunFolder::open_or_create() {
   const std::string& flag = options_.flag;
-  if (path_.empty()) throw std::invalid_argument(flag + " must not be empty");
   struct stat st;
   if (::stat(path_.c_str(), &st) == 0) {
     if (!S_ISDIR(st.st_mode)) refuse(flag, path_, "exists and is not a folder");
@@ -128,47 +142,47 @@ RunFolder::RunFolder(const std::string& path, Options options)
   } else {
     refuse(flag, path_, std::strerror(errno));
   }
-  try {
-    lock_fd_ = ::open(path_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (lock_fd_ < 0) refuse(flag, path_, std::string("cannot open: ") + std::strerror(errno));
-    // Released by the kernel when the process ends, however it ends. A file system without
-    // locks (ENOLCK) runs unlocked.
-    if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK)
-      refuse(flag, path_, "is in use by another run (it holds the folder's lock)");
-    check_folder_writable(path_, flag);
-    bool has_record = false;
-    const nlohmann::json earlier = earlier_record(path_, &has_record);
-    std::vector<std::string> patterns = options_.outputs;
-    for (const std::string& p : string_list(earlier, "outputs")) patterns.push_back(p);
-    const std::vector<std::string> listed = string_list(earlier, "files");
-    std::vector<std::string> old;
-    for (const std::string& name : entries_of(path_))
-      if (name != kRecordName && (matches_any(name, patterns) ||
-                                  std::find(listed.begin(), listed.end(), name) != listed.end()))
-        old.push_back(name);
-    if (has_record || !old.empty()) {
-      if (!options_.replace) {
-        const std::string by = earlier.is_object() && earlier.contains("program") &&
-                                       earlier["program"].is_string()
-                                   ? " of " + earlier["program"].get<std::string>()
-                                   : "";
-        refuse(flag, path_,
-               "holds an earlier run" + by + " (" + std::to_string(old.size()) +
-                   " files); give --replace to replace it, or choose another folder");
-      }
-      for (const std::string& name : old) {
-        const std::string file = path_ + "/" + name;
-        if (::lstat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-          refuse(flag, path_, "cannot replace the earlier run: " + name + " is a folder");
-        if (::unlink(file.c_str()) != 0 && errno != ENOENT)
-          refuse(flag, path_, "cannot remove the earlier run's " + name + ": " + std::strerror(errno));
-      }
-    }
-    record("running");
-  } catch (...) {
-    if (lock_fd_ >= 0) ::close(lock_fd_);
-    remove_created_folders();
-    throw;
+}
+
+void RunFolder::lock() {
+  lock_fd_ = ::open(path_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_fd_ < 0)
+    refuse(options_.flag, path_, std::string("cannot open: ") + std::strerror(errno));
+  // Released by the kernel when the process ends, however it ends. A file system without
+  // locks (ENOLCK) runs unlocked.
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK)
+    refuse(options_.flag, path_, "is in use by another run (it holds the folder's lock)");
+}
+
+void RunFolder::replace_earlier_run() {
+  const std::string& flag = options_.flag;
+  bool has_record = false;
+  const nlohmann::json earlier = earlier_record(path_, &has_record);
+  std::vector<std::string> patterns = options_.outputs;
+  for (const std::string& p : string_list(earlier, "outputs")) patterns.push_back(p);
+  const std::vector<std::string> listed = string_list(earlier, "files");
+  std::vector<std::string> old;
+  for (const std::string& name : entries_of(path_))
+    if (name != kRecordName && (matches_any(name, patterns) ||
+                                std::find(listed.begin(), listed.end(), name) != listed.end()))
+      old.push_back(name);
+  if (!has_record && old.empty()) return;
+  if (!options_.replace) {
+    const std::string by = earlier.is_object() && earlier.contains("program") &&
+                                   earlier["program"].is_string()
+                               ? " of " + earlier["program"].get<std::string>()
+                               : "";
+    refuse(flag, path_,
+           "holds an earlier run" + by + " (" + std::to_string(old.size()) +
+               " files); give --replace to replace it, or choose another folder");
+  }
+  for (const std::string& name : old) {
+    const std::string file = path_ + "/" + name;
+    struct stat st;
+    if (::lstat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      refuse(flag, path_, "cannot replace the earlier run: " + name + " is a folder");
+    if (::unlink(file.c_str()) != 0 && errno != ENOENT)
+      refuse(flag, path_, "cannot remove the earlier run's " + name + ": " + std::strerror(errno));
   }
 }
 

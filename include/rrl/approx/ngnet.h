@@ -347,56 +347,72 @@ class NGnet {
   // and, when dalpha is non-null, α'/Σα into dalpha and Σα'/Σα into *dsum. Returns the length.
   template <class T>
   int axis_activations(int d, const T& x, T* beta, int* first, T* dalpha, T* dsum) const {
+    const int len = geometry_[d].len;
+    *first = window_start(d, scalar_value(x));
+    const T z0 = window_distance(d, x, *first);
+    unnormalised_activations(z0, len, beta);
+    normalise(z0, len, geometry_[d].inv_sigma, beta, dalpha, dsum);
+    return len;
+  }
+
+  // The first centre of axis d's window at x_d. Window placement compares values only
+  // (piecewise-constant in x: no derivative). A dense periodic axis is centred on the nearest
+  // centre too, so that on every axis the window's distances are consecutive: z_j = z_0 - j (in
+  // units of σ). The grid position is reduced (periodic) or clamped (otherwise) in double before
+  // the cast, so that a huge x cannot overflow the int.
+  int window_start(int d, double x) const {
     const Axis& ax = axes_[d];
     const Geometry& geo = geometry_[d];  // the axis's constants, divisions done once
-    const double inv_sigma = geo.inv_sigma;
-    const double period = geo.period;
-    const int len = geo.len;
-    // Window placement compares values only (piecewise-constant in x: no derivative). A dense
-    // periodic axis is centred on the nearest centre too, so that on every axis the window's
-    // distances are consecutive: z_j = z_0 - j (in units of σ).
-    // The grid position is reduced (periodic) or clamped (otherwise) in double before the cast,
-    // so that a huge x cannot overflow the int.
-    double position = std::floor((scalar_value(x) - ax.lo) * inv_sigma + 0.5);
+    double position = std::floor((x - ax.lo) * geo.inv_sigma + 0.5);
     if (ax.periodic)
       position = std::clamp(position - ax.count * std::floor(position * geo.inv_count), 0.0,
                             ax.count - 1.0);  // [0, count), also when rounding is coarse
     else
       position = std::clamp(position, -1.0, static_cast<double>(ax.count));
     const int nearest = static_cast<int>(position);
-    int start = 0;
-    if (len < ax.count) {
-      start = nearest - radius_;
-      if (!ax.periodic) start = std::clamp(start, 0, ax.count - len);
-    } else if (ax.periodic) {
-      start = nearest - ax.count / 2;
+    if (geo.len < ax.count) {
+      const int start = nearest - radius_;
+      return ax.periodic ? start : std::clamp(start, 0, ax.count - geo.len);
     }
-    *first = start;
+    return ax.periodic ? nearest - ax.count / 2 : 0;
+  }
+
+  // z_0 = (x - c_start)/σ, the distance (in σ) from the window's first centre, for a periodic
+  // axis to the nearest image, clamped to ±1e6 spacings.
+  template <class T>
+  T window_distance(int d, const T& x, int start) const {
+    const Geometry& geo = geometry_[d];
     T diff0 = x - (geo.center0 + wrap_index(d, start) * geo.sigma);
-    if (ax.periodic) {
+    if (axes_[d].periodic) {
       // Nearest image of x - c: subtract whole periods (value-only comparison; the shift is a
       // constant, so the derivative is 1 everywhere but at the antipode, where α ≈ 0).
       // The window runs from diff0 down to diff0 - (len - 1)σ: centre that run on 0.
-      diff0 = diff0 - period * std::floor(scalar_value(diff0) * geo.inv_period + geo.image_shift);
+      diff0 =
+          diff0 - geo.period * std::floor(scalar_value(diff0) * geo.inv_period + geo.image_shift);
     }
-    T z0 = diff0 * inv_sigma;
+    T z0 = diff0 * geo.inv_sigma;
     // More than 1e6 spacings from the window β is one-hot to double precision and its derivative
     // 0; clamping there keeps z² finite for any finite x (it overflows beyond |z| ≈ 1e154).
     constexpr double kFar = 1e6;
     if (!(std::abs(scalar_value(z0)) <= kFar)) z0 = T(std::copysign(kFar, scalar_value(z0)));
-    // β is unchanged when every α on the axis is multiplied by one constant: scale them by
-    // exp(z_near²), z_near the distance (in σ) to the nearest centre, so that the nearest α is
-    // exp(0) = 1 and nothing underflows far outside the box (exp(-z²) is 0 in double beyond
-    // z ≈ 27). The constant is a double: it carries no derivative, and needs none.
+    return z0;
+  }
+
+  // α_j for j < len, scaled so that the nearest is 1. β is unchanged when every α on the axis is
+  // multiplied by one constant: scale them by exp(z_near²), z_near the distance (in σ) to the
+  // nearest centre, so that nothing underflows far outside the box (exp(-z²) is 0 in double
+  // beyond z ≈ 27). The constant is a double: it carries no derivative, and needs none.
+  // α_j = exp(z_near² - z_j²) by recurrences that start at the nearest centre n, where
+  // α_n = exp(0) = 1 (for Jets it carries the derivative, so there it is computed):
+  // forward α_{j+1} = α_j ρ_j with ρ_j = exp(2 z_j - 1), ρ_{j+1} = ρ_j e^{-2}, and backward
+  // α_{j-1} = α_j ρ'_j with ρ'_j = exp(-2 z_j - 1), ρ'_{j-1} = ρ'_j e^{-2}. Every ratio is at
+  // most 1 (forward only runs when z_n <= 1/2, backward when z_n >= -1/2), so nothing
+  // overflows for any x, and one exponential per axis serves the whole window: when both
+  // directions run, |z_n| <= 1/2 and ρ'_n = e^{-2} / ρ_n.
+  template <class T>
+  static void unnormalised_activations(const T& z0, int len, T* alpha) {
     const double near = std::clamp(std::floor(scalar_value(z0) + 0.5), 0.0, len - 1.0);
     const double z_near2 = (scalar_value(z0) - near) * (scalar_value(z0) - near);
-    // α_j = exp(z_near² - z_j²) by recurrences that start at the nearest centre n, where
-    // α_n = exp(0) = 1 (for Jets it carries the derivative, so there it is computed):
-    // forward α_{j+1} = α_j ρ_j with ρ_j = exp(2 z_j - 1), ρ_{j+1} = ρ_j e^{-2}, and backward
-    // α_{j-1} = α_j ρ'_j with ρ'_j = exp(-2 z_j - 1), ρ'_{j-1} = ρ'_j e^{-2}. Every ratio is at
-    // most 1 (forward only runs when z_n <= 1/2, backward when z_n >= -1/2), so nothing
-    // overflows for any x, and one exponential per axis serves the whole window: when both
-    // directions run, |z_n| <= 1/2 and ρ'_n = e^{-2} / ρ_n.
     constexpr double kExpMinus2 = 0.1353352832366127;  // e^{-2}
     const int n_near = static_cast<int>(near);
     const T zn = z0 - near;
@@ -405,7 +421,7 @@ class NGnet {
       a_near = 1.0;  // = exp(z_near2 - zn * zn) exactly: the two are the same double
     else
       a_near = exp(z_near2 - zn * zn);
-    beta[n_near] = a_near;
+    alpha[n_near] = a_near;
     const bool forward = n_near < len - 1;
     const bool backward = n_near > 0;
     T rho = forward ? exp(2.0 * zn - 1.0) : T(0.0);
@@ -415,14 +431,20 @@ class NGnet {
     for (int j = n_near + 1; j < len; ++j) {
       a = a * rho;
       rho = rho * kExpMinus2;
-      beta[j] = a;
+      alpha[j] = a;
     }
     a = a_near;
     for (int j = n_near - 1; j >= 0; --j) {
       a = a * rho_back;
       rho_back = rho_back * kExpMinus2;
-      beta[j] = a;
+      alpha[j] = a;
     }
+  }
+
+  // β_j = α_j / Σα in place, and when dalpha is non-null α'_j/Σα into dalpha and Σα'/Σα into
+  // *dsum, with α'_j = -2 (z_j/σ) α_j.
+  template <class T>
+  static void normalise(const T& z0, int len, double inv_sigma, T* beta, T* dalpha, T* dsum) {
     T sum(0.0);
     T dsum_raw(0.0);
     for (int j = 0; j < len; ++j) {
@@ -438,7 +460,6 @@ class NGnet {
       for (int j = 0; j < len; ++j) dalpha[j] = dalpha[j] * inv_sum;
       *dsum = dsum_raw * inv_sum;
     }
-    return len;
   }
   template <class T>
   static T reciprocal_of(const T& y) {

@@ -55,6 +55,9 @@ class RunFolder {
   void finish(const std::string& state);
 
  private:
+  void open_or_create();          // the folder exists as one, or is created (created_)
+  void lock();                    // the folder's lock, or the refusal of a concurrent run
+  void replace_earlier_run();     // an earlier run's files removed, with --replace only
   void record(const std::string& state) const;
   void remove_created_folders();
   std::string path_;

@@ -15,10 +15,11 @@ namespace rrl {
 
 template <class Task>
 class ValueGradientPolicy {
- public:
   using Plant = typename Task::Plant;
-  static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
   using State = StateOf<Plant>;
+  static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
+
+ public:
   using Control = ControlOf<Plant>;
   using Disturbance = DisturbanceOf<Plant>;
 

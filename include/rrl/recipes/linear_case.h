@@ -19,12 +19,11 @@ using LinearLearner = Learner<LinearBalance, QuadraticForm, LinearMap, LinearMap
 
 /// Choices the paper leaves open, or where its literal settings miss the analytic solution.
 struct LinearCaseOptions {
-  /// τ_n. The paper's 0.02 s makes the exploration noise a hidden state correlated over two
-  /// steps; the critic, which sees x only, then learns a biased P (p22 +14%) and the actor and
-  /// disturber follow it (K_u +70%, K_w -50% in θ̇). 0.005 s removes the bias (docs/LINEAR.md).
+  /// τ_n: 0.005 s instead of the printed 0.02 s, whose noise, correlated over several steps,
+  /// biases the critic's P (docs/DEVIATIONS.md#tau_n).
   double tau_n = 0.005;
   /// Critic V = -x'Px + c instead of (4.2)'s -x'Px: c absorbs the discounted running cost of the
-  /// exploration noise, which would otherwise distort P (VG: p22 +45% without it).
+  /// exploration noise, which would otherwise distort P (docs/DEVIATIONS.md#critic_offset).
   bool critic_offset = true;
 };
 
@@ -63,7 +62,7 @@ inline LearnerSettings linear_case_settings(Scheme scheme, const LinearCaseOptio
 
 /// The critic's initial P (4.1.1): {p11, p12, p22} = {-1, -10, -1} printed in the convention
 /// V = +x'Px, i.e. P = [[1, 10], [10, 1]] in rrl's V = -x'Px, consistent with the initial actor
-/// u = -10θ - θ̇ = -R⁻¹B1'Px (NOTES.md: the initial values are the effective feedback gain).
+/// u = -10θ - θ̇ = -R⁻¹B1'Px (docs/PAPER_NOTES.md#linear-initial-values).
 inline QuadraticForm linear_initial_critic(const LinearCaseOptions& options) {
   QuadraticForm critic(2, options.critic_offset);
   Eigen::Matrix2d p;

@@ -18,8 +18,8 @@
 
 namespace rrl {
 
-/// Settings as a section of the paper prints them. The paper leaves some unprinted (e.g. Δt in
-/// 4.2.1); `values` holds rrl's choice for those, and `not_printed` names them.
+/// Settings as a section of the paper prints them. The paper leaves some unprinted (e.g. the
+/// cart-pole's initial V); `values` holds rrl's choice for those, and `not_printed` names them.
 struct PrintedSettings {
   LearnerSettings values;
   std::vector<std::string> not_printed;

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "rrl/learn/ngnet_learner.h"
+#include "rrl/learn/controllers.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/search/boundary.h"
 

@@ -1,0 +1,74 @@
+// What the searches share (search_common.h).
+
+#include "search_common.h"
+
+#include <cstdio>
+
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/program.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/validators.h"
+#include "rrl/io/files.h"
+#include "rrl/io/output.h"
+
+namespace rrl::programs {
+
+void add_boundary_flags(CLI::App& command, BoundaryFlags& flags) {
+  command.add_option("--xtol", flags.xtol, "resolution of the search")
+      ->check(cli::positive_number())
+      ->capture_default_str();
+  command.add_option("--max-evaluations", flags.max_evaluations, "budget of tests in all")
+      ->check(cli::whole_in(1, cli::kMaxEvaluations))
+      ->capture_default_str();
+  command
+      .add_option("--global-evaluations", flags.global_evaluations, "budget of the DIRECT-L phase")
+      ->check(cli::whole_in(1, cli::kMaxEvaluations))
+      ->capture_default_str();
+}
+
+search::BoundarySearchOptions boundary_options(const BoundaryFlags& flags) {
+  search::BoundarySearchOptions s;
+  s.xtol = flags.xtol;
+  s.global_evaluations = flags.global_evaluations;
+  s.max_evaluations = flags.max_evaluations;
+  s.stop = &cli::stop_requested();
+  return s;
+}
+
+void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
+                               const std::string& unit) {
+  cli::add_learn_flags(command, flags.learn, unit);
+  add_boundary_flags(command, flags.boundary);
+  cli::add_setting_flag(command, flags.setting);
+  command
+      .add_option("--result", flags.result,
+                  "also write the result to this file (a regular file or none)")
+      ->check(cli::non_empty());
+}
+
+void check_result(const std::string& result) {
+  if (!result.empty()) io::check_result_file(result, {}, "--result");
+}
+
+nlohmann::json result_json(const search::BoundarySearchResult& r) {
+  nlohmann::json tried = nlohmann::json::array();
+  for (const auto& [x, passed] : r.tried) tried.push_back({x, passed});
+  return {{"found", r.found},
+          {"value", r.found ? nlohmann::json(r.value) : nlohmann::json(nullptr)},
+          {"evaluations", r.evaluations},
+          {"tried", tried},
+          {"interrupted", r.interrupted}};
+}
+
+int finish_search(const std::string& result, const nlohmann::json& out, const std::string& text) {
+  if (!result.empty()) write_file_atomically(result, text);
+  cli::print_result(text);
+  if (out.value("interrupted", false)) {
+    std::fprintf(stderr, "robustness_search: interrupted: the result holds the tests finished%s\n",
+                 result.empty() ? "" : (", also in " + result).c_str());
+    return cli::kInterrupted;
+  }
+  return 0;
+}
+
+}  // namespace rrl::programs

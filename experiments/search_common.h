@@ -1,0 +1,61 @@
+#pragma once
+// What robustness_search's searches share: the budget and resolution of an NLopt boundary
+// search (flags and options), the flags of the searches that learn, --result, a search result
+// as JSON, the end of a search (stdout, the result file, exit 130 when interrupted), and the
+// making of a search's subcommand.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/learn_flags.h"
+#include "rrl/search/boundary.h"
+#include "searches.h"
+
+namespace rrl::programs {
+
+/// --xtol, --max-evaluations, --global-evaluations.
+struct BoundaryFlags {
+  double xtol = 0.01;
+  int max_evaluations = 60;
+  int global_evaluations = 20;
+};
+void add_boundary_flags(CLI::App& command, BoundaryFlags& flags);
+/// The boundary search options of `flags` (no range), stopped by the stop flag of cli/stop.h.
+search::BoundarySearchOptions boundary_options(const BoundaryFlags& flags);
+
+/// The flags of a search that learns controllers (min-gamma, table1): the learning run
+/// (`unit` names one in the help), the boundary searches' budget, --setting and --result FILE
+/// (also write the result there).
+struct LearningSearchFlags {
+  cli::LearnFlags learn;
+  BoundaryFlags boundary;
+  std::vector<std::string> setting;
+  std::string result;
+};
+void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
+                               const std::string& unit);
+/// Refuses a --result that cannot take the result (io/output.h), before the work.
+void check_result(const std::string& result);
+
+/// found, value, evaluations, tried and interrupted of a boundary search.
+nlohmann::json result_json(const search::BoundarySearchResult& r);
+
+/// Writes `text`, the result `out` dumped, to stdout and to `result` when given; exit 130 and
+/// a line on stderr when `out` says "interrupted".
+int finish_search(const std::string& result, const nlohmann::json& out, const std::string& text);
+
+/// The subcommand `name` of `app` with the flags add_flags(command, options) adds, running
+/// run(command, options) once the command line chose it.
+template <class Options, class AddFlags, class Run>
+Search make_search(CLI::App& app, const std::string& name, const std::string& description,
+                   AddFlags add_flags, Run run) {
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(name, description);
+  add_flags(*command, *options);
+  return {command, [=] { return run(*command, *options); }};
+}
+
+}  // namespace rrl::programs

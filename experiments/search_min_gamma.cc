@@ -1,0 +1,163 @@
+// robustness_search min-gamma: the smallest γ with which a robust scheme still acquires the
+// pendulum swing-up: at least R of K learners (default 8 of 10) swing up from 5π/6 after N
+// trials. NLopt searches [--gamma-lo, --gamma-hi]; the sweep tests 1.0, 0.95, ... down to
+// --gamma-lo.
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/format.h"
+#include "rrl/cli/learn_flags.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/validators.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/settings.h"
+#include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/search/robustness.h"
+#include "search_common.h"
+#include "searches.h"
+
+namespace rrl::programs {
+namespace {
+
+using nlohmann::json;
+using Recipe = PendulumSwingUpRecipe;
+
+struct MinGammaOptions : LearningSearchFlags {
+  std::string scheme = "vg-robust", method = "nlopt";
+  int required = 8;
+  double gamma_lo = 0.05, gamma_hi = 1.0;
+  std::vector<std::string> set;
+};
+
+// The sweep tests 1.0, 0.95, ... down to --gamma-lo: NLopt's budget and range are not used.
+void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) {
+  if (o.method != "sweep") return;
+  for (const char* flag : {"--gamma-hi", "--xtol", "--max-evaluations", "--global-evaluations"})
+    if (command.count(flag) > 0)
+      throw std::invalid_argument(std::string(flag) + " is not used by --method sweep");
+}
+
+// The acquisition test of every γ tried, with the learners' memory checked for the threads.
+search::AcquisitionTest acquisition_test(const MinGammaOptions& o, const PendulumSwingUp& task) {
+  search::AcquisitionTest a;
+  a.scheme = parse_scheme(o.scheme);
+  a.architecture = Recipe::architecture();
+  a.settings = cli::apply_settings(Recipe::default_settings(a.scheme), o.setting);
+  check_step_counts(task, a.settings, "--setting");
+  a.threads = cli::thread_count(o.learn.threads);
+  // At most one learner per thread is alive, each with its learning curve.
+  const auto one = make_ngnet_learner(task, a.architecture, a.settings, o.learn.seed);
+  io::check_memory(std::min(o.learn.controllers, a.threads) *
+                       (learner_memory_bytes(one) + 16.0 * o.learn.trials),
+                   "--trials " + std::to_string(o.learn.trials));
+  a.stop = &cli::stop_requested();
+  a.trials = o.learn.trials;
+  a.controllers = o.learn.controllers;
+  a.required = o.required;
+  a.seed = o.learn.seed;
+  a.theta0 = task.test_angle;
+  return a;
+}
+
+// The NLopt search (--method nlopt or both).
+json nlopt_json(const PendulumSwingUp& task, const search::AcquisitionTest& a,
+                const MinGammaOptions& o, int* runs) {
+  *runs = 0;
+  const auto r = search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
+                                   o.boundary.global_evaluations, o.boundary.max_evaluations, runs);
+  json j = result_json(r);
+  j["learner_runs"] = *runs;
+  j["bounds"] = {o.gamma_lo, o.gamma_hi};
+  j["xtol"] = o.boundary.xtol;
+  return j;
+}
+
+// The sweep 1.0, 0.95, ... (--method sweep or both).
+json sweep_json(const PendulumSwingUp& task, const search::AcquisitionTest& a,
+                const MinGammaOptions& o, int* runs) {
+  *runs = 0;
+  const auto r = search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, runs);
+  json j = result_json(r);
+  j["learner_runs"] = *runs;
+  j["start"] = 1.0;
+  j["step"] = 0.05;
+  j["floor"] = o.gamma_lo;
+  const double stop = search::last_before_first_failure(r.tried);
+  j["last_before_first_failure"] = std::isnan(stop) ? json(nullptr) : json(stop);
+  return j;
+}
+
+int min_gamma(const MinGammaOptions& o) {
+  if (o.required < 1 || o.required > o.learn.controllers)
+    throw std::invalid_argument("--required must be between 1 and --controllers");
+  cli::check_seed_range(o.learn.seed, o.learn.controllers);
+  PendulumSwingUp task;
+  cli::apply_sets(task.plant, o.set);
+  search::AcquisitionTest a = acquisition_test(o, task);
+  // One progress line per acquisition test (its learners' trials), on stderr.
+  std::unique_ptr<cli::Progress> progress;
+  int runs = 0;  // learner runs of the search running now
+  a.on_test = [&](double gamma) {
+    progress = std::make_unique<cli::Progress>(
+        cli::formatted("min-gamma %s: γ = %.4g (learner runs so far %d)", o.scheme.c_str(), gamma,
+                       runs),
+        static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
+  };
+  a.on_trial = [&] { progress->tick(); };
+  json out = {{"search", "min-gamma"},    {"scheme", o.scheme},
+              {"trials", o.learn.trials}, {"controllers", o.learn.controllers},
+              {"required", o.required},   {"seed", o.learn.seed},
+              {"theta0", a.theta0},       {"settings", io::to_json(a.settings)}};
+  cli::install_stop_handlers();
+  bool interrupted = false;  // a search stopped before its end
+  if (o.method == "nlopt" || o.method == "both") {
+    out["nlopt"] = nlopt_json(task, a, o, &runs);
+    interrupted = out["nlopt"]["interrupted"].get<bool>();
+  }
+  if ((o.method == "sweep" || o.method == "both") && !interrupted) {
+    out["sweep"] = sweep_json(task, a, o, &runs);
+    interrupted = out["sweep"]["interrupted"].get<bool>();
+  }
+  out["interrupted"] = interrupted;
+  return finish_search(o.result, out, out.dump(1) + "\n");
+}
+
+void add_flags(CLI::App& c, MinGammaOptions& o) {
+  c.add_option("--scheme", o.scheme, "adc or vg-robust")
+      ->check(CLI::IsMember({"adc", "vg-robust"}))
+      ->capture_default_str();
+  c.add_option("--method", o.method, "nlopt, sweep or both")
+      ->check(CLI::IsMember({"nlopt", "sweep", "both"}))
+      ->capture_default_str();
+  c.add_option("--required", o.required, "learners that must swing up")
+      ->check(cli::positive_int())
+      ->capture_default_str();
+  c.add_option("--gamma-lo", o.gamma_lo, "smallest γ searched")
+      ->check(cli::positive_number())
+      ->capture_default_str();
+  c.add_option("--gamma-hi", o.gamma_hi, "largest γ searched (NLopt)")
+      ->check(cli::positive_number())
+      ->capture_default_str();
+  cli::add_set_flag(c, o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
+  add_learning_search_flags(c, o, "learner");
+}
+
+}  // namespace
+
+Search add_min_gamma(CLI::App& app) {
+  return make_search<MinGammaOptions>(
+      app, "min-gamma", "the smallest γ with which a robust scheme still learns the swing-up",
+      add_flags, [](const CLI::App& command, const MinGammaOptions& o) {
+        refuse_for_sweep(command, o);
+        check_result(o.result);
+        return min_gamma(o);
+      });
+}
+
+}  // namespace rrl::programs

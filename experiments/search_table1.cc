@@ -1,0 +1,141 @@
+// robustness_search table1: Table 1. K value-gradient controllers for each γ ∈ {0.25, 0.5,
+// 1.0, ∞} (∞: the standard scheme), and the heaviest pendulum each swings up from 5π/6 with
+// μ = 0.01; a row is kept only whole.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/learn_flags.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/validators.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/settings.h"
+#include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/search/robustness.h"
+#include "search_common.h"
+#include "searches.h"
+
+namespace rrl::programs {
+namespace {
+
+using nlohmann::json;
+using Recipe = PendulumSwingUpRecipe;
+
+using Table1Options = LearningSearchFlags;
+
+const std::vector<double> kGammas = {0.25, 0.5, 1.0, std::numeric_limits<double>::infinity()};
+
+Scheme scheme_of(double gamma) {  // γ = ∞: the standard scheme
+  return std::isinf(gamma) ? Scheme::kValueGradientStandard : Scheme::kValueGradientRobust;
+}
+
+// Every row's settings, each checked (and its controllers' memory) before any work.
+std::vector<LearnerSettings> row_settings(const Table1Options& o) {
+  std::vector<LearnerSettings> all;
+  for (double gamma : kGammas) {
+    const PendulumSwingUp task;
+    const auto settings =
+        cli::apply_settings(Recipe::default_settings(scheme_of(gamma)), o.setting);
+    check_step_counts(task, settings, "--setting");
+    const auto one = make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
+    io::check_memory(o.learn.controllers * (learner_memory_bytes(one) + 16.0 * o.learn.trials),
+                     "--controllers " + std::to_string(o.learn.controllers));
+    all.push_back(settings);
+  }
+  return all;
+}
+
+// The heaviest m in [m, 10 m] each controller swings up (0: not even the nominal one, or its
+// learning diverged), and the tests each search used.
+template <class Learned>
+void max_masses(const Learned& learned, const PendulumSwingUp& task, const Table1Options& o,
+                std::vector<double>* masses, std::vector<int>* evaluations) {
+  masses->assign(learned.size(), 0.0);
+  evaluations->assign(learned.size(), 0);
+  parallel_for(static_cast<int>(learned.size()), cli::thread_count(o.learn.threads), [&](int k) {
+    if (!learned[k].divergence.empty()) return;  // learned nothing usable: 0 kg, flagged
+    search::BoundarySearchOptions s = boundary_options(o.boundary);
+    s.lower = task.plant.m;
+    s.upper = 10 * task.plant.m;
+    const auto r = search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
+    (*masses)[k] = r.found ? r.value : 0.0;
+    (*evaluations)[k] = r.evaluations;
+  });
+}
+
+// One row: learn, search, the masses' mean and standard deviation; nothing when stopped.
+std::optional<json> table1_row(const Table1Options& o, double gamma,
+                               const LearnerSettings& settings, cli::Progress& progress) {
+  PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
+  task.set_gamma(gamma);
+  const auto learned = learn_controllers(task, Recipe::architecture(), settings,
+                                         cli::learn_options(o.learn, progress));
+  if (cli::stop_requested().load()) return std::nullopt;
+  std::vector<double> masses;
+  std::vector<int> evaluations;
+  max_masses(learned, task, o, &masses, &evaluations);
+  if (cli::stop_requested().load()) return std::nullopt;  // a search was cut short
+  double mean = 0.0, var = 0.0;
+  for (double m : masses) mean += m / masses.size();
+  for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
+  json per = json::array();
+  for (size_t k = 0; k < masses.size(); ++k) {
+    per.push_back(
+        {{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
+    if (!learned[k].divergence.empty()) per.back()["diverged"] = learned[k].divergence;
+  }
+  if (!o.learn.quiet)
+    std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
+  return json{{"gamma", io::inf_or_number(gamma)},
+              {"scheme", scheme_name(scheme_of(gamma))},
+              {"mean_max_m", mean},
+              {"std_max_m", std::sqrt(var)},
+              {"settings", io::to_json(settings)},
+              {"controllers", per}};
+}
+
+int table1(const Table1Options& o) {
+  cli::check_seed_range(o.learn.seed, o.learn.controllers);
+  const std::vector<LearnerSettings> settings = row_settings(o);
+  cli::Progress progress("table1: learning", 4L * o.learn.trials * o.learn.controllers,
+                         o.learn.quiet);
+  cli::install_stop_handlers();
+  json rows = json::array();
+  for (size_t row = 0; row < kGammas.size() && !cli::stop_requested().load(); ++row) {
+    const auto r = table1_row(o, kGammas[row], settings[row], progress);
+    if (!r) break;  // this row is not complete: left out
+    rows.push_back(*r);
+  }
+  json out = {{"search", "table1"},
+              {"trials", o.learn.trials},
+              {"controllers", o.learn.controllers},
+              {"seed", o.learn.seed},
+              {"theta0", PendulumSwingUp().test_angle},
+              {"mu", 0.01},
+              {"xtol", o.boundary.xtol},
+              {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},
+              {"rows", rows}};
+  if (cli::stop_requested().load()) out["interrupted"] = true;  // only then: as before
+  return finish_search(o.result, out, out.dump(1) + "\n");
+}
+
+}  // namespace
+
+Search add_table1(CLI::App& app) {
+  return make_search<Table1Options>(
+      app, "table1", "Table 1: the heaviest pendulum swung up for γ = 0.25, 0.5, 1.0 and ∞",
+      [](CLI::App& c, Table1Options& o) { add_learning_search_flags(c, o, "controller"); },
+      [](const CLI::App&, const Table1Options& o) {
+        check_result(o.result);
+        return table1(o);
+      });
+}
+
+}  // namespace rrl::programs

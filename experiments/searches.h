@@ -1,0 +1,22 @@
+#pragma once
+// robustness_search's searches, one subcommand each with only its own flags: each add_* adds
+// its subcommand to the program and returns what to run once the command line chose it.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rrl::programs {
+
+struct Search {
+  CLI::App* command;         ///< the subcommand, parsed() when chosen
+  std::function<int()> run;  ///< the search with the parsed flags; the exit code
+};
+
+/// max-param: the largest plant parameter a saved controller copes with (search_max_param.cc).
+Search add_max_param(CLI::App& app);
+/// min-gamma: the smallest γ a scheme still learns with (search_min_gamma.cc).
+Search add_min_gamma(CLI::App& app);
+/// table1: Table 1, the heaviest pendulum for each γ (search_table1.cc).
+Search add_table1(CLI::App& app);
+
+}  // namespace rrl::programs

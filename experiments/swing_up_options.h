@@ -1,0 +1,116 @@
+#pragma once
+// The options of the swing-up learning programs (pendulum_swingup, cartpole_swingup) and their
+// rules: which task and which learner settings a command line asks for, refusing every flag
+// the scheme or the task does not use (docs/RELIABILITY.md#every-flag-is-used-or-refused).
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/learn_flags.h"
+#include "rrl/cli/validators.h"
+#include "rrl/learn/settings.h"
+
+namespace rrl::programs {
+
+struct SwingUpOptions {
+  std::string scheme = "vg-robust";
+  double gamma = 0.0;      // 0: the paper's γ for the scheme
+  cli::LearnFlags learn;   // --trials 1000 --controllers 10 --seed 1, all cores
+  std::string input_gain;  // empty: not given (model)
+  std::string out;
+  bool replace = false;
+  std::vector<std::string> set;
+  std::vector<std::string> setting;
+  std::vector<double> w_max;           // empty: the task's w_j^max
+  std::vector<std::string> arguments;  // the command line, recorded in the run folder
+};
+
+/// The flags of a swing-up program; `schemes` are those its task is learned with.
+inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
+                                 const std::vector<std::string>& schemes) {
+  std::string names;
+  for (const std::string& s : schemes) names += (names.empty() ? "" : ", ") + s;
+  app.add_option("--scheme", o.scheme, names)->check(CLI::IsMember(schemes));
+  app.add_option("--gamma", o.gamma,
+                 "robustness parameter γ of the robust schemes (default: the paper's)")
+      ->check(cli::positive_number());
+  cli::add_learn_flags(app, o.learn);
+  app.add_option("--input-gain", o.input_gain,
+                 "value-gradient input gain: model (D.9, the default) or exact")
+      ->check(CLI::IsMember({"model", "exact"}));
+  cli::add_set_flag(app, o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
+  cli::add_setting_flag(app, o.setting);
+  app.add_option("--w-max", o.w_max,
+                 "the disturbances' w_j^max, comma-separated, one per disturbance (cart-pole: "
+                 "default 1,10; C.9: with the d_j they set the robustness, as γ does for the "
+                 "pendulum)")
+      ->delimiter(',')
+      ->check(cli::number_in(0.0, 1e6, true));
+  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
+      ->required()
+      ->check(cli::non_empty());
+  app.add_flag("--replace", o.replace,
+               "replace the earlier run in --out (its files only; other files stay)");
+}
+
+/// The γ a swing-up run learns with: --gamma or the paper's for a robust scheme, ∞ for a
+/// standard one (only for a task with a γ).
+template <class Recipe>
+double swing_up_gamma(const SwingUpOptions& o, Scheme scheme) {
+  if (!is_robust(scheme)) return std::numeric_limits<double>::infinity();
+  return o.gamma > 0 ? o.gamma : Recipe::printed_gamma(scheme);
+}
+
+/// Sets the task's robustness from --gamma (a task with a γ) or --w-max (one with bounded
+/// disturbances), refusing the flag the task or the scheme has no use for.
+template <class Recipe, class Task>
+void set_robustness(const SwingUpOptions& o, Scheme scheme, Task& task) {
+  const std::string name = Task::kName;
+  if constexpr (Task::kHasGamma) {
+    if (o.gamma > 0 && !is_robust(scheme))
+      throw std::invalid_argument("--gamma is for the robust schemes (adc, vg-robust): " +
+                                  o.scheme + " learns without a disturber");
+    if (!o.w_max.empty())
+      throw std::invalid_argument(name + " has no --w-max: its robustness is set by --gamma");
+    task.set_gamma(swing_up_gamma<Recipe>(o, scheme));
+  } else {
+    if (o.gamma > 0)
+      throw std::invalid_argument(name + " has no gamma: its disturbance costs set the robustness");
+    if (o.w_max.empty()) return;
+    if (!is_robust(scheme))
+      throw std::invalid_argument("--w-max is for the robust scheme: " + o.scheme +
+                                  " learns without a disturber");
+    if (o.w_max.size() != task.disturbance_cost.size())
+      throw std::invalid_argument("--w-max: give " + std::to_string(task.disturbance_cost.size()) +
+                                  " values, not " + std::to_string(o.w_max.size()));
+    for (size_t j = 0; j < o.w_max.size(); ++j) task.disturbance_cost[j].maximum = o.w_max[j];
+  }
+}
+
+/// The task of a swing-up run: --set, --gamma and --w-max applied and checked.
+template <class Recipe>
+typename Recipe::Problem swing_up_task(const SwingUpOptions& o, Scheme scheme) {
+  typename Recipe::Problem task;
+  cli::apply_sets(task.plant, o.set);
+  set_robustness<Recipe>(o, scheme, task);
+  task.validate();
+  return task;
+}
+
+/// The learner settings of a swing-up run, checked with the rules of the controller reader.
+template <class Recipe, class Task>
+LearnerSettings swing_up_settings(const SwingUpOptions& o, Scheme scheme, const Task& task) {
+  if (!o.input_gain.empty() && !is_value_gradient(scheme))
+    throw std::invalid_argument("--input-gain is for the value-gradient schemes: " + o.scheme +
+                                " has an actor");
+  LearnerSettings settings = Recipe::default_settings(scheme);
+  settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
+  settings = cli::apply_settings(settings, o.setting);
+  check_step_counts(task, settings, "--setting");
+  return settings;
+}
+
+}  // namespace rrl::programs

@@ -1,0 +1,119 @@
+#pragma once
+// The run shared by pendulum_swingup and cartpole_swingup: learn K controllers of one scheme on
+// a recipe's swing-up task, then write every controller, the learning curves, the summary and
+// the task's own files (rrl/cli/run_report.h says what is kept when some diverge or a stop
+// cuts the run short).
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/progress.h"
+#include "rrl/cli/run_report.h"
+#include "rrl/cli/stop.h"
+#include "rrl/io/controller.h"
+#include "rrl/io/memory.h"
+#include "rrl/io/output.h"
+#include "rrl/io/settings.h"
+#include "rrl/learn/controllers.h"
+#include "swing_up_options.h"
+
+namespace rrl::programs {
+
+/// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
+/// learner and its learning curve until the end, and one controller at a time is serialised.
+template <class Recipe, class Task>
+void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
+                           const LearnerSettings& settings) {
+  const auto one = make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
+  const double learner = learner_memory_bytes(one);
+  // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
+  constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
+  const double weights = learner / sizeof(double);
+  io::check_memory(
+      o.learn.controllers * (learner + kPerTrial * o.learn.trials) + kPerSerialisedWeight * weights,
+      "--controllers " + std::to_string(o.learn.controllers) + " --trials " +
+          std::to_string(o.learn.trials));
+}
+
+/// summary.json's keys about what was asked: program, task, scheme, γ or w^max, the input
+/// gain, the run's size, the plant, the settings learned with and those printed.
+template <class Recipe, class Task>
+nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o, Scheme scheme,
+                                const Task& task, const LearnerSettings& settings) {
+  nlohmann::json summary = {{"program", program},
+                            {"task", Task::kName},
+                            {"scheme", o.scheme},
+                            {"gamma", nullptr},
+                            {"trials", o.learn.trials},
+                            {"controllers", o.learn.controllers},
+                            {"seed", o.learn.seed},
+                            {"parameters", io::parameters_to_json(task.plant)},
+                            {"settings", io::to_json(settings)}};
+  if constexpr (Task::kHasGamma) {
+    summary["gamma"] = io::inf_or_number(swing_up_gamma<Recipe>(o, scheme));
+  } else {
+    nlohmann::json w_max = nlohmann::json::array();
+    for (const auto& d : task.disturbance_cost) w_max.push_back(d.maximum);
+    summary["w_max"] = w_max;
+  }
+  summary["input_gain"] =
+      is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
+  const PrintedSettings printed = Recipe::printed_settings(scheme);
+  summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
+  return summary;
+}
+
+/// Writes the run into `folder`, each file atomically: the finished controllers, their
+/// learning curves, `extra(kept, folder)` (only for a run not interrupted) and the summary.
+/// Nothing when nothing finished and the run was interrupted.
+template <class Task, class Extra>
+void write_swing_up(io::RunFolder& folder, std::vector<LearnedController<Task>>& controllers,
+                    const cli::RunReport& report, nlohmann::json summary, int trials,
+                    const Extra& extra) {
+  for (int k : report.finished())
+    folder.write(
+        "controller-" + std::to_string(k) + ".json",
+        io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+  if (!report.finished().empty()) {
+    folder.write("learning_curves.csv", report.learning_curves_csv(trials));
+    if (!report.interrupted()) {
+      std::vector<LearnedController<Task>> kept;  // the task's own files use these
+      for (int k : report.finished()) kept.push_back(std::move(controllers[k]));
+      extra(kept, folder);
+    }
+  }
+  if (report.finished().empty() && report.interrupted()) return;
+  summary.update(report.summary());
+  folder.write("summary.json", summary.dump(1) + "\n");
+  folder.finish(report.interrupted() ? "interrupted" : "complete");
+}
+
+/// The whole program after parsing: checks everything before the work, claims the folder,
+/// learns, writes; the exit code (rrl/cli/program.h).
+template <class Recipe, class Extra>
+int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
+  const Scheme scheme = parse_scheme(o.scheme);
+  cli::check_seed_range(o.learn.seed, o.learn.controllers);
+  const auto task = swing_up_task<Recipe>(o, scheme);
+  const LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
+  check_swing_up_memory<Recipe>(o, task, settings);
+  io::RunFolder folder(o.out,
+                       {"--out",
+                        program,
+                        o.arguments,
+                        {"controller-*.json", "learning_curves.csv", "summary.json", "surface.csv"},
+                        o.replace});
+  cli::Progress progress(program + " " + o.scheme,
+                         static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
+  cli::install_stop_handlers();
+  auto controllers = learn_controllers(task, Recipe::architecture(), settings,
+                                       cli::learn_options(o.learn, progress));
+  const cli::RunReport report(controllers);
+  write_swing_up(folder, controllers, report,
+                 swing_up_summary<Recipe>(program, o, scheme, task, settings), o.learn.trials,
+                 extra);
+  return report.finish(program, o.scheme, o.learn.trials, o.out);
+}
+
+}  // namespace rrl::programs

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// The one place a program goes from a problem's name (a controller file's "task") to the
+/// recipe that learns it, and so to its types: RecipeList<A, B>::dispatch(name, where, f) calls
+/// f(Tag<A>{}) when `name` is A::Problem::kName, f(Tag<B>{}) when it is B's, and throws
+/// std::invalid_argument("WHERE: unknown task NAME") otherwise.
+
+#include <stdexcept>
+#include <string>
+
+namespace rrl::cli {
+
+/// A value that stands for the type T (C++17 has no std::type_identity).
+template <class T>
+struct Tag {
+  using type = T;
+};
+
+template <class... Recipes>
+struct RecipeList {
+  template <class F>
+  static int dispatch(const std::string& name, const std::string& where, F&& f) {
+    int code = 0;
+    const bool known =
+        ((name == Recipes::Problem::kName && ((code = f(Tag<Recipes>{})), true)) || ...);
+    if (!known) throw std::invalid_argument(where + ": unknown task " + name);
+    return code;
+  }
+};
+
+}  // namespace rrl::cli

@@ -1,0 +1,32 @@
+// Number and line formatting (rrl/cli/format.h).
+
+#include "rrl/cli/format.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace rrl::cli {
+
+std::string format_double(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string formatted(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  va_list again;
+  va_copy(again, args);
+  const int size = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::vector<char> text(size > 0 ? size + 1 : 1, '\0');
+  if (size > 0) std::vsnprintf(text.data(), text.size(), format, again);
+  va_end(again);
+  return std::string(text.data(), size > 0 ? size : 0);
+}
+
+}  // namespace rrl::cli
