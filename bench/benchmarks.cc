@@ -54,12 +54,12 @@ using benchmark::Counter;
 constexpr int kPoints = 256;
 
 // Uniform random points in the box of `axes`, flattened point-major.
-std::vector<double> RandomPoints(const std::vector<rrl::Axis>& axes, std::uint64_t seed) {
+std::vector<double> RandomPoints(const std::vector<rrl::approx::Axis>& axes, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<double> points;
   points.reserve(static_cast<size_t>(kPoints) * axes.size());
   for (int p = 0; p < kPoints; ++p)
-    for (const rrl::Axis& ax : axes)
+    for (const rrl::approx::Axis& ax : axes)
       points.push_back(std::uniform_real_distribution<double>(ax.lo, ax.hi)(rng));
   return points;
 }
@@ -68,33 +68,34 @@ std::vector<double> RandomPoints(const std::vector<rrl::Axis>& axes, std::uint64
 
 // Typical operating boxes of the plants (swing-up ranges; small angles for the linear one).
 template <class Plant>
-std::vector<rrl::Axis> PlantBox();
+std::vector<rrl::approx::Axis> PlantBox();
 template <>
-std::vector<rrl::Axis> PlantBox<rrl::Pendulum>() {
-  return {{-rrl::kPi, rrl::kPi}, {-6.0, 6.0}, {-5.0, 5.0}, {-1.0, 1.0}};  // θ, θ̇, u, w
+std::vector<rrl::approx::Axis> PlantBox<rrl::plant::Pendulum>() {
+  return {
+      {-rrl::reward::kPi, rrl::reward::kPi}, {-6.0, 6.0}, {-5.0, 5.0}, {-1.0, 1.0}};  // θ, θ̇, u, w
 }
 template <>
-std::vector<rrl::Axis> PlantBox<rrl::LinearPendulum>() {
+std::vector<rrl::approx::Axis> PlantBox<rrl::plant::LinearPendulum>() {
   return {{-0.5, 0.5}, {-0.5, 0.5}, {-5.0, 5.0}, {-1.0, 1.0}};
 }
 template <>
-std::vector<rrl::Axis> PlantBox<rrl::CartPole>() {
+std::vector<rrl::approx::Axis> PlantBox<rrl::plant::CartPole>() {
   return {
-      {-3.0, 3.0},            // x
-      {-3.0, 3.0},            // v
-      {-rrl::kPi, rrl::kPi},  // θ
-      {-8.0, 8.0},            // θ̇
-      {-20.0, 20.0},          // F
-      {-1.0, 1.0},            // w1
-      {-10.0, 10.0},          // w2
+      {-3.0, 3.0},                            // x
+      {-3.0, 3.0},                            // v
+      {-rrl::reward::kPi, rrl::reward::kPi},  // θ
+      {-8.0, 8.0},                            // θ̇
+      {-20.0, 20.0},                          // F
+      {-1.0, 1.0},                            // w1
+      {-10.0, 10.0},                          // w2
   };
 }
 
 template <class Plant>
 struct PlantInputs {
-  std::vector<rrl::StateOf<Plant>> x;
-  std::vector<rrl::ControlOf<Plant>> u;
-  std::vector<rrl::DisturbanceOf<Plant>> w;
+  std::vector<rrl::plant::StateOf<Plant>> x;
+  std::vector<rrl::plant::ControlOf<Plant>> u;
+  std::vector<rrl::plant::DisturbanceOf<Plant>> w;
 };
 
 template <class Plant>
@@ -104,9 +105,9 @@ PlantInputs<Plant> MakePlantInputs() {
   PlantInputs<Plant> in;
   for (int k = 0; k < kPoints; ++k) {
     const double* q = &p[static_cast<size_t>(k) * (n + m + l)];
-    in.x.emplace_back(Eigen::Map<const rrl::StateOf<Plant>>(q));
-    in.u.emplace_back(Eigen::Map<const rrl::ControlOf<Plant>>(q + n));
-    in.w.emplace_back(Eigen::Map<const rrl::DisturbanceOf<Plant>>(q + n + m));
+    in.x.emplace_back(Eigen::Map<const rrl::plant::StateOf<Plant>>(q));
+    in.u.emplace_back(Eigen::Map<const rrl::plant::ControlOf<Plant>>(q + n));
+    in.w.emplace_back(Eigen::Map<const rrl::plant::DisturbanceOf<Plant>>(q + n + m));
   }
   return in;
 }
@@ -117,7 +118,8 @@ void BM_Rk4(benchmark::State& state) {
   const PlantInputs<Plant> in = MakePlantInputs<Plant>();
   int k = 0;
   for (auto _ : state) {
-    rrl::StateOf<Plant> next = rrl::rk4_step(plant, in.x[k], in.u[k], in.w[k], rrl::kPaperTimeStep);
+    rrl::plant::StateOf<Plant> next =
+        rrl::plant::rk4_step(plant, in.x[k], in.u[k], in.w[k], rrl::plant::kPaperTimeStep);
     benchmark::DoNotOptimize(next);
     k = (k + 1) % kPoints;
   }
@@ -129,7 +131,8 @@ void BM_Jacobians(benchmark::State& state) {
   const PlantInputs<Plant> in = MakePlantInputs<Plant>();
   int k = 0;
   for (auto _ : state) {
-    rrl::PlantJacobians<Plant> j = rrl::plant_jacobians(plant, in.x[k], in.u[k], in.w[k]);
+    rrl::plant::PlantJacobians<Plant> j =
+        rrl::plant::plant_jacobians(plant, in.x[k], in.u[k], in.w[k]);
     benchmark::DoNotOptimize(j);
     k = (k + 1) % kPoints;
   }
@@ -138,8 +141,8 @@ void BM_Jacobians(benchmark::State& state) {
 // ---- NGnet -------------------------------------------------------------------------------
 
 // A network over `axes` with one output and N(0, 1) weights.
-rrl::NGnet RandomNet(const std::vector<rrl::Axis>& axes, int radius) {
-  rrl::NGnet net(axes, 1, radius);
+rrl::approx::NGnet RandomNet(const std::vector<rrl::approx::Axis>& axes, int radius) {
+  rrl::approx::NGnet net(axes, 1, radius);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int k = 0; k < net.size(); ++k) net.weights()(0, k) = normal(rng);
@@ -147,16 +150,16 @@ rrl::NGnet RandomNet(const std::vector<rrl::Axis>& axes, int radius) {
 }
 
 // Bases one evaluation visits: the product of the per-axis window lengths.
-int VisitedBases(const rrl::NGnet& net) {
+int VisitedBases(const rrl::approx::NGnet& net) {
   int bases = 1;
-  for (const rrl::Axis& ax : net.axes())
+  for (const rrl::approx::Axis& ax : net.axes())
     bases *= (net.window_radius() == 0 || 2 * net.window_radius() + 1 >= ax.count)
                  ? ax.count
                  : 2 * net.window_radius() + 1;
   return bases;
 }
 
-void SetBasisCounters(benchmark::State& state, const rrl::NGnet& net) {
+void SetBasisCounters(benchmark::State& state, const rrl::approx::NGnet& net) {
   const int bases = VisitedBases(net);
   state.counters["bases"] = bases;
   state.counters["per_basis"] =
@@ -164,12 +167,12 @@ void SetBasisCounters(benchmark::State& state, const rrl::NGnet& net) {
 }
 
 // features (with ∂b/∂x) + value + gradient: what the critic does every step.
-void BM_NGnetDouble(benchmark::State& state, std::vector<rrl::Axis> axes, int radius) {
-  const rrl::NGnet net = RandomNet(axes, radius);
+void BM_NGnetDouble(benchmark::State& state, std::vector<rrl::approx::Axis> axes, int radius) {
+  const rrl::approx::NGnet net = RandomNet(axes, radius);
   const std::vector<double> points = RandomPoints(axes, 23);
-  rrl::Features f = net.make_features();
+  rrl::approx::Features f = net.make_features();
   const int D = net.dims();
-  double grad[rrl::NGnet::kMaxDims];
+  double grad[rrl::approx::NGnet::kMaxDims];
   int k = 0;
   for (auto _ : state) {
     net.features(&points[static_cast<size_t>(k) * D], &f);
@@ -183,10 +186,10 @@ void BM_NGnetDouble(benchmark::State& state, std::vector<rrl::Axis> axes, int ra
 }
 
 // The features alone (with ∂b/∂x).
-void BM_NGnetFeatures(benchmark::State& state, std::vector<rrl::Axis> axes, int radius) {
-  const rrl::NGnet net = RandomNet(axes, radius);
+void BM_NGnetFeatures(benchmark::State& state, std::vector<rrl::approx::Axis> axes, int radius) {
+  const rrl::approx::NGnet net = RandomNet(axes, radius);
   const std::vector<double> points = RandomPoints(axes, 23);
-  rrl::Features f = net.make_features();
+  rrl::approx::Features f = net.make_features();
   const int D = net.dims();
   int k = 0;
   for (auto _ : state) {
@@ -200,7 +203,7 @@ void BM_NGnetFeatures(benchmark::State& state, std::vector<rrl::Axis> axes, int 
 }
 
 struct NetFunctor {
-  const rrl::NGnet* net;
+  const rrl::approx::NGnet* net;
   template <class T>
   void operator()(const T* in, T* out) const {
     net->evaluate(in, out);
@@ -209,8 +212,8 @@ struct NetFunctor {
 
 // evaluate<Jet<D>>: value and gradient through Jets of the input dimension.
 template <int D>
-void BM_NGnetJet(benchmark::State& state, std::vector<rrl::Axis> axes, int radius) {
-  const rrl::NGnet net = RandomNet(axes, radius);
+void BM_NGnetJet(benchmark::State& state, std::vector<rrl::approx::Axis> axes, int radius) {
+  const rrl::approx::NGnet net = RandomNet(axes, radius);
   const std::vector<double> points = RandomPoints(axes, 23);
   Eigen::Matrix<double, 1, D> jac;
   int k = 0;
@@ -226,14 +229,15 @@ void BM_NGnetJet(benchmark::State& state, std::vector<rrl::Axis> axes, int radiu
 
 // The dynamics model's part of learn_model (D.8): features without ∂b/∂x at (x, u), then every
 // output's value.
-void BM_NGnetModelValues(benchmark::State& state, std::vector<rrl::Axis> axes, int outputs) {
-  rrl::NGnet net(axes, outputs, rrl::NGnet::kDense);
+void BM_NGnetModelValues(benchmark::State& state, std::vector<rrl::approx::Axis> axes,
+                         int outputs) {
+  rrl::approx::NGnet net(axes, outputs, rrl::approx::NGnet::kDense);
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int o = 0; o < outputs; ++o)
     for (int k = 0; k < net.size(); ++k) net.weights()(o, k) = normal(rng);
   const std::vector<double> points = RandomPoints(axes, 29);
-  rrl::Features f = net.make_features();
+  rrl::approx::Features f = net.make_features();
   const int D = net.dims();
   int k = 0;
   for (auto _ : state) {
@@ -255,9 +259,9 @@ template <class Recipe>
 void BM_ModelInputGain(benchmark::State& state) {
   using Task = typename Recipe::Problem;
   Task task;
-  auto learner = rrl::make_ngnet_learner(
+  auto learner = rrl::learn::make_ngnet_learner(
       task, Recipe::architecture(),
-      Recipe::default_settings(rrl::Scheme::kValueGradientStandard), 1);
+      Recipe::default_settings(rrl::learn::Scheme::kValueGradientStandard), 1);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> normal(0.0, 1.0);
   Eigen::MatrixXd& w = learner.model()->weights();
@@ -267,7 +271,7 @@ void BM_ModelInputGain(benchmark::State& state) {
   constexpr int n = Task::Plant::kStates;
   int k = 0;
   for (auto _ : state) {
-    const Eigen::Map<const rrl::StateOf<typename Task::Plant>> x(
+    const Eigen::Map<const rrl::plant::StateOf<typename Task::Plant>> x(
         &points[static_cast<size_t>(k) * n]);
     auto gain = learner.model_input_gain(x);
     benchmark::DoNotOptimize(gain);
@@ -284,7 +288,7 @@ void RunLearningTrials(benchmark::State& state, L& learner) {
   int trial = 0;
   for (auto _ : state) {
     const auto x0 = learner.task().initial_state(learner.rng());
-    const rrl::TrialResult r = learner.run_trial(x0, {rrl::Mode::kLearn, trial++});
+    const rrl::learn::TrialResult r = learner.run_trial(x0, {rrl::learn::Mode::kLearn, trial++});
     benchmark::DoNotOptimize(r);
     steps += static_cast<double>(std::lround(r.duration / dt));
   }
@@ -293,48 +297,57 @@ void RunLearningTrials(benchmark::State& state, L& learner) {
   state.counters["steps_per_trial"] = Counter(steps, Counter::kAvgIterations);
 }
 
-rrl::PendulumSwingUp PendulumTask(rrl::Scheme scheme) {
-  rrl::PendulumSwingUp task;
-  task.set_gamma(rrl::is_robust(scheme) ? rrl::PendulumSwingUpRecipe::printed_gamma(scheme)
-                                        : std::numeric_limits<double>::infinity());
+rrl::problem::PendulumSwingUp PendulumTask(rrl::learn::Scheme scheme) {
+  rrl::problem::PendulumSwingUp task;
+  task.set_gamma(rrl::learn::is_robust(scheme)
+                     ? rrl::recipes::PendulumSwingUpRecipe::printed_gamma(scheme)
+                     : std::numeric_limits<double>::infinity());
   return task;
 }
 
-void BM_LearnPendulum(benchmark::State& state, rrl::Scheme scheme, rrl::InputGain gain) {
-  const rrl::PendulumSwingUp task = PendulumTask(scheme);
-  rrl::LearnerSettings settings = rrl::PendulumSwingUpRecipe::default_settings(scheme);
+void BM_LearnPendulum(benchmark::State& state, rrl::learn::Scheme scheme,
+                      rrl::learn::InputGain gain) {
+  const rrl::problem::PendulumSwingUp task = PendulumTask(scheme);
+  rrl::learn::LearnerSettings settings =
+      rrl::recipes::PendulumSwingUpRecipe::default_settings(scheme);
   settings.input_gain = gain;
-  auto learner = rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings, 1);
+  auto learner = rrl::learn::make_ngnet_learner(
+      task, rrl::recipes::PendulumSwingUpRecipe::architecture(), settings, 1);
   RunLearningTrials(state, learner);
 }
 
-void BM_LearnCartPole(benchmark::State& state, rrl::Scheme scheme) {
-  const rrl::CartPoleSwingUp task;
-  auto learner = rrl::make_ngnet_learner(task, rrl::CartPoleSwingUpRecipe::architecture(), rrl::CartPoleSwingUpRecipe::default_settings(scheme), 1);
+void BM_LearnCartPole(benchmark::State& state, rrl::learn::Scheme scheme) {
+  const rrl::problem::CartPoleSwingUp task;
+  auto learner = rrl::learn::make_ngnet_learner(
+      task, rrl::recipes::CartPoleSwingUpRecipe::architecture(),
+      rrl::recipes::CartPoleSwingUpRecipe::default_settings(scheme), 1);
   RunLearningTrials(state, learner);
 }
 
 void BM_LearnLinear(benchmark::State& state, bool value_gradient) {
-  const rrl::LinearBalance task;
-  const rrl::LinearCaseOptions options;
-  rrl::LinearLearner learner = value_gradient ? rrl::make_linear_value_gradient(task, options, 1)
-                                              : rrl::make_linear_adc(task, options, 1);
+  const rrl::problem::LinearBalance task;
+  const rrl::recipes::LinearCaseOptions options;
+  rrl::recipes::LinearLearner learner =
+      value_gradient ? rrl::recipes::make_linear_value_gradient(task, options, 1)
+                     : rrl::recipes::make_linear_adc(task, options, 1);
   RunLearningTrials(state, learner);
 }
 
 // A whole learning run as pendulum_swingup --scheme vg-robust --controllers 1 --seed 1 does it
-// (the loop of rrl::learn_trials, counting the simulated steps).
+// (the loop of rrl::learn::learn_trials, counting the simulated steps).
 void BM_PendulumRun(benchmark::State& state, int trials) {
-  const rrl::Scheme scheme = rrl::Scheme::kValueGradientRobust;
-  const rrl::PendulumSwingUp task = PendulumTask(scheme);
-  rrl::LearnerSettings settings = rrl::PendulumSwingUpRecipe::default_settings(scheme);
-  settings.input_gain = rrl::InputGain::kLearnedModel;
+  const rrl::learn::Scheme scheme = rrl::learn::Scheme::kValueGradientRobust;
+  const rrl::problem::PendulumSwingUp task = PendulumTask(scheme);
+  rrl::learn::LearnerSettings settings =
+      rrl::recipes::PendulumSwingUpRecipe::default_settings(scheme);
+  settings.input_gain = rrl::learn::InputGain::kLearnedModel;
   double steps = 0.0, up = 0.0;
   for (auto _ : state) {
-    auto learner = rrl::make_ngnet_learner(task, rrl::PendulumSwingUpRecipe::architecture(), settings, 1);
+    auto learner = rrl::learn::make_ngnet_learner(
+        task, rrl::recipes::PendulumSwingUpRecipe::architecture(), settings, 1);
     for (int t = 0; t < trials; ++t) {
       const auto x0 = learner.task().initial_state(learner.rng());
-      const rrl::TrialResult r = learner.run_trial(x0, {rrl::Mode::kLearn, t});
+      const rrl::learn::TrialResult r = learner.run_trial(x0, {rrl::learn::Mode::kLearn, t});
       steps += static_cast<double>(std::lround(r.duration / settings.dt));
       if (t == trials - 1) up += r.t_up;
     }
@@ -347,9 +360,9 @@ void BM_PendulumRun(benchmark::State& state, int trials) {
 }
 
 void RegisterAll() {
-  using rrl::CartPole;
-  using rrl::LinearPendulum;
-  using rrl::Pendulum;
+  using rrl::plant::CartPole;
+  using rrl::plant::LinearPendulum;
+  using rrl::plant::Pendulum;
   benchmark::RegisterBenchmark("plant/rk4/pendulum", BM_Rk4<Pendulum>);
   benchmark::RegisterBenchmark("plant/rk4/linear_pendulum", BM_Rk4<LinearPendulum>);
   benchmark::RegisterBenchmark("plant/rk4/cart_pole", BM_Rk4<CartPole>);
@@ -357,11 +370,13 @@ void RegisterAll() {
   benchmark::RegisterBenchmark("plant/jacobians/linear_pendulum", BM_Jacobians<LinearPendulum>);
   benchmark::RegisterBenchmark("plant/jacobians/cart_pole", BM_Jacobians<CartPole>);
 
-  const std::vector<rrl::Axis> pend = rrl::PendulumSwingUpRecipe::architecture().value_grid;
-  const std::vector<rrl::Axis> cart = rrl::CartPoleSwingUpRecipe::architecture().value_grid;
-  for (int radius : {rrl::NGnet::kDense, rrl::kDefaultWindowRadius}) {
+  const std::vector<rrl::approx::Axis> pend =
+      rrl::recipes::PendulumSwingUpRecipe::architecture().value_grid;
+  const std::vector<rrl::approx::Axis> cart =
+      rrl::recipes::CartPoleSwingUpRecipe::architecture().value_grid;
+  for (int radius : {rrl::approx::NGnet::kDense, rrl::learn::kDefaultWindowRadius}) {
     const std::string w =
-        radius == rrl::NGnet::kDense ? "dense" : "window" + std::to_string(radius);
+        radius == rrl::approx::NGnet::kDense ? "dense" : "window" + std::to_string(radius);
     benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/double").c_str(), BM_NGnetDouble, pend,
                                  radius);
     benchmark::RegisterBenchmark(("ngnet/21x21/" + w + "/jet").c_str(), BM_NGnetJet<2>, pend,
@@ -377,16 +392,18 @@ void RegisterAll() {
   }
 
   benchmark::RegisterBenchmark("ngnet/model_4x4x2/dense/values", BM_NGnetModelValues,
-                               rrl::PendulumSwingUpRecipe::architecture().model_grid, rrl::Pendulum::kStates);
+                               rrl::recipes::PendulumSwingUpRecipe::architecture().model_grid,
+                               rrl::plant::Pendulum::kStates);
   benchmark::RegisterBenchmark("ngnet/model_2x2x4x2x4/dense/values", BM_NGnetModelValues,
-                               rrl::CartPoleSwingUpRecipe::architecture().model_grid, rrl::CartPole::kStates);
+                               rrl::recipes::CartPoleSwingUpRecipe::architecture().model_grid,
+                               rrl::plant::CartPole::kStates);
   benchmark::RegisterBenchmark("model_input_gain/pendulum",
-                               BM_ModelInputGain<rrl::PendulumSwingUpRecipe>);
+                               BM_ModelInputGain<rrl::recipes::PendulumSwingUpRecipe>);
   benchmark::RegisterBenchmark("model_input_gain/cart_pole",
-                               BM_ModelInputGain<rrl::CartPoleSwingUpRecipe>);
+                               BM_ModelInputGain<rrl::recipes::CartPoleSwingUpRecipe>);
 
-  using rrl::InputGain;
-  using rrl::Scheme;
+  using rrl::learn::InputGain;
+  using rrl::learn::Scheme;
   const auto ms = benchmark::kMillisecond;  // one iteration is one trial
   benchmark::RegisterBenchmark("learn_step/pendulum/adc", BM_LearnPendulum,
                                Scheme::kActorDisturberCritic, InputGain::kLearnedModel)

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   rrl::programs::add_swing_up_options(app, o, {"vg-robust", "vg-standard"});
   o.arguments = rrl::cli::arguments(argc, argv);
   return rrl::cli::run(app, o.arguments, [&] {
-    return rrl::programs::run_swing_up<rrl::CartPoleSwingUpRecipe>(
+    return rrl::programs::run_swing_up<rrl::recipes::CartPoleSwingUpRecipe>(
         "cartpole_swingup", o, [](const auto&, rrl::io::RunFolder&) {});
   });
 }

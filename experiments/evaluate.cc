@@ -114,9 +114,9 @@ int evaluate_trial(Learner& learner, const EvaluateOptions& o, json out) {
   const auto x0 = task.start_at(theta0);
   Trace<Learner> trace(x0);
   if (o.linearize) out["closed_loop"] = closed_loop(learner, x0);
-  const rrl::GreedyTrial r = rrl::run_greedy_trial(
+  const rrl::learn::GreedyTrial r = rrl::learn::run_greedy_trial(
       learner, x0, o.trace.empty() ? typename Learner::Observer() : trace.observer());
-  if (!o.trace.empty()) rrl::write_file_atomically(o.trace, trace.csv());
+  if (!o.trace.empty()) rrl::io::write_file_atomically(o.trace, trace.csv());
   out["theta0"] = theta0;
   out["t_up"] = r.trial.t_up;
   out["failed"] = r.trial.failed;
@@ -139,7 +139,7 @@ int evaluate_tests(Learner& learner, const EvaluateOptions& o, json out) {
   rrl::cli::install_stop_handlers();
   for (; done < o.tests && !rrl::cli::stop_requested().load(); ++done) {
     const auto x0 = task.initial_state(rng);
-    const rrl::GreedyTrial r = rrl::run_greedy_trial(learner, x0, {}, stop_after);
+    const rrl::learn::GreedyTrial r = rrl::learn::run_greedy_trial(learner, x0, {}, stop_after);
     successes += r.trial.t_up > task.success_time;
     failures += r.trial.failed;
     diverged += !r.divergence.empty();
@@ -170,12 +170,12 @@ int evaluate(const json& file, const EvaluateOptions& o) {
   auto learner = rrl::io::controller_from_json<Task>(file, o.controller);
   rrl::cli::apply_sets(learner.environment(), o.set);
   if (o.duration > 0) {
-    rrl::check_trial_steps(o.duration, learner.settings().dt, "--duration");
+    rrl::learn::check_trial_steps(o.duration, learner.settings().dt, "--duration");
     learner.task().trial_duration = o.duration;
   }
   const json out = {{"controller", o.controller},
                     {"task", Task::kName},
-                    {"scheme", rrl::scheme_name(learner.settings().scheme)},
+                    {"scheme", rrl::learn::scheme_name(learner.settings().scheme)},
                     {"parameters", rrl::io::parameters_to_json(learner.environment())},
                     {"duration", learner.task().trial_duration}};
   return o.tests > 0 ? evaluate_tests(learner, o, out) : evaluate_trial(learner, o, out);

@@ -25,7 +25,7 @@
 namespace {
 
 using nlohmann::json;
-using rrl::LinearLearner;
+using rrl::recipes::LinearLearner;
 
 using rrl::io::matrix_json;
 
@@ -47,7 +47,7 @@ struct Snapshot {
   }
 };
 
-Snapshot snapshot(const LinearLearner& learner, const rrl::LinearBalance& task) {
+Snapshot snapshot(const LinearLearner& learner, const rrl::problem::LinearBalance& task) {
   Snapshot s;
   s.P = learner.critic().P();
   s.offset = learner.critic().offset();
@@ -79,8 +79,8 @@ std::string csv_row(int trial, const Snapshot& s, bool model) {
 
 // Runs `trials` trials, returns the CSV and the average of the iterates over the last quarter of
 // the trials (and the final iterate through *final); an empty CSV when stopped by a signal.
-std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int trials, bool model,
-                  Snapshot* average, Snapshot* final) {
+std::string learn(LinearLearner& learner, const rrl::problem::LinearBalance& task, int trials,
+                  bool model, Snapshot* average, Snapshot* final) {
   if (rrl::cli::stop_requested().load()) return "";
   std::string csv = "trial,p11,p12,p22,c,ku1,ku2,kw1,kw2";
   csv += model ? ",a11,a12,a21,a22,b1,b2\n" : "\n";
@@ -91,7 +91,7 @@ std::string learn(LinearLearner& learner, const rrl::LinearBalance& task, int tr
   csv += csv_row(0, snapshot(learner, task), model);
   for (int t = 0; t < trials; ++t) {
     if (rrl::cli::stop_requested().load()) return "";
-    learner.run_trial(task.initial_state(learner.rng()), {rrl::Mode::kLearn, t});
+    learner.run_trial(task.initial_state(learner.rng()), {rrl::learn::Mode::kLearn, t});
     const Snapshot s = snapshot(learner, task);
     if ((t + 1) % every == 0 || t + 1 == trials) csv += csv_row(t + 1, s, model);
     if (t >= first_averaged) {
@@ -137,7 +137,7 @@ struct Options {
   bool replace = false;
   int trials = 30000;
   std::uint64_t seed = 1;
-  rrl::LinearCaseOptions learner;
+  rrl::recipes::LinearCaseOptions learner;
   bool no_offset = false;
 };
 
@@ -189,12 +189,12 @@ json relative_errors(const Snapshot& s, const rrl::hinf::GameSolution& exact) {
 
 // Both learners' settings but the scheme, learned with and as printed; critic_offset is the
 // linear critic's own choice.
-void add_settings(json* summary, const rrl::LearnerSettings& settings, bool critic_offset) {
+void add_settings(json* summary, const rrl::learn::LearnerSettings& settings, bool critic_offset) {
   json& learned = (*summary)["settings"] = rrl::io::to_json(settings);
   learned["critic_offset"] = critic_offset;
   learned.erase("scheme");
-  const rrl::PrintedSettings printed =
-      rrl::linear_case_printed_settings(rrl::Scheme::kActorDisturberCritic);
+  const rrl::recipes::PrintedSettings printed =
+      rrl::recipes::linear_case_printed_settings(rrl::learn::Scheme::kActorDisturberCritic);
   json& paper = (*summary)["printed_settings"] =
       rrl::io::printed_to_json(printed.values, printed.not_printed);
   paper["critic_offset"] = false;  // (4.2): V = -x'Px
@@ -214,16 +214,17 @@ int interrupted(rrl::io::RunFolder& folder, const std::string& adc_csv, const st
 }
 
 int run(const Options& o, const std::vector<std::string>& arguments) {
-  rrl::LinearCaseOptions options = o.learner;
+  rrl::recipes::LinearCaseOptions options = o.learner;
   options.critic_offset = !o.no_offset;
-  const rrl::LinearBalance task;
+  const rrl::problem::LinearBalance task;
   task.validate();
-  const auto settings = rrl::linear_case_settings(rrl::Scheme::kActorDisturberCritic, options);
-  const rrl::hinf::GameProblem game = rrl::linear_game(task, settings.tau);
+  const auto settings =
+      rrl::recipes::linear_case_settings(rrl::learn::Scheme::kActorDisturberCritic, options);
+  const rrl::hinf::GameProblem game = rrl::recipes::linear_game(task, settings.tau);
   const rrl::hinf::GameSolution exact = rrl::hinf::solve_game_riccati(game);
   const double gamma_star = rrl::hinf::critical_gamma(game, 0.0, game.gamma, 1e-9);
-  LinearLearner adc = rrl::make_linear_adc(task, options, o.seed);
-  LinearLearner vg = rrl::make_linear_value_gradient(task, options, o.seed);
+  LinearLearner adc = rrl::recipes::make_linear_adc(task, options, o.seed);
+  LinearLearner vg = rrl::recipes::make_linear_value_gradient(task, options, o.seed);
   rrl::io::RunFolder folder(o.out, {"--out",
                                     "linear_hinf",
                                     arguments,

@@ -12,15 +12,16 @@ namespace {
 using rrl::cli::format_double;
 
 // V, the greedy control and the scheme's disturbance on a 61×61 grid over (θ, θ̇) (Figs. 5, 6).
-void write_surface(const std::vector<rrl::LearnedController<rrl::PendulumSwingUp>>& controllers,
-                   rrl::io::RunFolder& folder) {
+void write_surface(
+    const std::vector<rrl::learn::LearnedController<rrl::problem::PendulumSwingUp>>& controllers,
+    rrl::io::RunFolder& folder) {
   auto learner = *controllers[0].learner;  // a copy: sampling moves its feature buffers
   std::string csv = "theta,theta_dot,V,u,w\n";
   constexpr int kPoints = 61;
   for (int i = 0; i < kPoints; ++i)
     for (int j = 0; j < kPoints; ++j) {
-      const double theta = -rrl::kPi + 2 * rrl::kPi * i / (kPoints - 1);
-      const double rate = -2 * rrl::kPi + 4 * rrl::kPi * j / (kPoints - 1);
+      const double theta = -rrl::reward::kPi + 2 * rrl::reward::kPi * i / (kPoints - 1);
+      const double rate = -2 * rrl::reward::kPi + 4 * rrl::reward::kPi * j / (kPoints - 1);
       const Eigen::Vector2d x(theta, rate);
       const auto [u, w] = learner.greedy_action(x);
       csv += format_double(theta) + "," + format_double(rate) + "," +
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   rrl::programs::add_swing_up_options(app, o, {"adc", "ac", "vg-robust", "vg-standard"});
   o.arguments = rrl::cli::arguments(argc, argv);
   return rrl::cli::run(app, o.arguments, [&] {
-    return rrl::programs::run_swing_up<rrl::PendulumSwingUpRecipe>("pendulum_swingup", o,
-                                                                   write_surface);
+    return rrl::programs::run_swing_up<rrl::recipes::PendulumSwingUpRecipe>("pendulum_swingup", o,
+                                                                            write_surface);
   });
 }

@@ -14,13 +14,14 @@
 
 namespace rrl::programs {
 
-using ControllerRecipes = cli::RecipeList<PendulumSwingUpRecipe, CartPoleSwingUpRecipe>;
+using ControllerRecipes =
+    cli::RecipeList<recipes::PendulumSwingUpRecipe, recipes::CartPoleSwingUpRecipe>;
 
 /// Reads the controller file `path` and returns f(Tag<Recipe>{}, file) for the recipe of its
 /// task; std::invalid_argument for a file that is not a controller or of a task none knows.
 template <class F>
 int with_controller_file(const std::string& path, F&& f) {
-  const nlohmann::json file = io::parse_controller_text(read_file(path), path);
+  const nlohmann::json file = io::parse_controller_text(io::read_file(path), path);
   return ControllerRecipes::dispatch(io::controller_task(file, path), path,
                                      [&](auto recipe) { return f(recipe, file); });
 }

@@ -61,7 +61,7 @@ nlohmann::json result_json(const search::BoundarySearchResult& r) {
 }
 
 int finish_search(const std::string& result, const nlohmann::json& out, const std::string& text) {
-  if (!result.empty()) write_file_atomically(result, text);
+  if (!result.empty()) io::write_file_atomically(result, text);
   cli::print_result(text);
   if (out.value("interrupted", false)) {
     std::fprintf(stderr, "robustness_search: interrupted: the result holds the tests finished%s\n",

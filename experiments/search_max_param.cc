@@ -33,14 +33,14 @@ struct MaxParamOptions {
 // The search's options: --lower and --upper (checked as values of the parameter), the budget.
 template <class Learner>
 search::BoundarySearchOptions search_range(Learner& controller, const MaxParamOptions& o) {
-  const double nominal = get_parameter(controller.environment(), o.param);
+  const double nominal = plant::get_parameter(controller.environment(), o.param);
   search::BoundarySearchOptions s = boundary_options(o.boundary);
   s.lower = std::isnan(o.lower) ? nominal : o.lower;
   s.upper = std::isnan(o.upper) ? 10 * nominal : o.upper;
   if (!(s.upper > s.lower)) throw std::invalid_argument("--upper must be > --lower");
-  set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
-  set_parameter(controller.environment(), o.param, s.upper);
-  set_parameter(controller.environment(), o.param, nominal);
+  plant::set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
+  plant::set_parameter(controller.environment(), o.param, s.upper);
+  plant::set_parameter(controller.environment(), o.param, nominal);
   if (o.grid_step > 0) {  // a grid too fine is bad input: say so before the search runs
     try {
       search::grid_points(s.lower, s.upper, o.grid_step);

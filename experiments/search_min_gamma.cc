@@ -26,7 +26,7 @@ namespace rrl::programs {
 namespace {
 
 using nlohmann::json;
-using Recipe = PendulumSwingUpRecipe;
+using Recipe = recipes::PendulumSwingUpRecipe;
 
 struct MinGammaOptions : LearningSearchFlags {
   std::string scheme = "vg-robust", method = "nlopt";
@@ -44,17 +44,18 @@ void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) {
 }
 
 // The acquisition test of every γ tried, with the learners' memory checked for the threads.
-search::AcquisitionTest acquisition_test(const MinGammaOptions& o, const PendulumSwingUp& task) {
+search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
+                                         const problem::PendulumSwingUp& task) {
   search::AcquisitionTest a;
-  a.scheme = parse_scheme(o.scheme);
+  a.scheme = learn::parse_scheme(o.scheme);
   a.architecture = Recipe::architecture();
   a.settings = cli::apply_settings(Recipe::default_settings(a.scheme), o.setting);
-  check_step_counts(task, a.settings, "--setting");
+  learn::check_step_counts(task, a.settings, "--setting");
   a.threads = cli::thread_count(o.learn.threads);
   // At most one learner per thread is alive, each with its learning curve.
-  const auto one = make_ngnet_learner(task, a.architecture, a.settings, o.learn.seed);
+  const auto one = learn::make_ngnet_learner(task, a.architecture, a.settings, o.learn.seed);
   io::check_memory(std::min(o.learn.controllers, a.threads) *
-                       (learner_memory_bytes(one) + 16.0 * o.learn.trials),
+                       (learn::learner_memory_bytes(one) + 16.0 * o.learn.trials),
                    "--trials " + std::to_string(o.learn.trials));
   a.stop = &cli::stop_requested();
   a.trials = o.learn.trials;
@@ -66,7 +67,7 @@ search::AcquisitionTest acquisition_test(const MinGammaOptions& o, const Pendulu
 }
 
 // The NLopt search (--method nlopt or both).
-json nlopt_json(const PendulumSwingUp& task, const search::AcquisitionTest& a,
+json nlopt_json(const problem::PendulumSwingUp& task, const search::AcquisitionTest& a,
                 const MinGammaOptions& o, int* runs) {
   *runs = 0;
   const auto r = search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
@@ -79,7 +80,7 @@ json nlopt_json(const PendulumSwingUp& task, const search::AcquisitionTest& a,
 }
 
 // The sweep 1.0, 0.95, ... (--method sweep or both).
-json sweep_json(const PendulumSwingUp& task, const search::AcquisitionTest& a,
+json sweep_json(const problem::PendulumSwingUp& task, const search::AcquisitionTest& a,
                 const MinGammaOptions& o, int* runs) {
   *runs = 0;
   const auto r = search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, runs);
@@ -97,7 +98,7 @@ int min_gamma(const MinGammaOptions& o) {
   if (o.required < 1 || o.required > o.learn.controllers)
     throw std::invalid_argument("--required must be between 1 and --controllers");
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   cli::apply_sets(task.plant, o.set);
   search::AcquisitionTest a = acquisition_test(o, task);
   // One progress line per acquisition test (its learners' trials), on stderr.

@@ -26,27 +26,30 @@ namespace rrl::programs {
 namespace {
 
 using nlohmann::json;
-using Recipe = PendulumSwingUpRecipe;
+using Recipe = recipes::PendulumSwingUpRecipe;
 
 using Table1Options = LearningSearchFlags;
 
 const std::vector<double> kGammas = {0.25, 0.5, 1.0, std::numeric_limits<double>::infinity()};
 
-Scheme scheme_of(double gamma) {  // γ = ∞: the standard scheme
-  return std::isinf(gamma) ? Scheme::kValueGradientStandard : Scheme::kValueGradientRobust;
+learn::Scheme scheme_of(double gamma) {  // γ = ∞: the standard scheme
+  return std::isinf(gamma) ? learn::Scheme::kValueGradientStandard
+                           : learn::Scheme::kValueGradientRobust;
 }
 
 // Every row's settings, each checked (and its controllers' memory) before any work.
-std::vector<LearnerSettings> row_settings(const Table1Options& o) {
-  std::vector<LearnerSettings> all;
+std::vector<learn::LearnerSettings> row_settings(const Table1Options& o) {
+  std::vector<learn::LearnerSettings> all;
   for (double gamma : kGammas) {
-    const PendulumSwingUp task;
+    const problem::PendulumSwingUp task;
     const auto settings =
         cli::apply_settings(Recipe::default_settings(scheme_of(gamma)), o.setting);
-    check_step_counts(task, settings, "--setting");
-    const auto one = make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
-    io::check_memory(o.learn.controllers * (learner_memory_bytes(one) + 16.0 * o.learn.trials),
-                     "--controllers " + std::to_string(o.learn.controllers));
+    learn::check_step_counts(task, settings, "--setting");
+    const auto one =
+        learn::make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
+    io::check_memory(
+        o.learn.controllers * (learn::learner_memory_bytes(one) + 16.0 * o.learn.trials),
+        "--controllers " + std::to_string(o.learn.controllers));
     all.push_back(settings);
   }
   return all;
@@ -55,28 +58,30 @@ std::vector<LearnerSettings> row_settings(const Table1Options& o) {
 // The heaviest m in [m, 10 m] each controller swings up (0: not even the nominal one, or its
 // learning diverged), and the tests each search used.
 template <class Learned>
-void max_masses(const Learned& learned, const PendulumSwingUp& task, const Table1Options& o,
-                std::vector<double>* masses, std::vector<int>* evaluations) {
+void max_masses(const Learned& learned, const problem::PendulumSwingUp& task,
+                const Table1Options& o, std::vector<double>* masses,
+                std::vector<int>* evaluations) {
   masses->assign(learned.size(), 0.0);
   evaluations->assign(learned.size(), 0);
-  parallel_for(static_cast<int>(learned.size()), cli::thread_count(o.learn.threads), [&](int k) {
-    if (!learned[k].divergence.empty()) return;  // learned nothing usable: 0 kg, flagged
-    search::BoundarySearchOptions s = boundary_options(o.boundary);
-    s.lower = task.plant.m;
-    s.upper = 10 * task.plant.m;
-    const auto r = search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
-    (*masses)[k] = r.found ? r.value : 0.0;
-    (*evaluations)[k] = r.evaluations;
-  });
+  learn::parallel_for(
+      static_cast<int>(learned.size()), cli::thread_count(o.learn.threads), [&](int k) {
+        if (!learned[k].divergence.empty()) return;  // learned nothing usable: 0 kg, flagged
+        search::BoundarySearchOptions s = boundary_options(o.boundary);
+        s.lower = task.plant.m;
+        s.upper = 10 * task.plant.m;
+        const auto r = search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
+        (*masses)[k] = r.found ? r.value : 0.0;
+        (*evaluations)[k] = r.evaluations;
+      });
 }
 
 // One row: learn, search, the masses' mean and standard deviation; nothing when stopped.
 std::optional<json> table1_row(const Table1Options& o, double gamma,
-                               const LearnerSettings& settings, cli::Progress& progress) {
-  PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
+                               const learn::LearnerSettings& settings, cli::Progress& progress) {
+  problem::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
   task.set_gamma(gamma);
-  const auto learned = learn_controllers(task, Recipe::architecture(), settings,
-                                         cli::learn_options(o.learn, progress));
+  const auto learned = learn::learn_controllers(task, Recipe::architecture(), settings,
+                                                cli::learn_options(o.learn, progress));
   if (cli::stop_requested().load()) return std::nullopt;
   std::vector<double> masses;
   std::vector<int> evaluations;
@@ -94,7 +99,7 @@ std::optional<json> table1_row(const Table1Options& o, double gamma,
   if (!o.learn.quiet)
     std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
   return json{{"gamma", io::inf_or_number(gamma)},
-              {"scheme", scheme_name(scheme_of(gamma))},
+              {"scheme", learn::scheme_name(scheme_of(gamma))},
               {"mean_max_m", mean},
               {"std_max_m", std::sqrt(var)},
               {"settings", io::to_json(settings)},
@@ -103,7 +108,7 @@ std::optional<json> table1_row(const Table1Options& o, double gamma,
 
 int table1(const Table1Options& o) {
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
-  const std::vector<LearnerSettings> settings = row_settings(o);
+  const std::vector<learn::LearnerSettings> settings = row_settings(o);
   cli::Progress progress("table1: learning", 4L * o.learn.trials * o.learn.controllers,
                          o.learn.quiet);
   cli::install_stop_handlers();
@@ -117,7 +122,7 @@ int table1(const Table1Options& o) {
               {"trials", o.learn.trials},
               {"controllers", o.learn.controllers},
               {"seed", o.learn.seed},
-              {"theta0", PendulumSwingUp().test_angle},
+              {"theta0", problem::PendulumSwingUp().test_angle},
               {"mu", 0.01},
               {"xtol", o.boundary.xtol},
               {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},

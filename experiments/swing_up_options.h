@@ -59,18 +59,18 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
 /// The γ a swing-up run learns with: --gamma or the paper's for a robust scheme, ∞ for a
 /// standard one (only for a task with a γ).
 template <class Recipe>
-double swing_up_gamma(const SwingUpOptions& o, Scheme scheme) {
-  if (!is_robust(scheme)) return std::numeric_limits<double>::infinity();
+double swing_up_gamma(const SwingUpOptions& o, learn::Scheme scheme) {
+  if (!learn::is_robust(scheme)) return std::numeric_limits<double>::infinity();
   return o.gamma > 0 ? o.gamma : Recipe::printed_gamma(scheme);
 }
 
 /// Sets the task's robustness from --gamma (a task with a γ) or --w-max (one with bounded
 /// disturbances), refusing the flag the task or the scheme has no use for.
 template <class Recipe, class Task>
-void set_robustness(const SwingUpOptions& o, Scheme scheme, Task& task) {
+void set_robustness(const SwingUpOptions& o, learn::Scheme scheme, Task& task) {
   const std::string name = Task::kName;
   if constexpr (Task::kHasGamma) {
-    if (o.gamma > 0 && !is_robust(scheme))
+    if (o.gamma > 0 && !learn::is_robust(scheme))
       throw std::invalid_argument("--gamma is for the robust schemes (adc, vg-robust): " +
                                   o.scheme + " learns without a disturber");
     if (!o.w_max.empty())
@@ -80,7 +80,7 @@ void set_robustness(const SwingUpOptions& o, Scheme scheme, Task& task) {
     if (o.gamma > 0)
       throw std::invalid_argument(name + " has no gamma: its disturbance costs set the robustness");
     if (o.w_max.empty()) return;
-    if (!is_robust(scheme))
+    if (!learn::is_robust(scheme))
       throw std::invalid_argument("--w-max is for the robust scheme: " + o.scheme +
                                   " learns without a disturber");
     if (o.w_max.size() != task.disturbance_cost.size())
@@ -92,7 +92,7 @@ void set_robustness(const SwingUpOptions& o, Scheme scheme, Task& task) {
 
 /// The task of a swing-up run: --set, --gamma and --w-max applied and checked.
 template <class Recipe>
-typename Recipe::Problem swing_up_task(const SwingUpOptions& o, Scheme scheme) {
+typename Recipe::Problem swing_up_task(const SwingUpOptions& o, learn::Scheme scheme) {
   typename Recipe::Problem task;
   cli::apply_sets(task.plant, o.set);
   set_robustness<Recipe>(o, scheme, task);
@@ -102,14 +102,16 @@ typename Recipe::Problem swing_up_task(const SwingUpOptions& o, Scheme scheme) {
 
 /// The learner settings of a swing-up run, checked with the rules of the controller reader.
 template <class Recipe, class Task>
-LearnerSettings swing_up_settings(const SwingUpOptions& o, Scheme scheme, const Task& task) {
-  if (!o.input_gain.empty() && !is_value_gradient(scheme))
+learn::LearnerSettings swing_up_settings(const SwingUpOptions& o, learn::Scheme scheme,
+                                         const Task& task) {
+  if (!o.input_gain.empty() && !learn::is_value_gradient(scheme))
     throw std::invalid_argument("--input-gain is for the value-gradient schemes: " + o.scheme +
                                 " has an actor");
-  LearnerSettings settings = Recipe::default_settings(scheme);
-  settings.input_gain = o.input_gain == "exact" ? InputGain::kExact : InputGain::kLearnedModel;
+  learn::LearnerSettings settings = Recipe::default_settings(scheme);
+  settings.input_gain =
+      o.input_gain == "exact" ? learn::InputGain::kExact : learn::InputGain::kLearnedModel;
   settings = cli::apply_settings(settings, o.setting);
-  check_step_counts(task, settings, "--setting");
+  learn::check_step_counts(task, settings, "--setting");
   return settings;
 }
 

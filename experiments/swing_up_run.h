@@ -24,9 +24,9 @@ namespace rrl::programs {
 /// learner and its learning curve until the end, and one controller at a time is serialised.
 template <class Recipe, class Task>
 void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
-                           const LearnerSettings& settings) {
-  const auto one = make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
-  const double learner = learner_memory_bytes(one);
+                           const learn::LearnerSettings& settings) {
+  const auto one = learn::make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
+  const double learner = learn::learner_memory_bytes(one);
   // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
   constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
   const double weights = learner / sizeof(double);
@@ -39,8 +39,9 @@ void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
 /// summary.json's keys about what was asked: program, task, scheme, γ or w^max, the input
 /// gain, the run's size, the plant, the settings learned with and those printed.
 template <class Recipe, class Task>
-nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o, Scheme scheme,
-                                const Task& task, const LearnerSettings& settings) {
+nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o,
+                                learn::Scheme scheme, const Task& task,
+                                const learn::LearnerSettings& settings) {
   nlohmann::json summary = {{"program", program},
                             {"task", Task::kName},
                             {"scheme", o.scheme},
@@ -58,8 +59,8 @@ nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions
     summary["w_max"] = w_max;
   }
   summary["input_gain"] =
-      is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
-  const PrintedSettings printed = Recipe::printed_settings(scheme);
+      learn::is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
+  const recipes::PrintedSettings printed = Recipe::printed_settings(scheme);
   summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
   return summary;
 }
@@ -68,7 +69,7 @@ nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions
 /// learning curves, `extra(kept, folder)` (only for a run not interrupted) and the summary.
 /// Nothing when nothing finished and the run was interrupted.
 template <class Task, class Extra>
-void write_swing_up(io::RunFolder& folder, std::vector<LearnedController<Task>>& controllers,
+void write_swing_up(io::RunFolder& folder, std::vector<learn::LearnedController<Task>>& controllers,
                     const cli::RunReport& report, nlohmann::json summary, int trials,
                     const Extra& extra) {
   for (int k : report.finished())
@@ -78,7 +79,7 @@ void write_swing_up(io::RunFolder& folder, std::vector<LearnedController<Task>>&
   if (!report.finished().empty()) {
     folder.write("learning_curves.csv", report.learning_curves_csv(trials));
     if (!report.interrupted()) {
-      std::vector<LearnedController<Task>> kept;  // the task's own files use these
+      std::vector<learn::LearnedController<Task>> kept;  // the task's own files use these
       for (int k : report.finished()) kept.push_back(std::move(controllers[k]));
       extra(kept, folder);
     }
@@ -93,10 +94,10 @@ void write_swing_up(io::RunFolder& folder, std::vector<LearnedController<Task>>&
 /// learns, writes; the exit code (rrl/cli/program.h).
 template <class Recipe, class Extra>
 int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
-  const Scheme scheme = parse_scheme(o.scheme);
+  const learn::Scheme scheme = learn::parse_scheme(o.scheme);
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
   const auto task = swing_up_task<Recipe>(o, scheme);
-  const LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
+  const learn::LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
   check_swing_up_memory<Recipe>(o, task, settings);
   io::RunFolder folder(o.out,
                        {"--out",
@@ -107,8 +108,8 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   cli::Progress progress(program + " " + o.scheme,
                          static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
   cli::install_stop_handlers();
-  auto controllers = learn_controllers(task, Recipe::architecture(), settings,
-                                       cli::learn_options(o.learn, progress));
+  auto controllers = learn::learn_controllers(task, Recipe::architecture(), settings,
+                                              cli::learn_options(o.learn, progress));
   const cli::RunReport report(controllers);
   write_swing_up(folder, controllers, report,
                  swing_up_summary<Recipe>(program, o, scheme, task, settings), o.learn.trials,

@@ -18,20 +18,21 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const std::string where = "fuzz-input";
-  std::optional<rrl::NGnetLearner<rrl::PendulumSwingUp>> learner;
+  std::optional<rrl::learn::NGnetLearner<rrl::problem::PendulumSwingUp>> learner;
   try {
     const rrl::io::json file = rrl::io::parse_controller_text(text, where);
     const std::string task = rrl::io::controller_task(file, where);
-    if (task != rrl::PendulumSwingUp::kName) return 0;  // what evaluate rejects as an unknown task
-    learner.emplace(rrl::io::controller_from_json<rrl::PendulumSwingUp>(file, where));
+    if (task != rrl::problem::PendulumSwingUp::kName)
+      return 0;  // what evaluate rejects as an unknown task
+    learner.emplace(rrl::io::controller_from_json<rrl::problem::PendulumSwingUp>(file, where));
   } catch (const std::invalid_argument&) {
     return 0;  // the documented rejection of a bad file
   }
   auto& task = learner->task();
   task.trial_duration = 0.2;
   try {
-    learner->run_trial(task.start_at(task.test_angle), {rrl::Mode::kGreedy});
-  } catch (const rrl::DivergenceError&) {
+    learner->run_trial(task.start_at(task.test_angle), {rrl::learn::Mode::kGreedy});
+  } catch (const rrl::learn::DivergenceError&) {
     // A valid file may hold a controller that blows the plant up (huge weights): the documented
     // outcome of a run (evaluate exits with code 3), not a reader bug.
   }

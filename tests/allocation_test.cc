@@ -30,11 +30,11 @@ namespace {
 // Allocations made by `trials` learning trials and one greedy trial after a warm-up trial.
 template <class Learner, class Task>
 long AllocationsInTrials(Learner& learner, const Task& task, int trials) {
-  learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, 0});
+  learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, 0});
   const long before = allocations.load();
   for (int t = 1; t <= trials; ++t)
-    learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t});
-  learner.run_trial(task.initial_state(learner.rng()), {Mode::kGreedy, 0});
+    learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, t});
+  learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kGreedy, 0});
   return allocations.load() - before;
 }
 
@@ -45,40 +45,48 @@ TEST(Allocation, CounterSeesAllocations) {
   ::operator delete(p);
   EXPECT_EQ(allocations.load() - before, 1);
   before = allocations.load();
-  PendulumSwingUp task;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kActorCritic), 1);
+  problem::PendulumSwingUp task;
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorCritic), 1);
   EXPECT_GT(allocations.load() - before, 10);  // weights, traces, feature buffers
 }
 
 TEST(Allocation, NoneInPendulumLearningSteps) {
-  for (Scheme scheme : {Scheme::kActorDisturberCritic, Scheme::kActorCritic,
-                        Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
-    for (InputGain gain : {InputGain::kLearnedModel, InputGain::kExact}) {
-      PendulumSwingUp task;
-      task.set_gamma(is_robust(scheme) ? PendulumSwingUpRecipe::printed_gamma(scheme)
-                                       : std::numeric_limits<double>::infinity());
-      LearnerSettings s = PendulumSwingUpRecipe::default_settings(scheme);
+  for (learn::Scheme scheme :
+       {learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
+        learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
+    for (learn::InputGain gain : {learn::InputGain::kLearnedModel, learn::InputGain::kExact}) {
+      problem::PendulumSwingUp task;
+      task.set_gamma(learn::is_robust(scheme)
+                         ? recipes::PendulumSwingUpRecipe::printed_gamma(scheme)
+                         : std::numeric_limits<double>::infinity());
+      learn::LearnerSettings s = recipes::PendulumSwingUpRecipe::default_settings(scheme);
       s.input_gain = gain;
-      auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
-      EXPECT_EQ(AllocationsInTrials(learner, task, 3), 0) << scheme_name(scheme);
+      auto learner =
+          learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+      EXPECT_EQ(AllocationsInTrials(learner, task, 3), 0) << learn::scheme_name(scheme);
     }
   }
 }
 
 TEST(Allocation, NoneInCartPoleLearningSteps) {
-  for (Scheme scheme : {Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
-    CartPoleSwingUp task;
-    auto learner = make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), CartPoleSwingUpRecipe::default_settings(scheme), 1);
-    EXPECT_EQ(AllocationsInTrials(learner, task, 2), 0) << scheme_name(scheme);
+  for (learn::Scheme scheme :
+       {learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
+    problem::CartPoleSwingUp task;
+    auto learner =
+        learn::make_ngnet_learner(task, recipes::CartPoleSwingUpRecipe::architecture(),
+                                  recipes::CartPoleSwingUpRecipe::default_settings(scheme), 1);
+    EXPECT_EQ(AllocationsInTrials(learner, task, 2), 0) << learn::scheme_name(scheme);
   }
 }
 
 TEST(Allocation, NoneInLinearLearningSteps) {
-  LinearBalance task;
-  LinearCaseOptions options;
-  auto adc = make_linear_adc(task, options, 1);
+  problem::LinearBalance task;
+  recipes::LinearCaseOptions options;
+  auto adc = recipes::make_linear_adc(task, options, 1);
   EXPECT_EQ(AllocationsInTrials(adc, task, 5), 0);
-  auto vg = make_linear_value_gradient(task, options, 1);
+  auto vg = recipes::make_linear_value_gradient(task, options, 1);
   EXPECT_EQ(AllocationsInTrials(vg, task, 5), 0);
 }
 

@@ -10,24 +10,25 @@ namespace rrl {
 namespace {
 
 TEST(Sigmoid, SaturatesAtOneWithUnitSlope) {
-  EXPECT_EQ(sigmoid(0.0), 0.0);
-  EXPECT_NEAR((sigmoid(1e-6) - sigmoid(-1e-6)) / 2e-6, 1.0, 1e-9);  // s'(0) = 1
-  EXPECT_NEAR(sigmoid(1e9), 1.0, 1e-8);
-  EXPECT_NEAR(sigmoid(-1e9), -1.0, 1e-8);
-  for (double y : {-0.9, -0.3, 0.0, 0.5, 0.99}) EXPECT_NEAR(sigmoid(sigmoid_inverse(y)), y, 1e-14);
+  EXPECT_EQ(reward::sigmoid(0.0), 0.0);
+  EXPECT_NEAR((reward::sigmoid(1e-6) - reward::sigmoid(-1e-6)) / 2e-6, 1.0, 1e-9);  // s'(0) = 1
+  EXPECT_NEAR(reward::sigmoid(1e9), 1.0, 1e-8);
+  EXPECT_NEAR(reward::sigmoid(-1e9), -1.0, 1e-8);
+  for (double y : {-0.9, -0.3, 0.0, 0.5, 0.99})
+    EXPECT_NEAR(reward::sigmoid(reward::sigmoid_inverse(y)), y, 1e-14);
 }
 
 TEST(QuadraticCost, GreedyInvertsTheDerivative) {
-  const QuadraticCost c{0.05};  // R of section 4.2
+  const reward::QuadraticCost c{0.05};  // R of section 4.2
   for (double u : {-3.0, 0.0, 1.5}) EXPECT_NEAR(c.greedy(c.derivative(u)), u, 1e-14);
   EXPECT_EQ(c.cost(2.0), 0.2);
-  const QuadraticCost standard{std::numeric_limits<double>::infinity()};  // γ = ∞
+  const reward::QuadraticCost standard{std::numeric_limits<double>::infinity()};  // γ = ∞
   EXPECT_EQ(standard.greedy(5.0), 0.0);
   EXPECT_EQ(standard.cost(0.0), 0.0);
 }
 
 TEST(SaturatingCost, DerivativeGreedyAndSmallSignalLimit) {
-  const SaturatingCost c{1.0, 20.0};  // c = 1, u_max = 20 N (appendix C)
+  const reward::SaturatingCost c{1.0, 20.0};  // c = 1, u_max = 20 N (appendix C)
   for (double u : {-19.0, -5.0, 0.0, 3.0, 15.0}) {
     EXPECT_NEAR(c.greedy(c.derivative(u)), u, 1e-11);
     const double h = 1e-5;

@@ -29,25 +29,25 @@ using ResultFiles = testing::ScratchFolder;
 
 TEST_F(ResultFiles, WritesAFreshFileAndNothingElse) {
   const std::string path = (dir_ / "a.json").string();
-  write_file_atomically(path, "{\"x\": 1}\n");
-  EXPECT_EQ(read_file(path), "{\"x\": 1}\n");
+  io::write_file_atomically(path, "{\"x\": 1}\n");
+  EXPECT_EQ(io::read_file(path), "{\"x\": 1}\n");
   EXPECT_EQ(entries(), std::vector<std::string>{"a.json"});
 }
 
 TEST_F(ResultFiles, ReplacesAnExistingFileWhole) {
   const std::string path = (dir_ / "a.csv").string();
-  write_file_atomically(path, std::string(100000, 'x'));
-  write_file_atomically(path, "short\n");
-  EXPECT_EQ(read_file(path), "short\n");
-  write_file_atomically(path, "");
-  EXPECT_EQ(read_file(path), "");
+  io::write_file_atomically(path, std::string(100000, 'x'));
+  io::write_file_atomically(path, "short\n");
+  EXPECT_EQ(io::read_file(path), "short\n");
+  io::write_file_atomically(path, "");
+  EXPECT_EQ(io::read_file(path), "");
   EXPECT_EQ(entries(), std::vector<std::string>{"a.csv"});
 }
 
 TEST_F(ResultFiles, FailsWithTheNameForAMissingFolderAndLeavesNothing) {
   const std::string path = (dir_ / "missing" / "a.json").string();
   try {
-    write_file_atomically(path, "x");
+    io::write_file_atomically(path, "x");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -58,10 +58,10 @@ TEST_F(ResultFiles, FailsWithTheNameForAMissingFolderAndLeavesNothing) {
 TEST_F(ResultFiles, BareNamesGoToTheWorkingFolder) {
   const fs::path before = fs::current_path();
   fs::current_path(dir_);
-  write_file_atomically("b.txt", "b");
-  write_file_atomically("b.txt", "bb");
+  io::write_file_atomically("b.txt", "b");
+  io::write_file_atomically("b.txt", "bb");
   fs::current_path(before);
-  EXPECT_EQ(read_file((dir_ / "b.txt").string()), "bb");
+  EXPECT_EQ(io::read_file((dir_ / "b.txt").string()), "bb");
   EXPECT_EQ(entries(), std::vector<std::string>{"b.txt"});
 }
 
@@ -121,22 +121,24 @@ TEST(NGnetReader, ChecksRowLengthsBeforeAllocating) {
 // the far-away input to an int that cannot hold it (ngnet.h, axis_activations). In a Release
 // build this passes either way; under UBSan (scripts/sanitize.sh) it fails while the NGnet does.
 TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
-  PendulumSwingUp task;
-  task.set_gamma(PendulumSwingUpRecipe::printed_gamma(Scheme::kValueGradientRobust));
-  auto learner =
-      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust), 1);
-  LearnedController<PendulumSwingUp> record;
-  learn_trials(learner, 3, &record);  // a model with a non-zero input gain
+  problem::PendulumSwingUp task;
+  task.set_gamma(
+      recipes::PendulumSwingUpRecipe::printed_gamma(learn::Scheme::kValueGradientRobust));
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust), 1);
+  learn::LearnedController<problem::PendulumSwingUp> record;
+  learn::learn_trials(learner, 3, &record);  // a model with a non-zero input gain
   io::json file = io::controller_to_json(learner, 1);
   auto& weights = file["critic"]["weights"][0];
   for (size_t k = 0; k < weights.size(); ++k) weights[k] = (k % 2 ? 1.0 : -1.0) * 2.1e18;
-  auto loaded = io::controller_from_json<PendulumSwingUp>(file, "huge-weights");
+  auto loaded = io::controller_from_json<problem::PendulumSwingUp>(file, "huge-weights");
   loaded.task().trial_duration = 0.2;
   try {
-    const TrialResult r =
-        loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), {Mode::kGreedy});
+    const learn::TrialResult r =
+        loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), {learn::Mode::kGreedy});
     EXPECT_TRUE(r.failed);
-  } catch (const DivergenceError&) {
+  } catch (const learn::DivergenceError&) {
   }
 }
 

@@ -11,8 +11,14 @@ own folder and of the layers below it, never one above. The order (README, "Layo
     search                    robustness searches around the learners
     cli                       the programs' command-line pieces
 
-Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include)
-       layers_test.py --self-test  check that an upward include in a scratch tree is caught
+Each folder is one namespace: a file under include/rrl/FOLDER/ or src/FOLDER/ opens only
+namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::internal), a .cc
+file also anonymous ones; autodiff.h opens only rrl.
+
+Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
+                                   and every namespace outside a file's folder)
+       layers_test.py --self-test  check that an upward include and a header of plant/ opening
+                                   namespace rrl, in a scratch tree, are caught
 """
 import os
 import re
@@ -23,6 +29,13 @@ LAYERS = [["plant", "hinf", "autodiff.h"], ["approx"], ["reward"], ["problem"], 
           ["recipes"], ["search"], ["cli"]]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"rrl/([^/"]+)')
+# What hides a brace or a namespace from the scan: comments, string and character literals, and
+# preprocessor lines (with their continuations).
+NOISE = re.compile(r'//[^\n]*|/\*.*?\*/|"(?:\\.|[^"\\\n])*"|(?<!\w)\'(?:\\.|[^\'\\\n])+\'|'
+                   r'^[ \t]*#(?:[^\n]*\\\n)*[^\n]*', re.S | re.M)
+# `namespace a::b {`, `namespace {`, a brace; aliases (`namespace fs = ...;`) and using-directives
+# open nothing.
+NAMESPACE_OR_BRACE = re.compile(r'(?<![\w:])namespace\s*((?:\w+\s*::\s*)*\w+)?\s*\{|[{}]')
 
 
 def folder_of(root, path):
@@ -30,6 +43,38 @@ def folder_of(root, path):
     rel = os.path.relpath(path, root).split(os.sep)
     parts = rel[2:] if rel[:2] == ["include", "rrl"] else rel[1:]
     return parts[0]
+
+
+def namespaces(text):
+    """(line, path) of every namespace a C++ text opens, path a tuple such as ("rrl", "plant")
+    (an anonymous namespace adds "")."""
+    text = NOISE.sub(lambda m: "\n" * m.group(0).count("\n"), text)
+    opened, stack = [], [()]
+    for m in NAMESPACE_OR_BRACE.finditer(text):
+        if m.group(0) == "}":
+            if len(stack) > 1:
+                stack.pop()
+        elif m.group(0) == "{":
+            stack.append(stack[-1])
+        else:
+            names = tuple(n.strip() for n in m.group(1).split("::")) if m.group(1) else ("",)
+            stack.append(stack[-1] + names)
+            opened.append((text.count("\n", 0, m.start()) + 1, stack[-1]))
+    return opened
+
+
+def namespace_violations(path, layer, text):
+    """A namespace of the file at `path`, of folder `layer`, other than its folder's."""
+    own = ("rrl",) if layer == "autodiff.h" else ("rrl", layer)
+    found = []
+    for number, ns in namespaces(text):
+        if path.endswith(".cc") and ns[-1] == "":
+            continue  # a .cc file's anonymous namespace: the named ones around it are checked
+        inside = ns == own or (layer != "autodiff.h" and ns[:len(own)] == own and "" not in ns)
+        if not inside:
+            found.append(f"{path}:{number}: {layer} opens namespace "
+                         f"{'::'.join(n or '(anonymous)' for n in ns)}, not {'::'.join(own)}")
+    return found
 
 
 def violations(root):
@@ -45,16 +90,18 @@ def violations(root):
                     found.append(f"{path}: folder '{layer}' is in no layer (add it to LAYERS)")
                     continue
                 with open(path, encoding="utf-8") as f:
-                    for number, line in enumerate(f, 1):
-                        m = INCLUDE.match(line)
-                        if not m:
-                            continue
-                        target = m.group(1)
-                        if target not in RANK:
-                            found.append(f"{path}:{number}: includes rrl/{target}, in no layer")
-                        elif RANK[target] > RANK[layer]:
-                            found.append(f"{path}:{number}: {layer} includes rrl/{target}, "
-                                         "a layer above it")
+                    text = f.read()
+                found += namespace_violations(path, layer, text)
+                for number, line in enumerate(text.splitlines(), 1):
+                    m = INCLUDE.match(line)
+                    if not m:
+                        continue
+                    target = m.group(1)
+                    if target not in RANK:
+                        found.append(f"{path}:{number}: includes rrl/{target}, in no layer")
+                    elif RANK[target] > RANK[layer]:
+                        found.append(f"{path}:{number}: {layer} includes rrl/{target}, "
+                                     "a layer above it")
     return found
 
 
@@ -63,11 +110,17 @@ def self_test():
         os.makedirs(os.path.join(root, "include", "rrl", "plant"))
         with open(os.path.join(root, "include", "rrl", "plant", "bad.h"), "w") as f:
             f.write('#include "rrl/plant/plant.h"\n#include "rrl/learn/learner.h"\n')
-        found = violations(root)
-    if len(found) != 1 or "plant includes rrl/learn" not in found[0]:
-        print("layers_test: the checker missed an upward include:", found)
+        # Its own namespace and a detail nested in it are fine; plain rrl is not.
+        with open(os.path.join(root, "include", "rrl", "plant", "bad_namespace.h"), "w") as f:
+            f.write('namespace rrl::plant {\nnamespace internal {\n}  // "namespace rrl {"\n}\n'
+                    'namespace rrl {\nstruct Pendulum {};\n}  // namespace rrl\n')
+        found = sorted(violations(root))
+    expected = ["plant includes rrl/learn", "plant opens namespace rrl, not rrl::plant"]
+    if len(found) != 2 or any(e not in v for e, v in zip(expected, found)):
+        print("layers_test: the checker missed an upward include or a namespace:", found)
         return 1
-    print("layers_test: an upward include is caught:", found[0].split(": ", 1)[1])
+    for v in found:
+        print("layers_test: caught:", v.split(": ", 1)[1])
     return 0
 
 
@@ -80,8 +133,8 @@ def main(argv):
     found = violations(argv[1])
     for v in found:
         print(v)
-    print(f"layers_test: {len(found)} upward includes" if found else
-          "layers_test: every include runs down the layers")
+    print(f"layers_test: {len(found)} upward includes or namespaces outside their folder" if found
+          else "layers_test: every include runs down the layers, every folder is its namespace")
     return 1 if found else 0
 
 

@@ -18,10 +18,10 @@ namespace {
 // The feature-gradient input gain and the Jet one sum the same products in another order.
 constexpr double kGainAgreement = 1e-12;
 
-double MeanAbsTd(LinearLearner& learner, const LinearBalance& task, int trials) {
+double MeanAbsTd(recipes::LinearLearner& learner, const problem::LinearBalance& task, int trials) {
   double s = 0.0;
   for (int t = 0; t < trials; ++t)
-    s += learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t}).mean_abs_td;
+    s += learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, t}).mean_abs_td;
   return s / trials;
 }
 
@@ -29,16 +29,16 @@ TEST(TdCritic, ErrorShrinksOnAFixedPolicy) {
   // The analytic H∞ actor and disturber held fixed (η_u = η_w = 0) with the paper's exploration
   // noise: only the critic learns (3.9, 3.10). Its mean |δ| must fall (the noise keeps a floor
   // under it) and its P must reach the analytic P, the value of that policy, to 3%.
-  LinearBalance task;
-  LinearCaseOptions options;
-  LinearLearner learner = make_linear_adc(task, options, 7);
-  const auto exact = hinf::solve_game_riccati(linear_game(task, 1.0));
-  LearnerSettings s = learner.settings();
+  problem::LinearBalance task;
+  recipes::LinearCaseOptions options;
+  recipes::LinearLearner learner = recipes::make_linear_adc(task, options, 7);
+  const auto exact = hinf::solve_game_riccati(recipes::linear_game(task, 1.0));
+  learn::LearnerSettings s = learner.settings();
   s.eta_u = s.eta_w = 0.0;
-  LinearMap actor(2, 1), disturber(2, 1);
+  approx::LinearMap actor(2, 1), disturber(2, 1);
   actor.weights() = exact.K_u;
   disturber.weights() = exact.K_w;
-  LinearLearner fixed(task, s, learner.critic(), actor, disturber, std::nullopt, 7);
+  recipes::LinearLearner fixed(task, s, learner.critic(), actor, disturber, std::nullopt, 7);
   const double first = MeanAbsTd(fixed, task, 20);
   MeanAbsTd(fixed, task, 5000);
   const double later = MeanAbsTd(fixed, task, 500);
@@ -51,11 +51,13 @@ TEST(TdCritic, ErrorShrinksOnAFixedPolicy) {
 TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
   // u = (1/2R) ∂f/∂u' ∂V/∂x' (4.8) with ∂f/∂u = (0, 1/ml²): u has the sign of ∂V/∂θ̇, and w
   // (4.9) the opposite sign, on a critic with random weights.
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.set_gamma(0.25);
-  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
-  settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 3);
+  auto settings =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
+  settings.input_gain = learn::InputGain::kExact;
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 3);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -80,11 +82,13 @@ TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
 TEST(ClosedLoop, ZeroWeightsGiveTheFreePendulumsPoles) {
   // V ≡ 0 gives u* ≡ 0: the closed loop is the free pendulum. At rest at the bottom (θ = π)
   // ml² θ̈ = -μ θ̇ - mgl (θ - π): poles -μ/(2ml²) ± i √(g/l - (μ/2ml²)²).
-  PendulumSwingUp task;
-  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
-  settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 1);
-  const Eigen::Matrix2d j = learner.closed_loop_jacobian(Eigen::Vector2d(kPi, 0.0));
+  problem::PendulumSwingUp task;
+  auto settings =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  settings.input_gain = learn::InputGain::kExact;
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 1);
+  const Eigen::Matrix2d j = learner.closed_loop_jacobian(Eigen::Vector2d(reward::kPi, 0.0));
   const Eigen::Vector2cd poles = j.eigenvalues();
   const double decay = task.plant.mu / (2 * task.plant.m * task.plant.l * task.plant.l);
   const double omega = std::sqrt(task.plant.g / task.plant.l - decay * decay);
@@ -100,10 +104,12 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
   // the whole field x -> f(x, u*(x), 0) with another step, on a critic with random weights; the
   // pendulum has no Coulomb friction, so the field is smooth. Both carry O(h²) truncation and
   // O(ε/h) rounding: they agree to 1e-5 relative to the largest entry.
-  PendulumSwingUp task;
-  auto settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
-  settings.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), settings, 2);
+  problem::PendulumSwingUp task;
+  auto settings =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  settings.input_gain = learn::InputGain::kExact;
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 2);
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 0.3);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -115,8 +121,8 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
     return xdot;
   };
   constexpr double kStep = 1e-4, kAgreement = 1e-5;
-  for (const Eigen::Vector2d& x :
-       {Eigen::Vector2d(kPi, 0.0), Eigen::Vector2d(0.3, -1.0), Eigen::Vector2d(-2.0, 4.0)}) {
+  for (const Eigen::Vector2d& x : {Eigen::Vector2d(reward::kPi, 0.0), Eigen::Vector2d(0.3, -1.0),
+                                   Eigen::Vector2d(-2.0, 4.0)}) {
     const Eigen::Matrix2d j = learner.closed_loop_jacobian(x);
     Eigen::Matrix2d fd;
     for (int i = 0; i < 2; ++i) {
@@ -137,19 +143,20 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
   // (0, 1/(m l²)) = (0, 0.667) over the visited states. (With two centres on u the model is a
   // sigmoid in u: fitted to a linear gain over the torques used, its slope at u = 0 comes out
   // steeper than the true gain where large torques are used.)
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.plant.m = 1.5;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  auto learner =
-      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard), 5);
-  LearnedController<PendulumSwingUp> record;
-  learn_trials(learner, 400, &record);
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard), 5);
+  learn::LearnedController<problem::PendulumSwingUp> record;
+  learn::learn_trials(learner, 400, &record);
   // Over a grid of states a swing-up visits, the mean gain is within 10% and every one within
   // 25% (measured: 0.52 to 0.77; the worst near upright at speed, where the V-modulated noise
   // σ_u → 0 leaves the model little excitation of u to learn from); the θ-row stays near 0.
   double sum = 0.0;
   int count = 0;
-  for (double theta = -kPi; theta < kPi; theta += kPi / 4)
+  for (double theta = -reward::kPi; theta < reward::kPi; theta += reward::kPi / 4)
     for (double rate : {-3.0, -1.0, 0.0, 1.0, 3.0}) {
       const auto gain = learner.model_input_gain(Eigen::Vector2d(theta, rate));
       const auto fast = learner.model_input_gain_from_features(Eigen::Vector2d(theta, rate));
@@ -169,10 +176,12 @@ TEST(Learner, CriticStartsAtTheInitialValueEverywhere) {
   // partition of unity over the window. A controller file keeps the setting; one written before
   // the setting existed reads as 0 (4.2.1).
   constexpr double kPartition = 1e-12;
-  CartPoleSwingUp task;
-  auto settings = CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
+  problem::CartPoleSwingUp task;
+  auto settings =
+      recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   settings.initial_value = -1.0;
-  auto learner = make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), settings, 1);
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::CartPoleSwingUpRecipe::architecture(), settings, 1);
   std::mt19937 rng(9);
   std::normal_distribution<double> normal(0.0, 3.0);
   for (int t = 0; t < 20; ++t) {
@@ -191,9 +200,10 @@ TEST(Learner, CriticStartsAtTheInitialValueEverywhere) {
 TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {
   // The loop's input gain (the model's double feature gradient) against the Jet derivative of
   // the model (D.9) on the cart-pole's 5-D model with random weights, at random states.
-  CartPoleSwingUp task;
-  auto learner =
-      make_ngnet_learner(task, CartPoleSwingUpRecipe::architecture(), CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientRobust), 3);
+  problem::CartPoleSwingUp task;
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::CartPoleSwingUpRecipe::architecture(),
+      recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust), 3);
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto& w = learner.model()->weights();
@@ -208,15 +218,16 @@ TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {
 }
 
 TEST(ControllerFile, ReloadsToTheSameActions) {
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.set_gamma(0.45);
-  auto learner =
-      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kActorDisturberCritic), 11);
-  LearnedController<PendulumSwingUp> record;
-  learn_trials(learner, 5, &record);
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic), 11);
+  learn::LearnedController<problem::PendulumSwingUp> record;
+  learn::learn_trials(learner, 5, &record);
   const auto text = io::controller_to_json(learner, 11).dump();
-  auto loaded =
-      io::controller_from_json<PendulumSwingUp>(io::parse_controller_text(text, "mem"), "mem");
+  auto loaded = io::controller_from_json<problem::PendulumSwingUp>(
+      io::parse_controller_text(text, "mem"), "mem");
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-6, 6);
   for (int i = 0; i < 30; ++i) {
@@ -231,78 +242,102 @@ TEST(ControllerFile, ReloadsToTheSameActions) {
 }
 
 TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
-  PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kActorCritic);
-  EXPECT_THROW(NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUpRecipe::architecture().value_grid),
-                                             std::nullopt, std::nullopt, std::nullopt, 1),
-               std::invalid_argument);  // actor-critic without an actor
-  s.kappa = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
-  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
+  problem::PendulumSwingUp task;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorCritic);
   EXPECT_THROW(
-      NGnetLearner<PendulumSwingUp>(task, s, NGnet(PendulumSwingUpRecipe::architecture().value_grid), std::nullopt,
-                                    std::nullopt, NGnet(PendulumSwingUpRecipe::architecture().value_grid, 2), 1),
+      learn::NGnetLearner<problem::PendulumSwingUp>(
+          task, s, approx::NGnet(recipes::PendulumSwingUpRecipe::architecture().value_grid),
+          std::nullopt, std::nullopt, std::nullopt, 1),
+      std::invalid_argument);  // actor-critic without an actor
+  s.kappa = 0.0;
+  EXPECT_THROW(
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
+      std::invalid_argument);
+  s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
+  EXPECT_THROW(
+      learn::NGnetLearner<problem::PendulumSwingUp>(
+          task, s, approx::NGnet(recipes::PendulumSwingUpRecipe::architecture().value_grid),
+          std::nullopt, std::nullopt,
+          approx::NGnet(recipes::PendulumSwingUpRecipe::architecture().value_grid, 2), 1),
       std::invalid_argument);  // a model over (x) instead of (x, u)
 }
 
 TEST(Learner, RejectsSettingsBeforeUsingThem) {
   // Settings are validated before the trace and the noise are built from them: κ = 0 would
   // make the trace's decay -∞ (its epoch length a float-to-int overflow), τ_n = 0 the noise's.
-  PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
+  problem::PendulumSwingUp task;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.kappa = 1e-300;
-  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
-  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
+  EXPECT_THROW(
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
+      std::invalid_argument);
+  s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.tau_n = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
-  s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
+  EXPECT_THROW(
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
+      std::invalid_argument);
+  s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.state_bound = 0.0;
-  EXPECT_THROW(make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1), std::invalid_argument);
-  EXPECT_THROW(LazyTdTrace(10, 1.0, 0.01), std::invalid_argument);
-  EXPECT_THROW(LazyTdTrace(10, 0.5, 0.0), std::invalid_argument);
+  EXPECT_THROW(
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
+      std::invalid_argument);
+  EXPECT_THROW(learn::LazyTdTrace(10, 1.0, 0.01), std::invalid_argument);
+  EXPECT_THROW(learn::LazyTdTrace(10, 0.5, 0.0), std::invalid_argument);
 }
 
 TEST(Learner, RejectsTrialsTooLongToCount) {
   // trial_duration / Δt beyond an int's range is an error, not a wrapped step count.
-  PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
-  s.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
+  problem::PendulumSwingUp task;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  s.input_gain = learn::InputGain::kExact;
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
   learner.task().trial_duration = 1e12;
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {Mode::kGreedy}), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {learn::Mode::kGreedy}),
+               std::invalid_argument);
   learner.task().trial_duration = std::nan("");
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {Mode::kGreedy}), std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {learn::Mode::kGreedy}),
+               std::invalid_argument);
 }
 
 TEST(Learner, StateBeyondTheBoundIsDivergence) {
   // A state that leaves ±state_bound stops the run as NaN would: with the bound at 1, the
   // untrained pendulum falls from θ = 0.9 rad past θ = 1 within a few steps. A start outside
   // the bound is bad input.
-  PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
-  s.input_gain = InputGain::kExact;
+  problem::PendulumSwingUp task;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  s.input_gain = learn::InputGain::kExact;
   s.state_bound = 1.0;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), {Mode::kLearn}), DivergenceError);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), {Mode::kGreedy}), std::invalid_argument);
-  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), {Mode::kGreedy}),
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), {learn::Mode::kLearn}),
+               learn::DivergenceError);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), {learn::Mode::kGreedy}),
+               std::invalid_argument);
+  EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), {learn::Mode::kGreedy}),
                std::invalid_argument);
 }
 
 TEST(Learner, DivergenceStopsWithTrialAndStep) {
   // An absurd critic learning rate makes V explode: the learner must stop with an error naming
   // the trial and the step, not carry NaN on.
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.eta = 1e9;
-  s.input_gain = InputGain::kExact;
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
+  s.input_gain = learn::InputGain::kExact;
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
   try {
     for (int t = 0; t < 20; ++t)
-      learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, t});
+      learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, t});
     FAIL() << "no divergence detected";
-  } catch (const DivergenceError& e) {
+  } catch (const learn::DivergenceError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("trial "), std::string::npos) << what;
     EXPECT_NE(what.find("step "), std::string::npos) << what;
@@ -312,17 +347,19 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
 TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
   // learn_controllers does not throw for a learner that diverges: it records the message and
   // stops that learner (complete = false); a learner that does not diverge finishes.
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard);
-  s.input_gain = InputGain::kExact;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  s.input_gain = learn::InputGain::kExact;
   s.eta = 1e9;
-  LearnOptions options;
+  learn::LearnOptions options;
   options.trials = 20;
   options.controllers = 2;
   options.threads = 2;
-  std::vector<LearnedController<PendulumSwingUp>> out;
-  ASSERT_NO_THROW(out = learn_controllers(task, PendulumSwingUpRecipe::architecture(), s, options));
+  std::vector<learn::LearnedController<problem::PendulumSwingUp>> out;
+  ASSERT_NO_THROW(out = learn::learn_controllers(
+                      task, recipes::PendulumSwingUpRecipe::architecture(), s, options));
   for (const auto& c : out) {
     EXPECT_FALSE(c.complete);
     EXPECT_NE(c.divergence.find("trial "), std::string::npos) << c.divergence;
@@ -330,7 +367,7 @@ TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
   }
   s.eta = 10.0;
   options.trials = 3;
-  out = learn_controllers(task, PendulumSwingUpRecipe::architecture(), s, options);
+  out = learn::learn_controllers(task, recipes::PendulumSwingUpRecipe::architecture(), s, options);
   for (const auto& c : out) {
     EXPECT_TRUE(c.complete);
     EXPECT_TRUE(c.divergence.empty());

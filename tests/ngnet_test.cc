@@ -17,27 +17,30 @@ namespace rrl {
 namespace {
 
 // The paper's grids.
-std::vector<Axis> PendulumValueGrid() {  // 21×21 over (θ, θ̇)
-  return {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
+std::vector<approx::Axis> PendulumValueGrid() {  // 21×21 over (θ, θ̇)
+  return {{-reward::kPi, reward::kPi, 21, true}, {-2 * reward::kPi, 2 * reward::kPi, 21, false}};
 }
-std::vector<Axis> PendulumModelGrid() {  // 4×4×2 over (θ, θ̇, u)
-  return {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10, 10, 2, false}};
+std::vector<approx::Axis> PendulumModelGrid() {  // 4×4×2 over (θ, θ̇, u)
+  return {{-reward::kPi, reward::kPi, 4, true},
+          {-2 * reward::kPi, 2 * reward::kPi, 4, false},
+          {-10, 10, 2, false}};
 }
-std::vector<Axis> CartPoleValueGrid() {  // 7×7×21×21 = 21,609
+std::vector<approx::Axis> CartPoleValueGrid() {  // 7×7×21×21 = 21,609
   return {{-3.6, 3.6, 7, false},
           {-3, 3, 7, false},
-          {-kPi, kPi, 21, true},
-          {-3 * kPi, 3 * kPi, 21, false}};
+          {-reward::kPi, reward::kPi, 21, true},
+          {-3 * reward::kPi, 3 * reward::kPi, 21, false}};
 }
-std::vector<Axis> CartPoleModelGrid() {  // 2×2×4×2×4 over (x, v, θ, θ̇, u)
+std::vector<approx::Axis> CartPoleModelGrid() {  // 2×2×4×2×4 over (x, v, θ, θ̇, u)
   return {{-3.6, 3.6, 2, false},
           {-3, 3, 2, false},
-          {-kPi, kPi, 4, true},
-          {-3 * kPi, 3 * kPi, 2, false},
+          {-reward::kPi, reward::kPi, 4, true},
+          {-3 * reward::kPi, 3 * reward::kPi, 2, false},
           {-20, 20, 4, false}};
 }
 
-Eigen::VectorXd RandomPoint(const std::vector<Axis>& axes, std::mt19937& rng, double overshoot) {
+Eigen::VectorXd RandomPoint(const std::vector<approx::Axis>& axes, std::mt19937& rng,
+                            double overshoot) {
   Eigen::VectorXd x(axes.size());
   for (size_t d = 0; d < axes.size(); ++d) {
     const double span = axes[d].hi - axes[d].lo;
@@ -48,7 +51,7 @@ Eigen::VectorXd RandomPoint(const std::vector<Axis>& axes, std::mt19937& rng, do
   return x;
 }
 
-void Randomize(NGnet* net, std::mt19937& rng) {
+void Randomize(approx::NGnet* net, std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   for (int o = 0; o < net->outputs(); ++o)
     for (int k = 0; k < net->size(); ++k) net->weights()(o, k) = n(rng);
@@ -56,7 +59,7 @@ void Randomize(NGnet* net, std::mt19937& rng) {
 
 struct Case {
   const char* name;
-  std::vector<Axis> axes;
+  std::vector<approx::Axis> axes;
   int size;
 };
 std::vector<Case> PaperGrids() {
@@ -72,7 +75,7 @@ TEST(NGnet, ServesThePapersGridsAndSumsToOne) {
   constexpr double kPartitionTolerance = 1e-12;
   std::mt19937 rng(1);
   for (const Case& c : PaperGrids()) {
-    NGnet net(c.axes);
+    approx::NGnet net(c.axes);
     EXPECT_EQ(net.size(), c.size) << c.name;
     auto f = net.make_features();
     for (int t = 0; t < 20; ++t) {
@@ -99,8 +102,8 @@ TEST(NGnet, FastPathAgreesWithJetsExactlyInValueAndToRoundingInGradient) {
   constexpr double kGradientAgreement = 1e-11;
   std::mt19937 rng(2);
   for (const Case& c : PaperGrids()) {
-    for (int radius : {NGnet::kDense, 3}) {
-      NGnet net(c.axes, 1, radius);
+    for (int radius : {approx::NGnet::kDense, 3}) {
+      approx::NGnet net(c.axes, 1, radius);
       Randomize(&net, rng);
       auto f = net.make_features();
       for (int t = 0; t < 10; ++t) {
@@ -137,14 +140,14 @@ TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
   grids.push_back({"6-D",
                    {{-1, 1, 3, false},
                     {-1, 1, 2, false},
-                    {-kPi, kPi, 4, true},
+                    {-reward::kPi, reward::kPi, 4, true},
                     {-1, 1, 2, false},
                     {-1, 1, 3, false},
                     {-2, 2, 5, false}},
                    720});
   for (const Case& c : grids) {
-    for (int radius : {NGnet::kDense, 4}) {
-      NGnet net(c.axes, 1, radius);
+    for (int radius : {approx::NGnet::kDense, 4}) {
+      approx::NGnet net(c.axes, 1, radius);
       Randomize(&net, rng);
       auto full = net.make_features();
       auto factored = net.make_features();
@@ -166,7 +169,7 @@ TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
         net.gradient(factored, g_factored.data());
         for (int d = 0; d < D; ++d) EXPECT_EQ(g_factored[d], g_full[d]) << c.name << " dim " << d;
         // A copy is self-contained: it still reads its own gradient after the original moved on.
-        const Features copy = factored;
+        const approx::Features copy = factored;
         const Eigen::VectorXd elsewhere = RandomPoint(c.axes, rng, 0.1);
         net.features(elsewhere.data(), &factored);
         std::vector<double> g_copy(D);
@@ -175,7 +178,7 @@ TEST(NGnet, FactoredGradientEqualsTheFullOneBitForBit) {
         net.features(x.data(), &factored);
         const auto w = [&](int k) { return net.weights()(0, k); };
         std::vector<double> g(D);
-        EXPECT_EQ(weighted_sums<0>(factored, D, w, g.data()), net.value(full)) << c.name;
+        EXPECT_EQ(approx::weighted_sums<0>(factored, D, w, g.data()), net.value(full)) << c.name;
         // Values only: the layout falls back to full (tail 0), the values unchanged.
         net.features(x.data(), &factored, false);
         EXPECT_EQ(factored.tail, 0) << c.name;
@@ -191,7 +194,7 @@ TEST(NGnet, GradientMatchesCentralDifferences) {
   constexpr double kTolerance = 1e-6;
   std::mt19937 rng(3);
   for (const Case& c : PaperGrids()) {
-    NGnet net(c.axes, 1, 4);
+    approx::NGnet net(c.axes, 1, 4);
     Randomize(&net, rng);
     auto f = net.make_features();
     for (int t = 0; t < 10; ++t) {
@@ -215,12 +218,12 @@ TEST(NGnet, PeriodicAxisIsContinuousAcrossTheSeam) {
   constexpr double kEpsilon = 1e-9;
   constexpr double kSeamTolerance = 1e-6;
   std::mt19937 rng(4);
-  NGnet net(PendulumValueGrid());
+  approx::NGnet net(PendulumValueGrid());
   Randomize(&net, rng);
   auto fa = net.make_features(), fb = net.make_features();
   for (double rate : {-5.0, 0.0, 2.0}) {
-    const double a[2] = {kPi - kEpsilon, rate};
-    const double b[2] = {-kPi + kEpsilon, rate};
+    const double a[2] = {reward::kPi - kEpsilon, rate};
+    const double b[2] = {-reward::kPi + kEpsilon, rate};
     net.features(a, &fa);
     net.features(b, &fb);
     EXPECT_NEAR(net.value(fa), net.value(fb), kSeamTolerance);
@@ -230,7 +233,7 @@ TEST(NGnet, PeriodicAxisIsContinuousAcrossTheSeam) {
     EXPECT_NEAR(ga[0], gb[0], kSeamTolerance);
     EXPECT_NEAR(ga[1], gb[1], kSeamTolerance);
     // and a whole turn later, the same value (θ is not wrapped by the caller)
-    const double c[2] = {kPi - kEpsilon + 4 * kPi, rate};
+    const double c[2] = {reward::kPi - kEpsilon + 4 * reward::kPi, rate};
     EXPECT_NEAR(net(c), net.value(fa), 1e-12);
   }
 }
@@ -241,9 +244,9 @@ TEST(NGnet, TruncatedWindowsMatchTheDenseNetwork) {
   constexpr double kWindowTolerance = 1e-7;
   std::mt19937 rng(5);
   for (const Case& c : PaperGrids()) {
-    NGnet dense(c.axes, 1, NGnet::kDense);
+    approx::NGnet dense(c.axes, 1, approx::NGnet::kDense);
     Randomize(&dense, rng);
-    NGnet windowed(c.axes, 1, 4);
+    approx::NGnet windowed(c.axes, 1, 4);
     windowed.weights() = dense.weights();
     auto fd = dense.make_features(), fw = windowed.make_features();
     for (int t = 0; t < 20; ++t) {
@@ -257,7 +260,7 @@ TEST(NGnet, TruncatedWindowsMatchTheDenseNetwork) {
       for (size_t d = 0; d < gd.size(); ++d) EXPECT_NEAR(gd[d], gw[d], kWindowTolerance) << c.name;
     }
   }
-  NGnet w(CartPoleValueGrid(), 1, 4);
+  approx::NGnet w(CartPoleValueGrid(), 1, 4);
   auto f = w.make_features();
   const double x[4] = {0.1, 0.2, 0.3, 0.4};
   w.features(x, &f);
@@ -268,8 +271,8 @@ TEST(NGnet, StaysFiniteFarOutsideTheBox) {
   // exp(-z²) underflows to 0 beyond z ≈ 27 grid spacings; the activations are scaled by the
   // nearest basis, so the network stays a partition of unity (it extends like a sigmoid, D.2)
   // and its gradient vanishes, for any window.
-  for (int radius : {NGnet::kDense, 4}) {
-    NGnet net(PendulumValueGrid(), 1, radius);
+  for (int radius : {approx::NGnet::kDense, 4}) {
+    approx::NGnet net(PendulumValueGrid(), 1, radius);
     for (int k = 0; k < net.size(); ++k) net.weights()(0, k) = k % 7;
     auto f = net.make_features();
     for (double rate : {-1e3, -60.0, 45.0, 1e6, 1e12, -1e300}) {
@@ -291,7 +294,7 @@ TEST(NGnet, HugeAnglesWrapWithoutOverflow) {
   // A periodic axis reduces x modulo the period in double before any int cast: angles far
   // beyond an int's range of grid cells still give a finite partition of unity, and an angle
   // of whole periods (exact in double) gives the same features as its representative.
-  NGnet net(PendulumValueGrid(), 1, 4);
+  approx::NGnet net(PendulumValueGrid(), 1, 4);
   auto f = net.make_features();
   for (double angle : {4e10, -3e15, 1e200, -1e300}) {
     const double x[2] = {angle, 0.5};
@@ -318,15 +321,15 @@ TEST(NGnet, HugeAnglesWrapWithoutOverflow) {
 
 TEST(NGnet, SharesFeaturesOnlyWithTheSameGridAndWindow) {
   // The learner lets an actor read the critic's features when this says they are the same.
-  const NGnet a(PendulumValueGrid(), 1, 4), b(PendulumValueGrid(), 2, 4);
-  EXPECT_TRUE(shares_features(a, b));  // the number of outputs does not matter
-  EXPECT_FALSE(shares_features(a, NGnet(PendulumValueGrid(), 1, 3)));
+  const approx::NGnet a(PendulumValueGrid(), 1, 4), b(PendulumValueGrid(), 2, 4);
+  EXPECT_TRUE(approx::shares_features(a, b));  // the number of outputs does not matter
+  EXPECT_FALSE(approx::shares_features(a, approx::NGnet(PendulumValueGrid(), 1, 3)));
   auto axes = PendulumValueGrid();
   axes[1].count = 19;
-  EXPECT_FALSE(shares_features(a, NGnet(axes, 1, 4)));
+  EXPECT_FALSE(approx::shares_features(a, approx::NGnet(axes, 1, 4)));
   axes = PendulumValueGrid();
   axes[0].periodic = !axes[0].periodic;
-  EXPECT_FALSE(shares_features(a, NGnet(axes, 1, 4)));
+  EXPECT_FALSE(approx::shares_features(a, approx::NGnet(axes, 1, 4)));
   auto fa = a.make_features(), fb = b.make_features();
   const double x[2] = {1.2, -0.7};
   a.features(x, &fa);
@@ -345,9 +348,9 @@ TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
   // with widths equal to the spacing). 4000 uniform points in each box; the sampling error of
   // the means is below 0.002.
   constexpr double kTolerance = 0.004;
-  auto mean_energy = [](const std::vector<Axis>& axes) {
+  auto mean_energy = [](const std::vector<approx::Axis>& axes) {
     std::mt19937 rng(2);
-    NGnet net(axes, 1, 4);  // the learners' window (kDefaultWindowRadius)
+    approx::NGnet net(axes, 1, 4);  // the learners' window (kDefaultWindowRadius)
     auto f = net.make_features();
     double sum = 0.0;
     constexpr int kPoints = 4000;
@@ -358,21 +361,23 @@ TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
     }
     return sum / kPoints;
   };
-  const double pendulum = mean_energy(PendulumSwingUpRecipe::architecture().value_grid);
-  const double cart_pole = mean_energy(CartPoleSwingUpRecipe::architecture().value_grid);
+  const double pendulum = mean_energy(recipes::PendulumSwingUpRecipe::architecture().value_grid);
+  const double cart_pole = mean_energy(recipes::CartPoleSwingUpRecipe::architecture().value_grid);
   EXPECT_NEAR(pendulum, 0.162, kTolerance);
   EXPECT_NEAR(cart_pole, 0.029, kTolerance);
   // η|φ|²: pendulum 10 × 0.162 = 1.6; cart-pole 20 × 0.029 = 0.58 as printed, 100 × 0.029 = 2.9.
   EXPECT_LT(20.0 * cart_pole, 0.5 * 10.0 * pendulum);
-  EXPECT_GT(CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientStandard).eta * cart_pole,
-            10.0 * pendulum);
+  EXPECT_GT(
+      recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard).eta *
+          cart_pole,
+      10.0 * pendulum);
 }
 
 TEST(NGnet, RejectsBadGrids) {
-  EXPECT_THROW(NGnet({{0.0, 1.0, 0, false}}), std::invalid_argument);
-  EXPECT_THROW(NGnet({{1.0, 1.0, 3, false}}), std::invalid_argument);
-  EXPECT_THROW(NGnet(std::vector<Axis>{}), std::invalid_argument);
-  EXPECT_THROW(NGnet({{0.0, 1.0, 3, false}}, 0), std::invalid_argument);
+  EXPECT_THROW(approx::NGnet({{0.0, 1.0, 0, false}}), std::invalid_argument);
+  EXPECT_THROW(approx::NGnet({{1.0, 1.0, 3, false}}), std::invalid_argument);
+  EXPECT_THROW(approx::NGnet(std::vector<approx::Axis>{}), std::invalid_argument);
+  EXPECT_THROW(approx::NGnet({{0.0, 1.0, 3, false}}, 0), std::invalid_argument);
 }
 
 }  // namespace

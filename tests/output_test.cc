@@ -183,25 +183,25 @@ TEST(MemoryCheck, RefusesBeyondHalfOfWhatIsAvailable) {
 // a trial took (mallinfo2: heap chunks and mmapped blocks). kEstimateTolerance: the estimate
 // leaves out the small vectors (axes, geometry) and the allocator's chunk overhead.
 template <class Recipe>
-void ExpectEstimateMatchesHeap(const LearnerSettings& settings) {
+void ExpectEstimateMatchesHeap(const learn::LearnerSettings& settings) {
   constexpr double kEstimateTolerance = 0.2;
   typename Recipe::Problem task;
   const auto before = ::mallinfo2();
-  auto learner = make_ngnet_learner(task, Recipe::architecture(), settings, 1);
-  learner.run_trial(task.initial_state(learner.rng()), {Mode::kLearn, 0});
+  auto learner = learn::make_ngnet_learner(task, Recipe::architecture(), settings, 1);
+  learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, 0});
   const auto after = ::mallinfo2();
   const double heap = static_cast<double>(after.uordblks + after.hblkhd) -
                       static_cast<double>(before.uordblks + before.hblkhd);
-  EXPECT_NEAR(learner_memory_bytes(learner) / heap, 1.0, kEstimateTolerance)
-      << "estimate " << learner_memory_bytes(learner) << " bytes, heap " << heap;
+  EXPECT_NEAR(learn::learner_memory_bytes(learner) / heap, 1.0, kEstimateTolerance)
+      << "estimate " << learn::learner_memory_bytes(learner) << " bytes, heap " << heap;
 }
 TEST(MemoryCheck, LearnerEstimateMatchesTheHeap) {
-  ExpectEstimateMatchesHeap<PendulumSwingUpRecipe>(
-      PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust));
-  ExpectEstimateMatchesHeap<PendulumSwingUpRecipe>(
-      PendulumSwingUpRecipe::default_settings(Scheme::kActorDisturberCritic));
-  ExpectEstimateMatchesHeap<CartPoleSwingUpRecipe>(
-      CartPoleSwingUpRecipe::default_settings(Scheme::kValueGradientRobust));
+  ExpectEstimateMatchesHeap<recipes::PendulumSwingUpRecipe>(
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust));
+  ExpectEstimateMatchesHeap<recipes::PendulumSwingUpRecipe>(
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic));
+  ExpectEstimateMatchesHeap<recipes::CartPoleSwingUpRecipe>(
+      recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust));
 }
 #endif
 

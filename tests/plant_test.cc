@@ -26,10 +26,10 @@ constexpr double kFiniteDifferenceStep = 1e-6;
 constexpr double kFiniteDifferenceTolerance = 1e-7;
 
 template <class Plant>
-void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const StateOf<Plant>& x,
-                                           const ControlOf<Plant>& u,
-                                           const DisturbanceOf<Plant>& w) {
-  const auto jac = plant_jacobians(plant, x, u, w);
+void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const plant::StateOf<Plant>& x,
+                                           const plant::ControlOf<Plant>& u,
+                                           const plant::DisturbanceOf<Plant>& w) {
+  const auto jac = plant::plant_jacobians(plant, x, u, w);
   const Eigen::MatrixXd fd = CentralDifferenceJacobian(plant, x, u, w, kFiniteDifferenceStep);
   constexpr int n = Plant::kStates, m = Plant::kControls;
   EXPECT_TRUE(MatricesNear(jac.dfdx, fd.leftCols(n), kFiniteDifferenceTolerance))
@@ -40,12 +40,12 @@ void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const StateOf<Pla
       MatricesNear(jac.dfdw, fd.rightCols(Plant::kDisturbances), kFiniteDifferenceTolerance))
       << "df/dw at " << x.transpose();
   // The value part of the Jet evaluation is the double evaluation, to the last bit.
-  const StateOf<Plant> f = flow(plant, x, u, w);
+  const plant::StateOf<Plant> f = plant::flow(plant, x, u, w);
   for (int i = 0; i < n; ++i) EXPECT_EQ(jac.f[i], f[i]) << "row " << i;
 }
 
 TEST(PendulumJacobian, MatchesCentralDifferences) {
-  Pendulum p;
+  plant::Pendulum p;
   p.mu = 0.3;
   p.m = 1.7;
   for (double theta : {0.0, 0.4, -2.5, 3.1, 9.0}) {
@@ -58,11 +58,12 @@ TEST(PendulumJacobian, MatchesCentralDifferences) {
 }
 
 TEST(PendulumJacobian, InputGainIsOneOverMassLengthSquared) {
-  Pendulum p;
+  plant::Pendulum p;
   p.m = 2.0;
   p.l = 0.5;
-  const auto jac = plant_jacobians(p, Eigen::Vector2d(1.0, 2.0), Eigen::Matrix<double, 1, 1>(3.0),
-                                   Eigen::Matrix<double, 1, 1>(0.0));
+  const auto jac =
+      plant::plant_jacobians(p, Eigen::Vector2d(1.0, 2.0), Eigen::Matrix<double, 1, 1>(3.0),
+                             Eigen::Matrix<double, 1, 1>(0.0));
   EXPECT_EQ(jac.dfdu(0, 0), 0.0);
   EXPECT_DOUBLE_EQ(jac.dfdu(1, 0), 1.0 / (p.m * p.l * p.l));  // (A.2)
   EXPECT_EQ(jac.dfdw(0, 0), 0.0);
@@ -73,15 +74,15 @@ TEST(PendulumJacobian, InputGainIsOneOverMassLengthSquared) {
 }
 
 TEST(PendulumPhysics, EquilibriaAtUprightAndHanging) {
-  Pendulum p;
+  plant::Pendulum p;
   const Eigen::Matrix<double, 1, 1> zero(0.0);
-  EXPECT_EQ(flow(p, Eigen::Vector2d(0.0, 0.0), zero, zero).norm(), 0.0);
+  EXPECT_EQ(plant::flow(p, Eigen::Vector2d(0.0, 0.0), zero, zero).norm(), 0.0);
   // sin(π) in double is 1.2e-16, not 0.
-  EXPECT_LT(flow(p, Eigen::Vector2d(kPi, 0.0), zero, zero).norm(), 1e-14);
+  EXPECT_LT(plant::flow(p, Eigen::Vector2d(reward::kPi, 0.0), zero, zero).norm(), 1e-14);
   // Holding torque at θ: T = -m g l sin θ.
   const double theta = 0.6;
   const Eigen::Matrix<double, 1, 1> hold(-p.m * p.g * p.l * std::sin(theta));
-  EXPECT_LT(flow(p, Eigen::Vector2d(theta, 0.0), hold, zero).norm(), 1e-14);
+  EXPECT_LT(plant::flow(p, Eigen::Vector2d(theta, 0.0), hold, zero).norm(), 1e-14);
 }
 
 TEST(PendulumPhysics, Rk4ConservesEnergyWithoutFriction) {
@@ -89,7 +90,7 @@ TEST(PendulumPhysics, Rk4ConservesEnergyWithoutFriction) {
   // Δt = 0.01 s over 20 s of large swings (θ(0) = 2.5 rad) is O(Δt⁴) ≈ 1e-8 relative per unit
   // time; we allow 1e-6 relative drift over the trial.
   constexpr double kEnergyDriftTolerance = 1e-6;
-  Pendulum p;
+  plant::Pendulum p;
   p.mu = 0.0;
   auto energy = [&](const Eigen::Vector2d& x) {
     return 0.5 * p.m * p.l * p.l * x[1] * x[1] + p.m * p.g * p.l * std::cos(x[0]);
@@ -99,7 +100,7 @@ TEST(PendulumPhysics, Rk4ConservesEnergyWithoutFriction) {
   const Eigen::Matrix<double, 1, 1> zero(0.0);
   double worst = 0.0;
   for (int k = 0; k < 2000; ++k) {
-    x = rk4_step(p, x, zero, zero, kPaperTimeStep);
+    x = plant::rk4_step(p, x, zero, zero, plant::kPaperTimeStep);
     worst = std::max(worst, std::abs(energy(x) - e0) / std::abs(e0));
   }
   EXPECT_LT(worst, kEnergyDriftTolerance);
@@ -109,35 +110,36 @@ TEST(Rk4, MatchesMatrixExponentialOnTheLinearPendulum) {
   // One RK4 step of a linear system is the 4th-order Taylor polynomial of exp(AΔt): the local
   // error is (AΔt)⁵/120 ≈ (3.1·0.01)⁵/120 ≈ 3e-10 relative.
   constexpr double kOneStepTolerance = 1e-9;
-  LinearPendulum lp;
+  plant::LinearPendulum lp;
   const Eigen::Matrix2d A = lp.A();
   Eigen::Matrix2d expm = Eigen::Matrix2d::Identity(), term = Eigen::Matrix2d::Identity();
   for (int k = 1; k < 30; ++k) {
-    term = term * A * kPaperTimeStep / k;
+    term = term * A * plant::kPaperTimeStep / k;
     expm += term;
   }
   const Eigen::Vector2d x0(0.3, -0.2);
   const Eigen::Matrix<double, 1, 1> zero(0.0);
-  EXPECT_TRUE(
-      MatricesNear(rk4_step(lp, x0, zero, zero, kPaperTimeStep), expm * x0, kOneStepTolerance));
+  EXPECT_TRUE(MatricesNear(plant::rk4_step(lp, x0, zero, zero, plant::kPaperTimeStep), expm * x0,
+                           kOneStepTolerance));
 }
 
 TEST(LinearPendulum, JacobiansAreTheMatricesOfB1) {
-  LinearPendulum lp;
+  plant::LinearPendulum lp;
   lp.m = 1.3;
   lp.mu = 0.2;
-  const auto jac = plant_jacobians(lp, Eigen::Vector2d(0.1, 0.2), Eigen::Matrix<double, 1, 1>(0.3),
-                                   Eigen::Matrix<double, 1, 1>(0.4));
+  const auto jac =
+      plant::plant_jacobians(lp, Eigen::Vector2d(0.1, 0.2), Eigen::Matrix<double, 1, 1>(0.3),
+                             Eigen::Matrix<double, 1, 1>(0.4));
   EXPECT_TRUE(MatricesNear(jac.dfdx, lp.A(), 1e-15));
   EXPECT_TRUE(MatricesNear(jac.dfdu, lp.B1(), 1e-15));
   EXPECT_TRUE(MatricesNear(jac.dfdw, lp.B2(), 1e-15));
   // and they are the nonlinear pendulum's Jacobians at upright
-  Pendulum p;
+  plant::Pendulum p;
   p.m = lp.m;
   p.mu = lp.mu;
   const auto at_top =
-      plant_jacobians(p, Eigen::Vector2d(0.0, 0.0), Eigen::Matrix<double, 1, 1>(0.0),
-                      Eigen::Matrix<double, 1, 1>(0.0));
+      plant::plant_jacobians(p, Eigen::Vector2d(0.0, 0.0), Eigen::Matrix<double, 1, 1>(0.0),
+                             Eigen::Matrix<double, 1, 1>(0.0));
   EXPECT_TRUE(MatricesNear(at_top.dfdx, lp.A(), 1e-15));
   EXPECT_TRUE(MatricesNear(at_top.dfdu, lp.B1(), 1e-15));
   ExpectJacobiansMatchFiniteDifferences(lp, Eigen::Vector2d(0.1, -0.4),
@@ -146,24 +148,25 @@ TEST(LinearPendulum, JacobiansAreTheMatricesOfB1) {
 }
 
 TEST(CartPoleJacobian, MatchesCentralDifferencesOnBothSidesOfTheFrictionKink) {
-  CartPole cp;
+  plant::CartPole cp;
   cp.mu_c = 0.5;  // make the Coulomb term visible
   cp.mu_p = 0.01;
   const Eigen::Matrix<double, 1, 1> force(3.0);
   const Eigen::Vector2d w(0.2, -0.1);
   for (double v : {-0.7, -1e-3, 1e-3, 0.7}) {  // both sides of sgn(ẋ)
-    for (double theta : {0.0, 0.5, -2.0, kPi}) {
+    for (double theta : {0.0, 0.5, -2.0, reward::kPi}) {
       ExpectJacobiansMatchFiniteDifferences(cp, Eigen::Vector4d(0.3, v, theta, 1.2), force, w);
     }
   }
 }
 
 TEST(CartPoleJacobian, ExactCartInputGainDiffersFromPrintedC5) {
-  CartPole cp;
+  plant::CartPole cp;
   const double total = cp.mc + cp.mp;
   for (double theta : {0.0, 0.7, 2.0}) {
-    const auto jac = plant_jacobians(cp, Eigen::Vector4d(0.0, 0.5, theta, 0.3),
-                                     Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero());
+    const auto jac =
+        plant::plant_jacobians(cp, Eigen::Vector4d(0.0, 0.5, theta, 0.3),
+                               Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero());
     const double c = std::cos(theta);
     // ∂θ̈/∂F = -cosθ/(mc+mp) / (l (4/3 - mp cos²θ/(mc+mp)))   (row 4 of C.5, correct as printed)
     const double dtheta = -c / total / (cp.l * (4.0 / 3.0 - cp.mp * c * c / total));
@@ -179,39 +182,41 @@ TEST(CartPoleJacobian, ExactCartInputGainDiffersFromPrintedC5) {
     EXPECT_EQ(jac.dfdu(2, 0), 0.0);
   }
   // at θ = 0 the printed row is 7% off: 0.9091 against 0.9756
-  const auto top = plant_jacobians(cp, Eigen::Vector4d::Zero(), Eigen::Matrix<double, 1, 1>(0.0),
-                                   Eigen::Vector2d::Zero());
+  const auto top = plant::plant_jacobians(
+      cp, Eigen::Vector4d::Zero(), Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero());
   EXPECT_NEAR(top.dfdu(1, 0), 0.97561, 1e-5);
 }
 
 TEST(CartPolePhysics, UprightAtRestIsAnEquilibriumAndDisturbancesEnterAsB2) {
-  CartPole cp;
+  plant::CartPole cp;
   const Eigen::Vector4d rest(0.5, 0.0, 0.0, 0.0);
-  EXPECT_EQ(flow(cp, rest, Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero()).norm(), 0.0);
-  const auto jac = plant_jacobians(cp, Eigen::Vector4d(0.1, 0.4, 1.0, -2.0),
-                                   Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0.3, 0.1));
+  EXPECT_EQ(plant::flow(cp, rest, Eigen::Matrix<double, 1, 1>(0.0), Eigen::Vector2d::Zero()).norm(),
+            0.0);
+  const auto jac =
+      plant::plant_jacobians(cp, Eigen::Vector4d(0.1, 0.4, 1.0, -2.0),
+                             Eigen::Matrix<double, 1, 1>(1.0), Eigen::Vector2d(0.3, 0.1));
   Eigen::Matrix<double, 4, 2> b2;
   b2 << 0, 0, 1, 0, 0, 0, 0, 1;  // (C.6)
   EXPECT_TRUE(MatricesNear(jac.dfdw, b2, 0.0));
 }
 
 TEST(Parameters, ByNameWithValidation) {
-  Pendulum p;
-  set_parameter(p, "m", 3.0);
+  plant::Pendulum p;
+  plant::set_parameter(p, "m", 3.0);
   EXPECT_EQ(p.m, 3.0);
-  EXPECT_EQ(get_parameter(p, "mu"), 0.01);
-  EXPECT_THROW(set_parameter(p, "m", 0.0), std::invalid_argument);
-  EXPECT_THROW(set_parameter(p, "l", -1.0), std::invalid_argument);
-  EXPECT_THROW(set_parameter(p, "mu", std::nan("")), std::invalid_argument);
-  EXPECT_THROW(set_parameter(p, "mass", 1.0), std::invalid_argument);
+  EXPECT_EQ(plant::get_parameter(p, "mu"), 0.01);
+  EXPECT_THROW(plant::set_parameter(p, "m", 0.0), std::invalid_argument);
+  EXPECT_THROW(plant::set_parameter(p, "l", -1.0), std::invalid_argument);
+  EXPECT_THROW(plant::set_parameter(p, "mu", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(plant::set_parameter(p, "mass", 1.0), std::invalid_argument);
   EXPECT_EQ(p.m, 3.0);          // unchanged by the failed calls
-  set_parameter(p, "mu", 0.0);  // zero friction is allowed
-  CartPole cp;
-  set_parameter(cp, "mp", 0.35);
+  plant::set_parameter(p, "mu", 0.0);  // zero friction is allowed
+  plant::CartPole cp;
+  plant::set_parameter(cp, "mp", 0.35);
   EXPECT_EQ(cp.mp, 0.35);
-  EXPECT_THROW(set_parameter(cp, "mc", -1.0), std::invalid_argument);
+  EXPECT_THROW(plant::set_parameter(cp, "mc", -1.0), std::invalid_argument);
   try {
-    set_parameter(cp, "m", 1.0);
+    plant::set_parameter(cp, "m", 1.0);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("known: mc, mp"), std::string::npos) << e.what();

@@ -59,10 +59,11 @@ TEST(AcquisitionTest, StopsAtTheLearnerThatDecidesItForAnyThreadCount) {
   // Six 3-trial learners; the success time decides the verdicts: above the trial length every
   // learner fails, below zero every one succeeds. The test is judged in seed order and ends as
   // soon as the verdict is certain: the 3rd failure when 4 of 6 are required, the 4th success.
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   AcquisitionTest a;
-  a.settings = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
-  a.architecture = PendulumSwingUpRecipe::architecture();
+  a.settings =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
+  a.architecture = recipes::PendulumSwingUpRecipe::architecture();
   a.trials = 3;
   a.controllers = 6;
   a.required = 4;
@@ -92,12 +93,13 @@ TEST(AcquisitionTest, StopsAtTheLearnerThatDecidesItForAnyThreadCount) {
 TEST(MaxParameter, AgreesWithAFineGridScanOfTheSameController) {
   // A standard value-gradient controller learned for 150 trials (about a second), then the
   // heaviest pendulum it swings up from 5π/6: DIRECT-L + bisection against every 0.01 kg.
-  PendulumSwingUp task;
+  problem::PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  auto learner =
-      make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientStandard), 2);
-  LearnedController<PendulumSwingUp> record;
-  learn_trials(learner, 150, &record);
+  auto learner = learn::make_ngnet_learner(
+      task, recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard), 2);
+  learn::LearnedController<problem::PendulumSwingUp> record;
+  learn::learn_trials(learner, 150, &record);
   BoundarySearchOptions o;
   o.lower = 1.0;
   o.upper = 8.0;

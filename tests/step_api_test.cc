@@ -18,19 +18,19 @@ namespace {
 
 // One trial through the step-level interface; the simulation is the caller's.
 template <class L>
-TrialResult OutsideTrial(L& learner, const typename L::Plant& plant,
-                         const typename L::State& x0, const TrialOptions& options) {
+learn::TrialResult OutsideTrial(L& learner, const typename L::Plant& plant,
+                                const typename L::State& x0, const learn::TrialOptions& options) {
   learner.begin_trial(x0, options);
   typename L::State x = x0;
   while (!learner.trial_over()) {
     const auto a = learner.act();
-    x = rk4_step(plant, x, a.u, a.w, learner.settings().dt);
+    x = plant::rk4_step(plant, x, a.u, a.w, learner.settings().dt);
     learner.observe(x);
   }
   return learner.end_trial();
 }
 
-void ExpectSameResult(const TrialResult& a, const TrialResult& b, int trial) {
+void ExpectSameResult(const learn::TrialResult& a, const learn::TrialResult& b, int trial) {
   EXPECT_EQ(a.t_up, b.t_up) << "trial " << trial;
   EXPECT_EQ(a.duration, b.duration) << "trial " << trial;
   EXPECT_EQ(a.failed, b.failed) << "trial " << trial;
@@ -41,57 +41,62 @@ void ExpectSameResult(const TrialResult& a, const TrialResult& b, int trial) {
 // that stops once t_up > 1 s; the controller files must be the same bytes. Returns the number of
 // trials that ended in failure (the terminal phase), for the caller to check it was exercised.
 template <class Recipe>
-int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, Scheme scheme,
+int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, learn::Scheme scheme,
                                    int trials) {
-  const LearnerSettings s = Recipe::default_settings(scheme);
-  auto inside = make_ngnet_learner(task, Recipe::architecture(), s, 5);
-  auto outside = make_ngnet_learner(task, Recipe::architecture(), s, 5);
+  const learn::LearnerSettings s = Recipe::default_settings(scheme);
+  auto inside = learn::make_ngnet_learner(task, Recipe::architecture(), s, 5);
+  auto outside = learn::make_ngnet_learner(task, Recipe::architecture(), s, 5);
   const auto plant = task.plant;  // the outside simulator's own plant
   int failures = 0;
   for (int t = 0; t < trials; ++t) {
     const auto x0 = inside.task().initial_state(inside.rng());
     EXPECT_EQ(x0, outside.task().initial_state(outside.rng()));
-    const TrialResult a = inside.run_trial(x0, {Mode::kLearn, t});
-    const TrialResult b = OutsideTrial(outside, plant, x0, {Mode::kLearn, t});
+    const learn::TrialResult a = inside.run_trial(x0, {learn::Mode::kLearn, t});
+    const learn::TrialResult b = OutsideTrial(outside, plant, x0, {learn::Mode::kLearn, t});
     ExpectSameResult(a, b, t);
     failures += a.failed;
   }
-  TrialOptions greedy;
-  greedy.mode = Mode::kGreedy;
+  learn::TrialOptions greedy;
+  greedy.mode = learn::Mode::kGreedy;
   greedy.stop_after_t_up = 1.0;
   const auto start = task.start_at(task.test_angle);
   ExpectSameResult(inside.run_trial(start, greedy), OutsideTrial(outside, plant, start, greedy),
                    trials);
   EXPECT_EQ(io::controller_to_json(inside, 5).dump(), io::controller_to_json(outside, 5).dump())
-      << scheme_name(scheme);
+      << learn::scheme_name(scheme);
   return failures;
 }
 
 TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialForEveryPendulumScheme) {
-  for (Scheme scheme : {Scheme::kActorDisturberCritic, Scheme::kActorCritic,
-                        Scheme::kValueGradientRobust, Scheme::kValueGradientStandard}) {
-    PendulumSwingUp task;
-    task.set_gamma(PendulumSwingUpRecipe::printed_gamma(scheme));
+  for (learn::Scheme scheme :
+       {learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
+        learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
+    problem::PendulumSwingUp task;
+    task.set_gamma(recipes::PendulumSwingUpRecipe::printed_gamma(scheme));
     // Over-rotation at 1.5π instead of 5π ends some early trials, so the terminal phase runs.
-    task.over_rotation = 1.5 * kPi;
-    const int failures = ExpectOutsideLoopLearnsTheSame<PendulumSwingUpRecipe>(task, scheme, 12);
-    EXPECT_GT(failures, 0) << scheme_name(scheme) << ": no trial reached the terminal phase";
+    task.over_rotation = 1.5 * reward::kPi;
+    const int failures =
+        ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(task, scheme, 12);
+    EXPECT_GT(failures, 0) << learn::scheme_name(scheme) << ": no trial reached the terminal phase";
   }
 }
 
 TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialOnTheCartPole) {
-  CartPoleSwingUp task;
+  problem::CartPoleSwingUp task;
   task.trial_duration = 4.0;  // short trials: the cart-pole's networks are large
-  ExpectOutsideLoopLearnsTheSame<CartPoleSwingUpRecipe>(task, Scheme::kValueGradientRobust, 3);
+  ExpectOutsideLoopLearnsTheSame<recipes::CartPoleSwingUpRecipe>(
+      task, learn::Scheme::kValueGradientRobust, 3);
 }
 
 TEST(StepInterface, ObserveRefusesAStateBeyondTheBound) {
-  PendulumSwingUp task;
-  LearnerSettings s = PendulumSwingUpRecipe::default_settings(Scheme::kValueGradientRobust);
-  auto learner = make_ngnet_learner(task, PendulumSwingUpRecipe::architecture(), s, 1);
-  learner.begin_trial(Eigen::Vector2d(1.0, 0.0), {Mode::kGreedy});
+  problem::PendulumSwingUp task;
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
+  auto learner =
+      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+  learner.begin_trial(Eigen::Vector2d(1.0, 0.0), {learn::Mode::kGreedy});
   learner.act();
-  EXPECT_THROW(learner.observe(Eigen::Vector2d(2e6, 0.0)), DivergenceError);
+  EXPECT_THROW(learner.observe(Eigen::Vector2d(2e6, 0.0)), learn::DivergenceError);
 }
 
 }  // namespace

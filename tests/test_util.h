@@ -41,9 +41,9 @@ template <class A, class B>
 
 /// Central differences of the flow with respect to all of (x, u, w), step h per coordinate.
 template <class Plant>
-Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const StateOf<Plant>& x,
-                                          const ControlOf<Plant>& u, const DisturbanceOf<Plant>& w,
-                                          double h) {
+Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const plant::StateOf<Plant>& x,
+                                          const plant::ControlOf<Plant>& u,
+                                          const plant::DisturbanceOf<Plant>& w, double h) {
   constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
   Eigen::Matrix<double, n + m + l, 1> z;
   z << x, u, w;
@@ -52,12 +52,14 @@ Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const StateOf<Plan
     auto zp = z, zm = z;
     zp[k] += h;
     zm[k] -= h;
-    const StateOf<Plant> fp = flow(plant, StateOf<Plant>(zp.template head<n>()),
-                                   ControlOf<Plant>(zp.template segment<m>(n)),
-                                   DisturbanceOf<Plant>(zp.template tail<l>()));
-    const StateOf<Plant> fm = flow(plant, StateOf<Plant>(zm.template head<n>()),
-                                   ControlOf<Plant>(zm.template segment<m>(n)),
-                                   DisturbanceOf<Plant>(zm.template tail<l>()));
+    const plant::StateOf<Plant> fp =
+        plant::flow(plant, plant::StateOf<Plant>(zp.template head<n>()),
+                    plant::ControlOf<Plant>(zp.template segment<m>(n)),
+                    plant::DisturbanceOf<Plant>(zp.template tail<l>()));
+    const plant::StateOf<Plant> fm =
+        plant::flow(plant, plant::StateOf<Plant>(zm.template head<n>()),
+                    plant::ControlOf<Plant>(zm.template segment<m>(n)),
+                    plant::DisturbanceOf<Plant>(zm.template tail<l>()));
     J.col(k) = (fp - fm) / (2.0 * h);
   }
   return J;

@@ -24,8 +24,8 @@ TEST(LazyTdTrace, MatchesTheLiteralUpdateAtEveryStep) {
     for (int i = 0; i < K; ++i) w_lazy(0, i) = normal(rng);
     Eigen::MatrixXd w_dense = w_lazy;
     Eigen::VectorXd e = Eigen::VectorXd::Zero(K);
-    LazyTdTrace trace(K, decay, dt);
-    Features phi;
+    learn::LazyTdTrace trace(K, decay, dt);
+    approx::Features phi;
     phi.index.resize(9);
     phi.b.resize(9);
     for (int trial = 0; trial < 3; ++trial) {

@@ -25,7 +25,7 @@
 
 namespace own {
 
-using rrl::kPi;
+using rrl::reward::kPi;
 
 /// m l² θ̈ = -μ θ̇ + m g l sin θ + b(θ) u + w with b(θ) = b0 (1 + c cos θ): the torque per unit
 /// command is largest upright (θ = 0). Input-affine in u and w, as the value-gradient policies
@@ -39,7 +39,7 @@ struct LinkagePendulum {
   static std::array<const char*, 2> state_names() { return {"theta", "theta_dot"}; }
   static auto parameters() {
     using P = LinkagePendulum;
-    return std::array<rrl::Parameter<P>, 6>{
+    return std::array<rrl::plant::Parameter<P>, 6>{
         {{"m", "kg", "pendulum mass", &P::m, 0.0, false},
          {"l", "m", "pendulum length", &P::l, 0.0, false},
          {"g", "m/s^2", "gravity", &P::g, 0.0, true},
@@ -66,7 +66,7 @@ struct LinkageSwingUp {
   using Plant = LinkagePendulum;
   static constexpr const char* kName = "linkage_swing_up";
   Plant plant;
-  std::array<rrl::QuadraticCost, 1> control_cost{{{0.05}}}, disturbance_cost{{{0.25}}};
+  std::array<rrl::reward::QuadraticCost, 1> control_cost{{{0.05}}}, disturbance_cost{{{0.25}}};
   double trial_duration = 20.0, over_rotation = 5 * kPi, up_angle = kPi / 4;
   double terminal_reward = -2.0, terminal_duration = 0.5;
   double success_time = 5.0, test_angle = 5 * kPi / 6;
@@ -76,14 +76,16 @@ struct LinkageSwingUp {
   void set_gamma(double g) { disturbance_cost[0].weight = g * g; }
   double state_reward(const Eigen::Vector2d& x) const { return std::cos(x[0]) - 1.0; }
   bool failed(const Eigen::Vector2d& x) const { return std::abs(x[0]) > over_rotation; }
-  bool up(const Eigen::Vector2d& x) const { return std::abs(rrl::wrap_angle(x[0])) < up_angle; }
+  bool up(const Eigen::Vector2d& x) const {
+    return std::abs(rrl::problem::wrap_angle(x[0])) < up_angle;
+  }
   template <class Rng>
   Eigen::Vector2d initial_state(Rng& rng) const {
     return {std::uniform_real_distribution<double>(-kPi, kPi)(rng), 0.0};
   }
   Eigen::Vector2d start_at(double theta0) const { return {theta0, 0.0}; }
   void validate() const {
-    rrl::validate_parameters(plant);  // parameters()' lower bounds; c >= 1 stalls the motor
+    rrl::plant::validate_parameters(plant);  // parameters()' lower bounds; c >= 1 stalls the motor
     if (!(plant.c < 1.0)) throw std::invalid_argument("linkage_pendulum: parameter c must be < 1");
     control_cost[0].validate();
     disturbance_cost[0].validate();
@@ -94,14 +96,14 @@ struct LinkageSwingUp {
 /// pendulum's of 4.2, and the settings of 4.2.1 (LearnerSettings' defaults).
 struct LinkageSwingUpRecipe {
   using Problem = LinkageSwingUp;
-  static rrl::NGnetArchitecture architecture() {
-    rrl::NGnetArchitecture a;
+  static rrl::learn::NGnetArchitecture architecture() {
+    rrl::learn::NGnetArchitecture a;
     a.value_grid = {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
     a.model_grid = {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10.0, 10.0, 2, false}};
     return a;
   }
-  static rrl::LearnerSettings default_settings(rrl::Scheme scheme) {
-    rrl::LearnerSettings s;
+  static rrl::learn::LearnerSettings default_settings(rrl::learn::Scheme scheme) {
+    rrl::learn::LearnerSettings s;
     s.scheme = scheme;
     return s;
   }
@@ -112,15 +114,15 @@ struct LinkageSwingUpRecipe {
 /// Jets' value of f is not the double f bit for bit (plant.h's rules broken).
 double jacobian_error(const LinkagePendulum& plant) {
   auto f = [&](const Eigen::Vector4d& v) {
-    return rrl::flow<LinkagePendulum>(plant, v.head<2>(), v.segment<1>(2), v.segment<1>(3));
+    return rrl::plant::flow<LinkagePendulum>(plant, v.head<2>(), v.segment<1>(2), v.segment<1>(3));
   };
   const Eigen::Matrix4d h = 1e-6 * Eigen::Matrix4d::Identity();
   double worst = 0.0;
   Eigen::Matrix4d points;  // one a column
   points << 0, 2 * kPi / 3, kPi, -1, 0, -1.5, 4, 2, 0, 3, -7, 0.5, 0, 0.2, -1, 0;
   for (const Eigen::Vector4d& p : points.colwise()) {
-    const auto jac =
-        rrl::plant_jacobians<LinkagePendulum>(plant, p.head<2>(), p.segment<1>(2), p.segment<1>(3));
+    const auto jac = rrl::plant::plant_jacobians<LinkagePendulum>(plant, p.head<2>(),
+                                                                  p.segment<1>(2), p.segment<1>(3));
     Eigen::Matrix<double, 2, 4> error;
     error << jac.dfdx, jac.dfdu, jac.dfdw;
     for (int k = 0; k < 4; ++k) error.col(k) -= (f(p + h.col(k)) - f(p - h.col(k))) / 2e-6;
@@ -139,21 +141,24 @@ struct Options {
 /// Learns one scheme's controllers and prints, for each, the heaviest m in [1, 20] kg it swings
 /// up from 5π/6 (Table 1's test; 0 when not even m = 1, or when its learning diverged) beside
 /// the input gain its policy uses upright and hanging (the plant's: 3 and 1). Returns their mean.
-double mean_heaviest(LinkageSwingUp task, rrl::Scheme scheme, double gamma, const Options& o) {
+double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamma,
+                     const Options& o) {
   task.set_gamma(gamma);
-  rrl::LearnerSettings settings = LinkageSwingUpRecipe::default_settings(scheme);
-  settings.input_gain = o.exact_gain ? rrl::InputGain::kExact : rrl::InputGain::kLearnedModel;
-  const std::string name = rrl::scheme_name(scheme);
+  rrl::learn::LearnerSettings settings = LinkageSwingUpRecipe::default_settings(scheme);
+  settings.input_gain =
+      o.exact_gain ? rrl::learn::InputGain::kExact : rrl::learn::InputGain::kLearnedModel;
+  const std::string name = rrl::learn::scheme_name(scheme);
   rrl::cli::Progress progress("own_plant " + name, 1L * o.learn.trials * o.learn.controllers,
                               o.learn.quiet);
-  const auto learned = rrl::learn_controllers(task, LinkageSwingUpRecipe::architecture(), settings,
-                                              rrl::cli::learn_options(o.learn, progress));
+  const auto learned =
+      rrl::learn::learn_controllers(task, LinkageSwingUpRecipe::architecture(), settings,
+                                    rrl::cli::learn_options(o.learn, progress));
   const rrl::cli::RunReport report(learned);
   report.print_diverged("own_plant");
   std::vector<double> max_m(learned.size(), 0.0);
   std::vector<std::string> rows(learned.size());
   const int threads = rrl::cli::thread_count(o.learn.threads);
-  rrl::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
+  rrl::learn::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
     const int k = report.finished()[i];
     const auto& learner = *learned[k].learner;
     const rrl::search::BoundarySearchOptions range{task.plant.m, 20 * task.plant.m};
@@ -193,8 +198,9 @@ int main(int argc, char** argv) {
     rrl::cli::print_result(rrl::cli::formatted(
         "Jacobians through Jets against central differences: largest difference %.2e\n\n", error));
     if (!(error < 1e-6)) return 4;
-    const double robust = own::mean_heaviest(task, rrl::Scheme::kValueGradientRobust, o.gamma, o);
-    const double standard = own::mean_heaviest(task, rrl::Scheme::kValueGradientStandard,
+    const double robust =
+        own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientRobust, o.gamma, o);
+    const double standard = own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientStandard,
                                                std::numeric_limits<double>::infinity(), o);
     rrl::cli::print_result(
         rrl::cli::formatted("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",

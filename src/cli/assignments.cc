@@ -31,9 +31,9 @@ double assignment_value(const Assignment& a, const std::string& flag) {
   return io::parse_number(a.text, flag + " " + a.name);
 }
 
-LearnerSettings apply_settings(const LearnerSettings& settings,
-                               const std::vector<std::string>& assignments) {
-  LearnerSettings s = settings;
+learn::LearnerSettings apply_settings(const learn::LearnerSettings& settings,
+                                      const std::vector<std::string>& assignments) {
+  learn::LearnerSettings s = settings;
   for (const std::string& text : assignments) {
     const Assignment a = split_assignment(text, "--setting");
     io::assign_setting(&s, a.name, a.text, "--setting");

@@ -32,8 +32,8 @@ int thread_count(int threads) {
                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-LearnOptions learn_options(const LearnFlags& flags, Progress& progress) {
-  LearnOptions learn;
+learn::LearnOptions learn_options(const LearnFlags& flags, Progress& progress) {
+  learn::LearnOptions learn;
   learn.trials = flags.trials;
   learn.controllers = flags.controllers;
   learn.seed = flags.seed;

@@ -92,7 +92,7 @@ int run(CLI::App& app, const std::vector<std::string>& argv, const std::function
   } catch (const std::invalid_argument& e) {
     print_error(name, e.what());
     return kBadInput;
-  } catch (const DivergenceError& e) {
+  } catch (const learn::DivergenceError& e) {
     print_error(name, e.what());
     return kDiverged;
   } catch (const std::bad_alloc&) {

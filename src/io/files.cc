@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace rrl {
+namespace rrl::io {
 
 namespace {
 
@@ -169,4 +169,4 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
   return text;
 }
 
-}  // namespace rrl
+}  // namespace rrl::io

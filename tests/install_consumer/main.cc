@@ -18,7 +18,7 @@ struct Duffing {
   static std::array<bool, 2> periodic() { return {false, false}; }
   static std::array<const char*, 2> state_names() { return {"x", "x_dot"}; }
   static auto parameters() {
-    return std::array<rrl::Parameter<Duffing>, 4>{{
+    return std::array<rrl::plant::Parameter<Duffing>, 4>{{
         {"delta", "1/s", "damping", &Duffing::delta, 0.0, true},
         {"alpha", "1/s^2", "linear stiffness", &Duffing::alpha, -1e9, true},
         {"beta", "1/(m^2 s^2)", "cubic stiffness", &Duffing::beta, 0.0, true},
@@ -34,10 +34,10 @@ struct Duffing {
 
 int main() {
   Duffing plant;
-  rrl::set_parameter(plant, "beta", 2.0);
+  rrl::plant::set_parameter(plant, "beta", 2.0);
   const Eigen::Vector2d x(0.7, -0.3);
   const Eigen::Matrix<double, 1, 1> u(0.4), w(0.1);
-  const auto jac = rrl::plant_jacobians(plant, x, u, w);
+  const auto jac = rrl::plant::plant_jacobians(plant, x, u, w);
   // ∂ẍ/∂x = -α - 3βx², ∂ẍ/∂ẋ = -δ, ∂ẍ/∂u = b, ∂ẍ/∂w = 1
   const double h = 1e-6;
   double worst = 0.0;
@@ -45,7 +45,8 @@ int main() {
     Eigen::Vector2d xp = x, xm = x;
     xp[k] += h;
     xm[k] -= h;
-    const Eigen::Vector2d fd = (rrl::flow(plant, xp, u, w) - rrl::flow(plant, xm, u, w)) / (2 * h);
+    const Eigen::Vector2d fd =
+        (rrl::plant::flow(plant, xp, u, w) - rrl::plant::flow(plant, xm, u, w)) / (2 * h);
     worst = std::max(worst, (fd - jac.dfdx.col(k)).cwiseAbs().maxCoeff());
   }
   worst = std::max(worst, std::abs(jac.dfdu(1, 0) - plant.b));

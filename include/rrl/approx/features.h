@@ -23,7 +23,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace rrl {
+namespace rrl::approx {
 
 /// Whether two approximators compute the same features at every x (same index and value), so
 /// that one's features can serve the other. False unless an overload for the pair says so
@@ -100,4 +100,4 @@ double weighted_sums(const Features& f, int dims, const Weight& weight, double* 
   return v;
 }
 
-}  // namespace rrl
+}  // namespace rrl::approx

@@ -9,7 +9,7 @@
 
 #include "rrl/approx/features.h"
 
-namespace rrl {
+namespace rrl::approx {
 
 /// V(x) = -x'Px (+ c) with P symmetric. Its parameters are the upper triangle of P, row by row
 /// (p11, p12, ..., p1n, p22, ...), then c if `with_offset`; the features are φ_ii = -x_i²,
@@ -156,4 +156,4 @@ class LinearMap {
   Eigen::MatrixXd weights_;
 };
 
-}  // namespace rrl
+}  // namespace rrl::approx

@@ -36,7 +36,7 @@
 
 #include "rrl/approx/features.h"
 
-namespace rrl {
+namespace rrl::approx {
 
 /// The value part of a double or a ceres::Jet (what a comparison sees).
 inline double scalar_value(double x) { return x; }
@@ -497,4 +497,4 @@ inline bool shares_features(const NGnet& a, const NGnet& b) {
   return true;
 }
 
-}  // namespace rrl
+}  // namespace rrl::approx

@@ -32,12 +32,12 @@ template <class Plant>
 void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
   for (const std::string& s : sets) {
     const Assignment a = split_assignment(s, "--set");
-    set_parameter(plant, a.name, assignment_value(a, "--set"));
+    plant::set_parameter(plant, a.name, assignment_value(a, "--set"));
   }
 }
 
 /// `settings` with --setting NAME=VALUE assignments applied, validated.
-LearnerSettings apply_settings(const LearnerSettings& settings,
-                               const std::vector<std::string>& assignments);
+learn::LearnerSettings apply_settings(const learn::LearnerSettings& settings,
+                                      const std::vector<std::string>& assignments);
 
 }  // namespace rrl::cli

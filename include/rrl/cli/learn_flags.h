@@ -30,6 +30,6 @@ int thread_count(int threads);
 
 /// The LearnOptions of `flags`: its threads resolved, `progress` ticked after every trial, and
 /// the stop flag of rrl/cli/stop.h.
-LearnOptions learn_options(const LearnFlags& flags, Progress& progress);
+learn::LearnOptions learn_options(const LearnFlags& flags, Progress& progress);
 
 }  // namespace rrl::cli

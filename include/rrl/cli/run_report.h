@@ -29,7 +29,7 @@ class RunReport {
   };
 
   template <class Task>
-  explicit RunReport(const std::vector<LearnedController<Task>>& controllers) {
+  explicit RunReport(const std::vector<learn::LearnedController<Task>>& controllers) {
     for (const auto& c : controllers) {
       Learned l{c.seed, c.t_up, 0, c.divergence, c.complete};
       for (bool f : c.failed) l.failures += f;

@@ -22,7 +22,7 @@ namespace rrl::io {
 inline constexpr const char* kControllerFormat = "rrl-controller";
 inline constexpr int kControllerVersion = 1;
 template <class Task>
-json controller_to_json(const NGnetLearner<Task>& learner, std::uint64_t seed) {
+json controller_to_json(const learn::NGnetLearner<Task>& learner, std::uint64_t seed) {
   const Task& task = learner.task();
   json j;
   j["format"] = kControllerFormat;
@@ -108,7 +108,7 @@ inline json parse_controller_text(const std::string& text, const std::string& wh
 
 /// Rebuilds the learner of a controller file for task type Task.
 template <class Task>
-NGnetLearner<Task> controller_from_json(const json& j, const std::string& where) {
+learn::NGnetLearner<Task> controller_from_json(const json& j, const std::string& where) {
   using Plant = typename Task::Plant;
   const std::string task_name = controller_task(j, where);
   if (task_name != Task::kName)
@@ -127,33 +127,33 @@ NGnetLearner<Task> controller_from_json(const json& j, const std::string& where)
     from_json_checked(cc[i], &task.control_cost[i], where + ".control_cost");
   for (size_t i = 0; i < dc.size(); ++i)
     from_json_checked(dc[i], &task.disturbance_cost[i], where + ".disturbance_cost");
-  const LearnerSettings settings =
+  const learn::LearnerSettings settings =
       settings_from_json(member(j, "settings", where), where + ".settings");
   // A seed is an unsigned 64-bit integer: -1 must not wrap to 2^64 - 1 (the parser keeps
   // non-negative integers unsigned, negative ones signed, too large ones as doubles).
   const json& seed_json = member(j, "seed", where);
   if (!seed_json.is_number_unsigned()) bad(where, "\"seed\" must be an integer >= 0");
-  auto optional_net = [&](const char* key) -> std::optional<NGnet> {
+  auto optional_net = [&](const char* key) -> std::optional<approx::NGnet> {
     const json& v = member(j, key, where);
     if (v.is_null()) return std::nullopt;
     return ngnet_from_json(v, where + "." + key);
   };
-  NGnet critic = ngnet_from_json(member(j, "critic", where), where + ".critic");
+  approx::NGnet critic = ngnet_from_json(member(j, "critic", where), where + ".critic");
   auto actor = optional_net("actor");
   auto disturber = optional_net("disturber");
   auto model = optional_net("model");
   // Learner's constructor checks the shapes against the plant and the scheme.
   try {
-    return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
-                              std::move(disturber), std::move(model),
-                              seed_json.get<std::uint64_t>());
+    return learn::NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
+                                     std::move(disturber), std::move(model),
+                                     seed_json.get<std::uint64_t>());
   } catch (const std::invalid_argument& e) {
     bad(where, e.what());
   }
 }
 
 template <class Task>
-NGnetLearner<Task> load_controller(const std::string& path) {
+learn::NGnetLearner<Task> load_controller(const std::string& path) {
   return controller_from_json<Task>(parse_controller_text(read_file(path), path), path);
 }
 

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace rrl {
+namespace rrl::io {
 
 /// Writes `content` to `path` atomically; throws std::runtime_error naming the path on failure,
 /// and std::invalid_argument if something other than a regular file is at `path` (a symlink, a
@@ -35,4 +35,4 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
 /// checked before reading, a pipe's while reading.
 std::string read_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
-}  // namespace rrl
+}  // namespace rrl::io

@@ -86,9 +86,9 @@ inline bool boolean(const json& j, const char* key, const std::string& where) {
 /// cart-pole's is 21,609): its weights take 400 MB per output.
 inline constexpr long long kMaxNGnetBases = 50'000'000;
 
-inline json to_json(const NGnet& net) {
+inline json to_json(const approx::NGnet& net) {
   json axes = json::array();
-  for (const Axis& a : net.axes())
+  for (const approx::Axis& a : net.axes())
     axes.push_back({{"lo", a.lo}, {"hi", a.hi}, {"count", a.count}, {"periodic", a.periodic}});
   json weights = json::array();
   for (int o = 0; o < net.outputs(); ++o) {
@@ -99,24 +99,24 @@ inline json to_json(const NGnet& net) {
   return {{"axes", axes}, {"window_radius", net.window_radius()}, {"weights", weights}};
 }
 
-inline NGnet ngnet_from_json(const json& j, const std::string& where) {
+inline approx::NGnet ngnet_from_json(const json& j, const std::string& where) {
   const json& axes_json = member(j, "axes", where);
   if (!axes_json.is_array() || axes_json.empty()) bad(where, "\"axes\" must be a non-empty array");
-  std::vector<Axis> axes;
+  std::vector<approx::Axis> axes;
   for (size_t d = 0; d < axes_json.size(); ++d) {
     const std::string w = where + ".axes[" + std::to_string(d) + "]";
-    Axis a{number(axes_json[d], "lo", w), number(axes_json[d], "hi", w),
-           integer(axes_json[d], "count", w), boolean(axes_json[d], "periodic", w)};
+    approx::Axis a{number(axes_json[d], "lo", w), number(axes_json[d], "hi", w),
+                   integer(axes_json[d], "count", w), boolean(axes_json[d], "periodic", w)};
     if (a.count < 1) bad(w, "grid size must be >= 1");
     if (!(a.hi > a.lo)) bad(w, "needs lo < hi");
     axes.push_back(a);
   }
-  if (axes.size() > static_cast<size_t>(NGnet::kMaxDims)) bad(where, "too many axes");
+  if (axes.size() > static_cast<size_t>(approx::NGnet::kMaxDims)) bad(where, "too many axes");
   // The number of bases, overflow-safe (every count is in [1, 2^31)), checked against the limit
   // and against every stored row before the network (rows × bases weights) is allocated: a file
   // of a few bytes must not make the reader allocate gigabytes.
   long long bases = 1;
-  for (const Axis& a : axes) {
+  for (const approx::Axis& a : axes) {
     if (a.count > kMaxNGnetBases / bases)
       bad(where, "grid too large (more than " + std::to_string(kMaxNGnetBases) + " bases)");
     bases *= a.count;
@@ -129,7 +129,7 @@ inline NGnet ngnet_from_json(const json& j, const std::string& where) {
     if (!w[o].is_array() || w[o].size() != static_cast<size_t>(bases))
       bad(where, "weight row " + std::to_string(o) + " must hold " + std::to_string(bases) +
                      " numbers (the product of the axis counts)");
-  NGnet net(axes, static_cast<int>(w.size()), radius);
+  approx::NGnet net(axes, static_cast<int>(w.size()), radius);
   for (size_t o = 0; o < w.size(); ++o) {
     for (int k = 0; k < net.size(); ++k) {
       if (!w[o][k].is_number()) bad(where, "weights must be numbers");
@@ -142,18 +142,18 @@ inline NGnet ngnet_from_json(const json& j, const std::string& where) {
 }
 
 // ---- costs ----
-inline json to_json(const QuadraticCost& c) {
+inline json to_json(const reward::QuadraticCost& c) {
   return {{"type", "quadratic"}, {"weight", inf_or_number(c.weight)}};
 }
-inline json to_json(const SaturatingCost& c) {
+inline json to_json(const reward::SaturatingCost& c) {
   return {{"type", "saturating"}, {"scale", c.scale}, {"maximum", c.maximum}};
 }
-inline void from_json_checked(const json& j, QuadraticCost* c, const std::string& where) {
+inline void from_json_checked(const json& j, reward::QuadraticCost* c, const std::string& where) {
   if (string(j, "type", where) != "quadratic") bad(where, "expected a quadratic cost");
   c->weight = number_or_inf(j, "weight", where);
   if (!(c->weight > 0)) bad(where, "cost weight must be > 0");
 }
-inline void from_json_checked(const json& j, SaturatingCost* c, const std::string& where) {
+inline void from_json_checked(const json& j, reward::SaturatingCost* c, const std::string& where) {
   if (string(j, "type", where) != "saturating") bad(where, "expected a saturating cost");
   c->scale = number(j, "scale", where);
   c->maximum = number(j, "maximum", where);
@@ -173,7 +173,7 @@ void parameters_from_json(const json& j, Plant* plant, const std::string& where)
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (!it->is_number()) bad(where, "parameter " + it.key() + " must be a number");
     try {
-      set_parameter(*plant, it.key(), it->get<double>());
+      plant::set_parameter(*plant, it.key(), it->get<double>());
     } catch (const std::invalid_argument& e) {
       bad(where, e.what());
     }

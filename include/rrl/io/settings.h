@@ -17,7 +17,7 @@ namespace internal {
 template <class T>
 json setting_json(const T& value) {
   if constexpr (std::is_enum_v<T>)
-    return choice_name(value);
+    return learn::choice_name(value);
   else
     return value;
 }
@@ -30,7 +30,7 @@ void read_setting(const json& j, const char* key, const std::string& where, T* v
   } else {
     const std::string text = string(j, key, where);
     try {
-      *value = parse_choice<T>(text, key);
+      *value = learn::parse_choice<T>(text, key);
     } catch (const std::invalid_argument& e) {
       bad(where, e.what());
     }
@@ -39,16 +39,16 @@ void read_setting(const json& j, const char* key, const std::string& where, T* v
 }  // namespace internal
 
 /// The settings that files hold, as a JSON object (every field with in_files).
-inline json to_json(const LearnerSettings& s) {
+inline json to_json(const learn::LearnerSettings& s) {
   json j = json::object();
-  visit_settings(s, [&](const SettingInfo& info, const auto& value) {
+  learn::visit_settings(s, [&](const learn::SettingInfo& info, const auto& value) {
     if (info.in_files) j[info.name] = internal::setting_json(value);
   });
   return j;
 }
 
 /// Printed settings as to_json gives them, with null for what the paper does not print.
-inline json printed_to_json(const LearnerSettings& values,
+inline json printed_to_json(const learn::LearnerSettings& values,
                             const std::vector<std::string>& not_printed) {
   json j = to_json(values);
   for (const std::string& name : not_printed)
@@ -58,9 +58,9 @@ inline json printed_to_json(const LearnerSettings& values,
 
 /// Reads and validates the settings of a file; a setting with optional_in_files may be absent
 /// (files written before it existed) and then keeps its default.
-inline LearnerSettings settings_from_json(const json& j, const std::string& where) {
-  LearnerSettings s;
-  visit_settings(s, [&](const SettingInfo& info, auto& value) {
+inline learn::LearnerSettings settings_from_json(const json& j, const std::string& where) {
+  learn::LearnerSettings s;
+  learn::visit_settings(s, [&](const learn::SettingInfo& info, auto& value) {
     if (!info.in_files || (info.optional_in_files && j.is_object() && !j.contains(info.name)))
       return;
     internal::read_setting(j, info.name, where, &value);
@@ -76,8 +76,8 @@ inline LearnerSettings settings_from_json(const json& j, const std::string& wher
 /// The names `--setting` accepts, comma-separated.
 inline std::string settable_names() {
   std::string names;
-  const LearnerSettings defaults;
-  visit_settings(defaults, [&](const SettingInfo& info, const auto&) {
+  const learn::LearnerSettings defaults;
+  learn::visit_settings(defaults, [&](const learn::SettingInfo& info, const auto&) {
     if (info.settable) names += (names.empty() ? "" : ", ") + std::string(info.name);
   });
   return names;
@@ -86,10 +86,10 @@ inline std::string settable_names() {
 /// Sets the setting `name` from `text` (a number of io/text.h's rule, true/false, or a choice's
 /// name); throws std::invalid_argument("<flag>...") for an unknown or unsettable name or a bad
 /// value. Does not validate the whole: call validate() after the last assignment.
-inline void assign_setting(LearnerSettings* s, const std::string& name, const std::string& text,
-                           const std::string& flag) {
+inline void assign_setting(learn::LearnerSettings* s, const std::string& name,
+                           const std::string& text, const std::string& flag) {
   bool found = false;
-  visit_settings(*s, [&](const SettingInfo& info, auto& value) {
+  learn::visit_settings(*s, [&](const learn::SettingInfo& info, auto& value) {
     if (found || !info.settable || name != info.name) return;
     found = true;
     using T = std::decay_t<decltype(value)>;
@@ -102,7 +102,7 @@ inline void assign_setting(LearnerSettings* s, const std::string& name, const st
       value = text == "true";
     } else {
       try {
-        value = parse_choice<T>(text, name);
+        value = learn::parse_choice<T>(text, name);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(flag + ": " + e.what());
       }

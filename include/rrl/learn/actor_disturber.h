@@ -12,7 +12,7 @@
 #include "rrl/approx/features.h"
 #include "rrl/learn/settings.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 /// s(z + n) or s(z + k n) with k = S''(0) (1 for identity outputs), as `placement` says.
 template <class Output>
@@ -37,6 +37,9 @@ class ActorDisturberPolicy {
       : actor_(std::move(actor)), disturber_(std::move(disturber)), s_(s) {
     // An actor or disturber on the critic's grid and window reads the critic's features at x
     // instead of computing its own (every task here).
+    // Unqualified after the using-declaration, so that an overload for the approximators' own
+    // pair (NGnet's, approx/ngnet.h, or a user's) is found by argument-dependent lookup.
+    using approx::shares_features;
     actor_shares_ = actor_ && shares_features(critic, *actor_);
     disturber_shares_ = disturber_ && shares_features(critic, *disturber_);
     if (actor_) psi_u_ = actor_->make_features();
@@ -51,7 +54,7 @@ class ActorDisturberPolicy {
   /// The action at x, whose critic features are `phi`, with noise nu, nw; `robust`: whether the
   /// disturber acts (else w = 0).
   template <class Control, class Disturbance>
-  void act(const Task& task, const double* x, const Features& phi, bool robust,
+  void act(const Task& task, const double* x, const approx::Features& phi, bool robust,
            const Noise& nu, const DisturbanceNoise& nw, Control* u, Disturbance* w) {
     if (!actor_shares_) actor_->features(x, &psi_u_, false);
     for (int i = 0; i < m; ++i)  // (3.11, D.3)
@@ -70,7 +73,7 @@ class ActorDisturberPolicy {
   /// are still `phi` and whose action was (u, w) with noise (nu, nw). They correlate δ with the perturbation of A(x) before s: with the
   /// noise on the action that is s⁻¹(u) - A(x), not the action noise.
   template <class Control, class Disturbance>
-  void learn(const Task& task, const Features& phi, double td, const Control& u,
+  void learn(const Task& task, const approx::Features& phi, double td, const Control& u,
              const Disturbance& w, Noise nu, DisturbanceNoise nw) {
     const bool disturbed = s_.scheme == Scheme::kActorDisturberCritic;
     if (s_.noise == NoisePlacement::kOnAction) {
@@ -82,13 +85,13 @@ class ActorDisturberPolicy {
     }
     for (int i = 0; i < m; ++i) {
       const double gain = s_.dt * s_.eta_u * td * nu[i];
-      const Features& psi = actor_features(phi);
+      const approx::Features& psi = actor_features(phi);
       for (int j = 0; j < psi.active; ++j) actor_->weights()(i, psi.index[j]) += gain * psi.b[j];
     }
     if (!disturbed) return;
     for (int k = 0; k < l; ++k) {
       const double gain = -s_.dt * s_.eta_w * td * nw[k];
-      const Features& psi = disturber_features(phi);
+      const approx::Features& psi = disturber_features(phi);
       for (int j = 0; j < psi.active; ++j)
         disturber_->weights()(k, psi.index[j]) += gain * psi.b[j];
     }
@@ -97,10 +100,10 @@ class ActorDisturberPolicy {
  private:
   // The actor's and disturber's features at the state of the last act(), whose critic features
   // are phi.
-  const Features& actor_features(const Features& phi) const {
+  const approx::Features& actor_features(const approx::Features& phi) const {
     return actor_shares_ ? phi : psi_u_;
   }
-  const Features& disturber_features(const Features& phi) const {
+  const approx::Features& disturber_features(const approx::Features& phi) const {
     return disturber_shares_ ? phi : psi_w_;
   }
 
@@ -128,8 +131,8 @@ class ActorDisturberPolicy {
 
   std::optional<Actor> actor_, disturber_;
   LearnerSettings s_;
-  Features psi_u_, psi_w_;
+  approx::Features psi_u_, psi_w_;
   bool actor_shares_ = false, disturber_shares_ = false;
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -16,7 +16,7 @@
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/learn/parallel.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 /// One learned controller and its learning curve.
 template <class Task>
@@ -124,4 +124,4 @@ std::vector<LearnedController<Task>> learn_controllers(const Task& task,
   return out;
 }
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -14,7 +14,7 @@
 #include "rrl/approx/features.h"
 #include "rrl/learn/trace.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 template <class Approx, int n>
 class TdCritic {
@@ -35,7 +35,7 @@ class TdCritic {
   const Approx& approximator() const { return approx_; }
   Approx& approximator() { return approx_; }
   /// The features of the current state (an actor on the critic's grid reads them).
-  const Features& features() const { return phi_; }
+  const approx::Features& features() const { return phi_; }
 
   /// Start of a trial at x: a zero trace and the features of x (with ∂φ/∂x if `gradient`).
   void begin(const double* x, bool gradient) {
@@ -50,7 +50,7 @@ class TdCritic {
   double value_at(double* grad) const {
     if (!grad) return value_of(phi_);
     const double* folded = approx_.weights().data();
-    return weighted_sums<n>(
+    return approx::weighted_sums<n>(
         phi_, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
   }
   /// V(x_{k+1}) with the current weights; keeps its features for advance().
@@ -88,15 +88,15 @@ class TdCritic {
 
  private:
   // V with the weights as updated so far in this trial (rows = 1: contiguous).
-  double value_of(const Features& f) const {
+  double value_of(const approx::Features& f) const {
     return trace_.dot(approx_.weights().data(), f, f.b.data(), 1);
   }
 
   Approx approx_;
   LazyTdTrace trace_;
-  Features phi_, phi_next_;
+  approx::Features phi_, phi_next_;
   double step_scale_;  // Δt η
   double tau_;
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

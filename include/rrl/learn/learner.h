@@ -36,7 +36,7 @@
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/rk4.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 /// `Critic`, `Actor` and `Model` meet the approximator concept of approx/features.h; the actor
 /// and disturber take the state, the model takes (x, u) and predicts ẋ - ∂f/∂w w.
@@ -45,9 +45,9 @@ class Learner {
  public:
   using Plant = typename Task::Plant;
   static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
-  using State = StateOf<Plant>;
-  using Control = ControlOf<Plant>;
-  using Disturbance = DisturbanceOf<Plant>;
+  using State = plant::StateOf<Plant>;
+  using Control = plant::ControlOf<Plant>;
+  using Disturbance = plant::DisturbanceOf<Plant>;
   /// Called by run_trial after every simulated step with (t, x, u, w).
   using Observer = std::function<void(double, const State&, const Control&, const Disturbance&)>;
   /// What act() returns: the control and the disturbance to apply over the next Δt.
@@ -172,7 +172,7 @@ class Learner {
     begin_trial(x0, options);
     while (!trial_over()) {
       const Action a = act();
-      const State next = rk4_step(environment_, x_, a.u, a.w, s_.dt);
+      const State next = plant::rk4_step(environment_, x_, a.u, a.w, s_.dt);
       const double t = (clock_.step() + 1) * s_.dt;
       observe(next);
       if (observer) observer(t, next, a.u, a.w);
@@ -223,7 +223,7 @@ class Learner {
     if (!(h > 0.0 && std::isfinite(h)))
       throw std::invalid_argument("closed_loop_jacobian: the step must be finite and > 0");
     const Control u = greedy_action(x).first;
-    const auto plant = plant_jacobians(environment_, x, u, Disturbance::Zero());
+    const auto plant = plant::plant_jacobians(environment_, x, u, Disturbance::Zero());
     Eigen::Matrix<double, m, n> du;
     for (int i = 0; i < n; ++i) {
       const double step = h * std::max(1.0, std::abs(x[i]));
@@ -263,8 +263,8 @@ class Learner {
     return disturber;
   }
 
-  PlantJacobians<Plant> plant_gains(const State& x) const {
-    return plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
+  plant::PlantJacobians<Plant> plant_gains(const State& x) const {
+    return plant::plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
   }
   // Only the value-gradient policies (3.20, 3.21) read ∂V/∂x.
   bool needs_value_gradient() const { return is_value_gradient(s_.scheme); }
@@ -348,4 +348,4 @@ class Learner {
   int learn_steps_ = 0;
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -12,7 +12,7 @@
 #include "rrl/approx/features.h"
 #include "rrl/autodiff.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 /// `Approx` takes (x, u) (n + m inputs) and has n outputs.
 template <class Approx, int n, int m>
@@ -103,8 +103,8 @@ class DynamicsModel {
   };
 
   Approx approx_;
-  Features chi_;
+  approx::Features chi_;
   State chi_state_ = State::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

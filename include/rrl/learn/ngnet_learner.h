@@ -12,10 +12,10 @@
 #include "rrl/approx/ngnet.h"
 #include "rrl/learn/learner.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 template <class Task>
-using NGnetLearner = Learner<Task, NGnet, NGnet, NGnet>;
+using NGnetLearner = Learner<Task, approx::NGnet, approx::NGnet, approx::NGnet>;
 
 /// Truncation window of the state networks: 4 grid cells on each side (per-axis neglected mass
 /// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/ngnet_test.cc).
@@ -24,8 +24,8 @@ inline constexpr int kDefaultWindowRadius = 4;
 /// The networks of an NGnet learner: critic, actor and disturber share the state grid; the
 /// dynamics model (D.7) has its own grid over (x, u) and is dense.
 struct NGnetArchitecture {
-  std::vector<Axis> value_grid;  ///< over the state
-  std::vector<Axis> model_grid;  ///< over (x, u)
+  std::vector<approx::Axis> value_grid;  ///< over the state
+  std::vector<approx::Axis> model_grid;  ///< over (x, u)
   int window_radius = kDefaultWindowRadius;
 };
 
@@ -42,22 +42,22 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const NGnetArchitecture&
       architecture.model_grid.empty())
     throw std::invalid_argument("the NGnet architecture has no model grid");
   const int radius = architecture.window_radius;
-  NGnet critic(architecture.value_grid, 1, radius);
+  approx::NGnet critic(architecture.value_grid, 1, radius);
   critic.weights().setConstant(settings.initial_value);
-  std::optional<NGnet> actor, disturber, model;
+  std::optional<approx::NGnet> actor, disturber, model;
   if (!is_value_gradient(settings.scheme)) {
-    actor = NGnet(architecture.value_grid, Plant::kControls, radius);
+    actor = approx::NGnet(architecture.value_grid, Plant::kControls, radius);
     if (settings.scheme == Scheme::kActorDisturberCritic)
-      disturber = NGnet(architecture.value_grid, Plant::kDisturbances, radius);
+      disturber = approx::NGnet(architecture.value_grid, Plant::kDisturbances, radius);
   } else if (settings.input_gain == InputGain::kLearnedModel) {
-    model = NGnet(architecture.model_grid, Plant::kStates, NGnet::kDense);
+    model = approx::NGnet(architecture.model_grid, Plant::kStates, approx::NGnet::kDense);
   }
   return NGnetLearner<Task>(task, settings, std::move(critic), std::move(actor),
                             std::move(disturber), std::move(model), seed);
 }
 
 /// The heap memory of a feature buffer [bytes].
-inline double features_bytes(const Features& f) {
+inline double features_bytes(const approx::Features& f) {
   return sizeof(int) * (f.index.capacity() + f.first.capacity() + f.length.capacity() +
                         f.offset.capacity()) +
          sizeof(double) * (f.b.capacity() + f.db.capacity() + f.head_b.capacity() +
@@ -70,12 +70,12 @@ inline double features_bytes(const Features& f) {
 /// allocator's count.
 template <class Task>
 double learner_memory_bytes(const NGnetLearner<Task>& learner) {
-  auto net = [](const NGnet& g, int buffers) {
+  auto net = [](const approx::NGnet& g, int buffers) {
     double bytes = sizeof(double) * static_cast<double>(g.weights().size());
     if (buffers > 0) bytes += buffers * features_bytes(g.make_features());
     return bytes;
   };
-  const NGnet& critic = learner.critic();
+  const approx::NGnet& critic = learner.critic();
   double bytes = net(critic, 2) + 2.0 * sizeof(double) * critic.size();  // φ(x), φ(x'); trace
   if (learner.actor()) bytes += net(*learner.actor(), 1);
   if (learner.disturber()) bytes += net(*learner.disturber(), 1);
@@ -83,4 +83,4 @@ double learner_memory_bytes(const NGnetLearner<Task>& learner) {
   return bytes;
 }
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <random>
 
-namespace rrl {
+namespace rrl::learn {
 
 /// A vector of independent filtered-noise channels.
 template <int N>
@@ -49,4 +49,4 @@ inline double disturbance_noise_scale(double sigma0, double v, double v0, double
   return sigma0 * std::min(1.0, std::max(0.0, (v - v0) / (v1 - v0)));
 }
 
-}  // namespace rrl
+}  // namespace rrl::learn

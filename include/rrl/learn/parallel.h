@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace rrl {
+namespace rrl::learn {
 
 /// Runs `count` jobs over `threads` threads (fewer if the system cannot start that many); job i
 /// gets index i. Exceptions are rethrown (the first one by index) after all threads finish.
@@ -41,4 +41,4 @@ inline void parallel_for(int count, int threads, const std::function<void(int)>&
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -16,7 +16,7 @@
 
 #include "rrl/plant/rk4.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 /// The four learning schemes of section 4.2.
 enum class Scheme {
@@ -141,7 +141,7 @@ struct LearnerSettings {
   InputGain input_gain = InputGain::kLearnedModel;
   ActorOutput actor_output = ActorOutput::kGreedyInverse;
   NoisePlacement noise = NoisePlacement::kOnAction;
-  double dt = kPaperTimeStep;
+  double dt = plant::kPaperTimeStep;
   double tau = 1.5;
   double kappa = 0.1;
   double eta = 10.0;
@@ -265,4 +265,4 @@ void check_step_counts(const Problem& problem, const LearnerSettings& s,
   throw std::invalid_argument(where + ": " + text);
 }
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -23,7 +23,7 @@
 
 #include "rrl/approx/features.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 class LazyTdTrace {
  public:
@@ -57,7 +57,8 @@ class LazyTdTrace {
   /// Σ_j (effective weight of feature j) · values[j] over the active features of `f`, with
   /// `folded` the critic's weights as stored (a 1 × K row, contiguous) and `values` either
   /// f.b or one column of ∂φ/∂x (stride `stride`).
-  double dot(const double* folded, const Features& f, const double* values, int stride) const {
+  double dot(const double* folded, const approx::Features& f, const double* values,
+             int stride) const {
     const double* a = a_.data();
     const double* b = b_.data();
     double v = 0.0;
@@ -69,7 +70,7 @@ class LazyTdTrace {
   }
 
   /// One step: e ← λe + Δt φ, then v ← v + c e with c = Δt η δ.
-  void step(const Features& phi, double c, Eigen::MatrixXd& w) {
+  void step(const approx::Features& phi, double c, Eigen::MatrixXd& w) {
     const double inv_power = 1.0 / power_;  // λ^{-r}
     for (int j = 0; j < phi.active; ++j) {
       const double add = dt_ * inv_power * phi.b[j];
@@ -102,4 +103,4 @@ class LazyTdTrace {
   int r_ = 0;
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rrl {
+namespace rrl::learn {
 
 /// A learning run produced NaN or Inf, or a state that blew up.
 class DivergenceError : public std::runtime_error {
@@ -109,4 +109,4 @@ class TrialClock {
   TrialResult result_;
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -11,17 +11,17 @@
 #include "rrl/learn/settings.h"
 #include "rrl/plant/jacobian.h"
 
-namespace rrl {
+namespace rrl::learn {
 
 template <class Task>
 class ValueGradientPolicy {
   using Plant = typename Task::Plant;
-  using State = StateOf<Plant>;
+  using State = plant::StateOf<Plant>;
   static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
 
  public:
-  using Control = ControlOf<Plant>;
-  using Disturbance = DisturbanceOf<Plant>;
+  using Control = plant::ControlOf<Plant>;
+  using Disturbance = plant::DisturbanceOf<Plant>;
 
   explicit ValueGradientPolicy(const LearnerSettings& s) : s_(s) {}
 
@@ -32,7 +32,7 @@ class ValueGradientPolicy {
   void act(const Task& task, const State& x, const double* dv_data, bool robust,
            const Eigen::Matrix<double, m, 1>& nu, const Eigen::Matrix<double, l, 1>& nw,
            Model* model, Control* u, Disturbance* w) {
-    gains_ = plant_jacobians(task.plant, x, Control::Zero(), Disturbance::Zero());
+    gains_ = plant::plant_jacobians(task.plant, x, Control::Zero(), Disturbance::Zero());
     const Eigen::Map<const Eigen::Matrix<double, n, 1>> dv(dv_data);
     const Eigen::Matrix<double, n, m> gu = model ? model->input_gain_from_features(x) : gains_.dfdu;
     for (int i = 0; i < m; ++i) u_greedy_[i] = task.control_cost[i].greedy(gu.col(i).dot(dv));
@@ -51,16 +51,16 @@ class ValueGradientPolicy {
   }
 
   /// The plant's gains at the state of the last act() (∂f/∂w for the model's target).
-  const PlantJacobians<Plant>& gains() const { return gains_; }
+  const plant::PlantJacobians<Plant>& gains() const { return gains_; }
   /// The actions of the last act() without their noise.
   const Control& greedy_control() const { return u_greedy_; }
   const Disturbance& greedy_disturbance() const { return w_greedy_; }
 
  private:
   LearnerSettings s_;
-  PlantJacobians<Plant> gains_;
+  plant::PlantJacobians<Plant> gains_;
   Control u_greedy_ = Control::Zero();
   Disturbance w_greedy_ = Disturbance::Zero();
 };
 
-}  // namespace rrl
+}  // namespace rrl::learn

@@ -8,7 +8,7 @@
 #include "rrl/plant/parameters.h"
 #include "rrl/plant/plant.h"
 
-namespace rrl {
+namespace rrl::plant {
 
 /// Cart-pole swing-up plant (appendix C). State x = (x, v, θ, θ̇): cart position [m] and
 /// velocity [m/s], pole angle from upright [rad] and its rate [rad/s]. Control u = F, the force
@@ -75,4 +75,4 @@ struct CartPole {
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::plant

@@ -6,7 +6,7 @@
 #include "rrl/autodiff.h"
 #include "rrl/plant/plant.h"
 
-namespace rrl {
+namespace rrl::plant {
 
 /// The flow and its three Jacobians at one point.
 template <class Plant>
@@ -47,4 +47,4 @@ PlantJacobians<Plant> plant_jacobians(const Plant& plant, const StateOf<Plant>& 
   return out;
 }
 
-}  // namespace rrl
+}  // namespace rrl::plant

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace rrl {
+namespace rrl::plant {
 
 /// One physical parameter of a plant `Plant`: a `double` member with a name, a unit, a short
 /// description and a lower bound. A plant lists its parameters in
@@ -81,4 +81,4 @@ void set_parameter(Plant& plant, std::string_view name, double value) {
   plant = copy;
 }
 
-}  // namespace rrl
+}  // namespace rrl::plant

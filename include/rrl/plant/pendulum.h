@@ -10,7 +10,7 @@
 #include "rrl/plant/parameters.h"
 #include "rrl/plant/plant.h"
 
-namespace rrl {
+namespace rrl::plant {
 
 /// Pendulum swing-up plant (appendix A). State x = (θ, θ̇) with θ measured from upright [rad],
 /// control u = T, the torque [N·m], disturbance w on the angular acceleration [rad/s²].
@@ -93,4 +93,4 @@ struct LinearPendulum {
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::plant

@@ -8,9 +8,10 @@
 ///   - `static std::array<bool, kStates> periodic();` the state dimensions that are angles with
 ///     period 2π (the function approximators wrap them; the dynamics do not);
 ///   - `static std::array<const char*, kStates> state_names();`
-///   - `static auto parameters();` a `std::array<rrl::Parameter<Plant>, N>` (parameters.h) naming
-///     its `double` members with units and bounds, so that `rrl::set_parameter` and
-///     `rrl::validate_parameters` work on it;
+///   - `static auto parameters();` a `std::array<rrl::plant::Parameter<Plant>, N>` (parameters.h)
+///   naming
+///     its `double` members with units and bounds, so that `rrl::plant::set_parameter` and
+///     `rrl::plant::validate_parameters` work on it;
 ///   - the flow of eq. 2.2/3.1, written once for any scalar type T (double or ceres::Jet):
 ///       `template <class T> void operator()(const T* x, const T* u, const T* w, T* xdot) const;`
 ///
@@ -19,12 +20,13 @@
 /// Rules for the flow, so that the double and Jet evaluations agree to the last bit:
 ///   - constants are doubles that meet a T through `*`, `+`, `-`; never write `T / T` or
 ///     `T / double`: ceres::Jet divides by multiplying with the reciprocal, double does not.
-///     Multiply by `rrl::reciprocal(y)` (below) or by a precomputed double reciprocal instead.
+///     Multiply by `rrl::plant::reciprocal(y)` (below) or by a precomputed double reciprocal
+///     instead.
 ///   - every comparison (sign, clip) sees only the value of a Jet: comment each one.
 
 #include <Eigen/Core>
 
-namespace rrl {
+namespace rrl::plant {
 
 /// 1/y written so that double and ceres::Jet round identically (see the rules above).
 template <class T>
@@ -48,4 +50,4 @@ StateOf<Plant> flow(const Plant& plant, const StateOf<Plant>& x, const ControlOf
   return xdot;
 }
 
-}  // namespace rrl
+}  // namespace rrl::plant

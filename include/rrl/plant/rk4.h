@@ -5,7 +5,7 @@
 
 #include "rrl/plant/plant.h"
 
-namespace rrl {
+namespace rrl::plant {
 
 /// The paper's integration step [s].
 inline constexpr double kPaperTimeStep = 0.01;
@@ -21,4 +21,4 @@ StateOf<Plant> rk4_step(const Plant& plant, const StateOf<Plant>& x, const Contr
   return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-}  // namespace rrl
+}  // namespace rrl::plant

@@ -12,7 +12,7 @@
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
 
-namespace rrl {
+namespace rrl::problem {
 
 /// Swing-up of the cart-pole (C.1-C.6) with the saturating costs of (C.7-C.10):
 ///   q = 0.5 (cos θ - 1) - S(u) + Σ_j Ω_j(w_j),  S(u) = c ∫₀ᵘ s⁻¹(a/u_max) da,
@@ -22,19 +22,20 @@ namespace rrl {
 /// |θ| > 5π; 20 s trials from (0, 0, θ(0), 0), θ(0) ~ U(-π, π); t_up is the time with |θ| < 12°
 /// (θ wrapped).
 struct CartPoleSwingUp {
-  using Plant = CartPole;
+  using Plant = plant::CartPole;
   static constexpr const char* kName = "cart_pole_swing_up";
 
-  CartPole plant;
-  std::array<SaturatingCost, 1> control_cost{{{1.0, 20.0}}};                  // c, u_max
-  std::array<SaturatingCost, 2> disturbance_cost{{{1.0, 1.0}, {1.0, 10.0}}};  // d_j, w_j^max
+  plant::CartPole plant;
+  std::array<reward::SaturatingCost, 1> control_cost{{{1.0, 20.0}}};  // c, u_max
+  std::array<reward::SaturatingCost, 2> disturbance_cost{
+      {{1.0, 1.0}, {1.0, 10.0}}};  // d_j, w_j^max
   double trial_duration = 20.0;
-  double over_rotation = 5 * kPi;
-  double up_angle = 12.0 * kPi / 180.0;
+  double over_rotation = 5 * reward::kPi;
+  double up_angle = 12.0 * reward::kPi / 180.0;
   double terminal_reward = -1.0;
   double terminal_duration = 0.5;
   double success_time = 5.0;  ///< a test trial succeeds when t_up > 5 s (4.3)
-  double test_angle = kPi;    ///< θ(0) of Fig. 9
+  double test_angle = reward::kPi;  ///< θ(0) of Fig. 9
 
   /// The cart-pole's robust policy has no γ: its robustness is set by d_j and w^max (C.9).
   static constexpr bool kHasGamma = false;
@@ -48,17 +49,17 @@ struct CartPoleSwingUp {
   bool up(const Eigen::Vector4d& x) const { return std::abs(wrap_angle(x[2])) < up_angle; }
   template <class Rng>
   Eigen::Vector4d initial_state(Rng& rng) const {
-    std::uniform_real_distribution<double> u(-kPi, kPi);
+    std::uniform_real_distribution<double> u(-reward::kPi, reward::kPi);
     return Eigen::Vector4d(0.0, 0.0, u(rng), 0.0);
   }
   Eigen::Vector4d start_at(double theta0) const { return Eigen::Vector4d(0.0, 0.0, theta0, 0.0); }
   static constexpr int kAngle = 2;  ///< θ's index in the state
 
   void validate() const {
-    validate_parameters(plant);
+    plant::validate_parameters(plant);
     control_cost[0].validate();
     for (const auto& d : disturbance_cost) d.validate();
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::problem

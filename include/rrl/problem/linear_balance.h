@@ -12,23 +12,23 @@
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
 
-namespace rrl {
+namespace rrl::problem {
 
 /// Balancing the linearised pendulum (B.1) with the quadratic reward (B.2)
 ///   q = -x'Qx - R u² + γ² w²,  Q = diag(0.5, 0),  R = 1, γ = 1.5 (4.1).
 /// Trials start from θ(0), θ̇(0) ~ U(-π/6, π/6) and last 2 s, or end when |θ| > π/6.
 /// Nothing is given on termination: the paper states no terminal reward for this task.
 struct LinearBalance {
-  using Plant = LinearPendulum;
+  using Plant = plant::LinearPendulum;
   static constexpr const char* kName = "linear_balance";
 
-  LinearPendulum plant;
+  plant::LinearPendulum plant;
   Eigen::Matrix2d Q = (Eigen::Matrix2d() << 0.5, 0.0, 0.0, 0.0).finished();
-  std::array<QuadraticCost, 1> control_cost{{{1.0}}};            // R
-  std::array<QuadraticCost, 1> disturbance_cost{{{1.5 * 1.5}}};  // γ²
+  std::array<reward::QuadraticCost, 1> control_cost{{{1.0}}};            // R
+  std::array<reward::QuadraticCost, 1> disturbance_cost{{{1.5 * 1.5}}};  // γ²
   double trial_duration = 2.0;
-  double start_range = kPi / 6;  ///< θ(0), θ̇(0) ~ U(-start_range, start_range)
-  double limit = kPi / 6;        ///< the trial ends when |θ| > limit
+  double start_range = reward::kPi / 6;  ///< θ(0), θ̇(0) ~ U(-start_range, start_range)
+  double limit = reward::kPi / 6;        ///< the trial ends when |θ| > limit
   double terminal_reward = 0.0;
   double terminal_duration = 0.0;
 
@@ -45,10 +45,10 @@ struct LinearBalance {
     return Eigen::Vector2d(a, u(rng));
   }
   void validate() const {
-    validate_parameters(plant);
+    plant::validate_parameters(plant);
     control_cost[0].validate();
     disturbance_cost[0].validate();
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::problem

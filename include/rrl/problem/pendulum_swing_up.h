@@ -12,7 +12,7 @@
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
 
-namespace rrl {
+namespace rrl::problem {
 
 /// Swing-up of the pendulum (A.2) with the reward (A.3)
 ///   q = (cos θ - 1) - R u² + γ² w²,  R = 0.05.
@@ -20,19 +20,19 @@ namespace rrl {
 /// r = -2 for 0.5 s; t_up is the time with |θ| < π/4, θ wrapped (4.2.1).
 /// γ = ∞ (the standard policy) means no disturbance and no Ω term.
 struct PendulumSwingUp {
-  using Plant = Pendulum;
+  using Plant = plant::Pendulum;
   static constexpr const char* kName = "pendulum_swing_up";
 
-  Pendulum plant;
-  std::array<QuadraticCost, 1> control_cost{{{0.05}}};             // R
-  std::array<QuadraticCost, 1> disturbance_cost{{{0.25 * 0.25}}};  // γ²
+  plant::Pendulum plant;
+  std::array<reward::QuadraticCost, 1> control_cost{{{0.05}}};             // R
+  std::array<reward::QuadraticCost, 1> disturbance_cost{{{0.25 * 0.25}}};  // γ²
   double trial_duration = 20.0;
-  double over_rotation = 5 * kPi;
-  double up_angle = kPi / 4;
+  double over_rotation = 5 * reward::kPi;
+  double up_angle = reward::kPi / 4;
   double terminal_reward = -2.0;
   double terminal_duration = 0.5;
   double success_time = 5.0;        ///< a test trial succeeds when t_up > success_time (4.2.3)
-  double test_angle = 5 * kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
+  double test_angle = 5 * reward::kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
 
   static constexpr bool kHasGamma = true;  ///< Ω(w) = γ² w² (3.4)
   double gamma() const { return std::sqrt(disturbance_cost[0].weight); }
@@ -43,7 +43,7 @@ struct PendulumSwingUp {
   bool up(const Eigen::Vector2d& x) const { return std::abs(wrap_angle(x[0])) < up_angle; }
   template <class Rng>
   Eigen::Vector2d initial_state(Rng& rng) const {
-    std::uniform_real_distribution<double> u(-kPi, kPi);
+    std::uniform_real_distribution<double> u(-reward::kPi, reward::kPi);
     return Eigen::Vector2d(u(rng), 0.0);
   }
   /// The state at rest at angle theta0 (Fig. 7 and Table 1 start from 5π/6).
@@ -51,10 +51,10 @@ struct PendulumSwingUp {
   static constexpr int kAngle = 0;  ///< θ's index in the state
 
   void validate() const {
-    validate_parameters(plant);
+    plant::validate_parameters(plant);
     control_cost[0].validate();
     disturbance_cost[0].validate();
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::problem

@@ -28,11 +28,11 @@
 
 #include "rrl/reward/costs.h"
 
-namespace rrl {
+namespace rrl::problem {
 
 /// θ wrapped to [-π, π).
 inline double wrap_angle(double theta) {
-  return theta - 2.0 * kPi * std::floor((theta + kPi) / (2.0 * kPi));
+  return theta - 2.0 * reward::kPi * std::floor((theta + reward::kPi) / (2.0 * reward::kPi));
 }
 
-}  // namespace rrl
+}  // namespace rrl::problem

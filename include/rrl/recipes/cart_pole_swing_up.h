@@ -6,24 +6,24 @@
 #include "rrl/problem/cart_pole_swing_up.h"
 #include "rrl/recipes/recipe.h"
 
-namespace rrl {
+namespace rrl::recipes {
 
 struct CartPoleSwingUpRecipe {
-  using Problem = CartPoleSwingUp;
+  using Problem = problem::CartPoleSwingUp;
 
   /// 7×7×21×21 = 21,609 bases over (x, v, θ, θ̇): x over the track [-3.6, 3.6] m, v over
   /// [-3, 3] m/s, θ periodic with 21 centres over [-π, π), θ̇ over [-3π, 3π] rad/s; the model's
   /// 2×2×4×2×4 bases over (x, v, θ, θ̇, u), u over ±u_max.
-  static NGnetArchitecture architecture() {
-    NGnetArchitecture a;
+  static learn::NGnetArchitecture architecture() {
+    learn::NGnetArchitecture a;
     a.value_grid = {{-3.6, 3.6, 7, false},
                     {-3.0, 3.0, 7, false},
-                    {-kPi, kPi, 21, true},
-                    {-3 * kPi, 3 * kPi, 21, false}};
+                    {-reward::kPi, reward::kPi, 21, true},
+                    {-3 * reward::kPi, 3 * reward::kPi, 21, false}};
     a.model_grid = {{-3.6, 3.6, 2, false},
                     {-3.0, 3.0, 2, false},
-                    {-kPi, kPi, 4, true},
-                    {-3 * kPi, 3 * kPi, 2, false},
+                    {-reward::kPi, reward::kPi, 4, true},
+                    {-3 * reward::kPi, 3 * reward::kPi, 2, false},
                     {-20.0, 20.0, 4, false}};
     return a;
   }
@@ -31,11 +31,11 @@ struct CartPoleSwingUpRecipe {
   /// 4.3 (value-gradient schemes only): η = 20, τ = 1, κ = 0.3, η_M = 10, τ_n = 0.2, σ_u = 2 and
   /// σ_w = 2 modulated between V0 = -1 and V1 = 0; Δt = 0.01 s; u = s(z + n) (D.5). Not printed:
   /// the initial V (rrl: 0 as in 4.2.1) and the model-free schemes' η_u, η_w.
-  static PrintedSettings printed_settings(Scheme scheme) {
+  static PrintedSettings printed_settings(learn::Scheme scheme) {
     PrintedSettings p;
-    LearnerSettings& s = p.values;
+    learn::LearnerSettings& s = p.values;
     s.scheme = scheme;
-    s.noise = NoisePlacement::kInsideOutput;
+    s.noise = learn::NoisePlacement::kInsideOutput;
     s.eta = 20.0;
     s.tau = 1.0;
     s.kappa = 0.3;
@@ -51,14 +51,14 @@ struct CartPoleSwingUpRecipe {
 
   /// What cartpole_swingup learns with: the printed settings with four changes
   /// (docs/DEVIATIONS.md#noise, #eta, #sigma_w, #charge_noise).
-  static LearnerSettings default_settings(Scheme scheme) {
-    LearnerSettings s = printed_settings(scheme).values;
-    s.noise = NoisePlacement::kOnAction;
+  static learn::LearnerSettings default_settings(learn::Scheme scheme) {
+    learn::LearnerSettings s = printed_settings(scheme).values;
+    s.noise = learn::NoisePlacement::kOnAction;
     s.eta = 100.0;
-    if (is_robust(scheme)) s.sigma_w = 0.5;
-    if (is_value_gradient(scheme)) s.charge_noise = false;
+    if (learn::is_robust(scheme)) s.sigma_w = 0.5;
+    if (learn::is_value_gradient(scheme)) s.charge_noise = false;
     return s;
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::recipes

@@ -10,49 +10,52 @@
 #include "rrl/problem/pendulum_swing_up.h"
 #include "rrl/recipes/recipe.h"
 
-namespace rrl {
+namespace rrl::recipes {
 
 struct PendulumSwingUpRecipe {
-  using Problem = PendulumSwingUp;
+  using Problem = problem::PendulumSwingUp;
 
   /// 21×21 bases over (θ, θ̇) for critic, actor and disturber: θ periodic with 21 centres over
   /// [-π, π), θ̇ over [-2π, 2π] (about the speeds of a swing-up, 2√(g/l)). 4×4×2 bases over
   /// (θ, θ̇, u) for the dynamics model, u over [-10, 10] N·m: with two centres on u the model is
   /// a sigmoid in u, near-linear over the torques the learners use.
-  static NGnetArchitecture architecture() {
-    NGnetArchitecture a;
-    a.value_grid = {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 21, false}};
-    a.model_grid = {{-kPi, kPi, 4, true}, {-2 * kPi, 2 * kPi, 4, false}, {-10.0, 10.0, 2, false}};
+  static learn::NGnetArchitecture architecture() {
+    learn::NGnetArchitecture a;
+    a.value_grid = {{-reward::kPi, reward::kPi, 21, true},
+                    {-2 * reward::kPi, 2 * reward::kPi, 21, false}};
+    a.model_grid = {{-reward::kPi, reward::kPi, 4, true},
+                    {-2 * reward::kPi, 2 * reward::kPi, 4, false},
+                    {-10.0, 10.0, 2, false}};
     return a;
   }
 
   /// 4.2.1: η = 10, η_u = η_w = 5, τ = 1.5, κ = 0.1, τ_n = 0.2 (printed as τ_u), σ_u = 2 and
   /// σ_w = 1.5 modulated between V0 = -2 and V1 = 0, v = 0; η_M = 10 (D.8, "for all
   /// simulations"); Δt = 0.01 s (section 4, "Simulation setup"); u = s_u(z + n) (3.11).
-  static PrintedSettings printed_settings(Scheme scheme) {
+  static PrintedSettings printed_settings(learn::Scheme scheme) {
     PrintedSettings p;
     p.values.scheme = scheme;
-    p.values.noise = NoisePlacement::kInsideOutput;
+    p.values.noise = learn::NoisePlacement::kInsideOutput;
     return p;
   }
 
   /// What pendulum_swingup learns with: the printed settings with three changes
   /// (docs/DEVIATIONS.md#noise, #sigma_w, #charge_noise).
-  static LearnerSettings default_settings(Scheme scheme) {
-    LearnerSettings s = printed_settings(scheme).values;
-    s.noise = NoisePlacement::kOnAction;
-    if (is_robust(scheme)) s.sigma_w = 0.5;
-    if (is_value_gradient(scheme)) s.charge_noise = false;
+  static learn::LearnerSettings default_settings(learn::Scheme scheme) {
+    learn::LearnerSettings s = printed_settings(scheme).values;
+    s.noise = learn::NoisePlacement::kOnAction;
+    if (learn::is_robust(scheme)) s.sigma_w = 0.5;
+    if (learn::is_value_gradient(scheme)) s.charge_noise = false;
     return s;
   }
 
   /// γ of 4.2.1: 0.45 for the actor-disturber-critic, 0.25 for the value-gradient policy, ∞ for
   /// the standard schemes.
-  static double printed_gamma(Scheme scheme) {
+  static double printed_gamma(learn::Scheme scheme) {
     switch (scheme) {
-      case Scheme::kActorDisturberCritic:
+      case learn::Scheme::kActorDisturberCritic:
         return 0.45;
-      case Scheme::kValueGradientRobust:
+      case learn::Scheme::kValueGradientRobust:
         return 0.25;
       default:
         return std::numeric_limits<double>::infinity();
@@ -60,4 +63,4 @@ struct PendulumSwingUpRecipe {
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::recipes

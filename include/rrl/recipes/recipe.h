@@ -16,12 +16,12 @@
 
 #include "rrl/learn/settings.h"
 
-namespace rrl {
+namespace rrl::recipes {
 
 /// Settings as a section of the paper prints them. The paper leaves some unprinted (e.g. the
 /// cart-pole's initial V); `values` holds rrl's choice for those, and `not_printed` names them.
 struct PrintedSettings {
-  LearnerSettings values;
+  learn::LearnerSettings values;
   std::vector<std::string> not_printed;
 
   bool printed(const std::string& name) const {
@@ -31,4 +31,4 @@ struct PrintedSettings {
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::recipes

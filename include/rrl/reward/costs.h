@@ -11,7 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace rrl {
+namespace rrl::reward {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
@@ -66,4 +66,4 @@ struct SaturatingCost {
   }
 };
 
-}  // namespace rrl
+}  // namespace rrl::reward

@@ -29,20 +29,22 @@ namespace rrl::search {
 /// passes when t_up > the task's success time; closeness is t_up / trial length. A trial that
 /// diverges fails (run_greedy_trial).
 template <class Task>
-TestOutcome test_controller(const NGnetLearner<Task>& controller, const std::string& name,
+TestOutcome test_controller(const learn::NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
-  NGnetLearner<Task> learner = controller;
-  set_parameter(learner.environment(), name, value);
-  const TrialResult r = run_greedy_trial(learner, learner.task().start_at(theta0)).trial;
+  learn::NGnetLearner<Task> learner = controller;
+  plant::set_parameter(learner.environment(), name, value);
+  const learn::TrialResult r =
+      learn::run_greedy_trial(learner, learner.task().start_at(theta0)).trial;
   return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
 }
 
 /// The largest value of parameter `name` in [lower, upper] at which the controller succeeds
 /// from theta0 (boundary.h says exactly what is returned).
 template <class Task>
-BoundarySearchResult max_parameter(const NGnetLearner<Task>& controller, const std::string& name,
-                                   double theta0, const BoundarySearchOptions& options) {
-  get_parameter(controller.environment(), name);  // unknown names fail here, with the list
+BoundarySearchResult max_parameter(const learn::NGnetLearner<Task>& controller,
+                                   const std::string& name, double theta0,
+                                   const BoundarySearchOptions& options) {
+  plant::get_parameter(controller.environment(), name);  // unknown names fail here, with the list
   return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); },
                          options);
 }
@@ -70,7 +72,7 @@ inline int grid_points(double lower, double upper, double step) {
 /// The same by a scan of every `step` from lower to upper: the largest passing grid value
 /// (stopped early, interrupted = true, when *stop becomes true).
 template <class Task>
-BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
+BoundarySearchResult max_parameter_grid(const learn::NGnetLearner<Task>& controller,
                                         const std::string& name, double theta0, double lower,
                                         double upper, double step,
                                         const std::atomic<bool>* stop = nullptr) {
@@ -97,9 +99,9 @@ BoundarySearchResult max_parameter_grid(const NGnetLearner<Task>& controller,
 /// `controllers` learners (seeds seed, seed + 1, ...) trained for `trials` trials, at least
 /// `required` swing up greedily from theta0 on the nominal plant (t_up > success time).
 struct AcquisitionTest {
-  Scheme scheme = Scheme::kValueGradientRobust;
-  NGnetArchitecture architecture;  ///< the learners' networks (a recipe's architecture())
-  LearnerSettings settings;
+  learn::Scheme scheme = learn::Scheme::kValueGradientRobust;
+  learn::NGnetArchitecture architecture;  ///< the learners' networks (a recipe's architecture())
+  learn::LearnerSettings settings;
   int trials = 1000;
   int controllers = 10;
   int required = 8;
@@ -141,16 +143,17 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
     if (a.on_trial) a.on_trial();
     if (a.stop && a.stop->load()) halt = true;
   };
-  parallel_for(a.controllers, a.threads, [&](int k) {
+  learn::parallel_for(a.controllers, a.threads, [&](int k) {
     if (halt.load()) return;
-    auto learner = make_ngnet_learner(task, a.architecture, a.settings,
-                                      a.seed + static_cast<std::uint64_t>(k));
-    LearnedController<Task> record;
-    learn_trials(learner, a.trials, &record, tick, &halt);
+    auto learner = learn::make_ngnet_learner(task, a.architecture, a.settings,
+                                             a.seed + static_cast<std::uint64_t>(k));
+    learn::LearnedController<Task> record;
+    learn::learn_trials(learner, a.trials, &record, tick, &halt);
     if (halt.load()) return;  // stopped, or finished after the decision: not judged
     bool success = false;
     if (record.divergence.empty())  // diverged (learning or the greedy trial): not acquired
-      success = run_greedy_trial(learner, task.start_at(a.theta0)).trial.t_up > task.success_time;
+      success =
+          learn::run_greedy_trial(learner, task.start_at(a.theta0)).trial.t_up > task.success_time;
     std::lock_guard<std::mutex> lock(mutex);
     verdict[k] = success ? kSuccess : kFailure;
     // Extend the judged prefix in seed order until it decides the test.
