@@ -107,3 +107,9 @@ add_test(NAME Layers.CheckerCatchesAnUpwardInclude
 # The analysis package's own unit tests (no programs run).
 add_test(NAME Analysis.UnitTests
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/analysis/tests)
+
+# A function fits on a screen, a file holds one idea (scripts/code_size.py; README, "Layout").
+add_test(NAME CodeSize.FunctionsAndFilesWithinTheLimits
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/code_size.py --top 0
+                 --max-function 60 --max-file 500 include src experiments examples analysis
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
