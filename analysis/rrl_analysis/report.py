@@ -74,10 +74,16 @@ def printed_settings(summary, experiment):
     return summary["printed_settings"] or {}
 
 
-def deviation_link(setting, report_dir):
-    """A link to the section of docs/DEVIATIONS.md on `setting`, relative to the report."""
+def deviation_anchors():
+    """The section anchors of docs/DEVIATIONS.md (its ## and ### headings)."""
+    with open(DEVIATIONS, encoding="utf-8") as f:
+        return {line.lstrip("#").strip() for line in f if line.startswith(("## ", "### "))}
+
+
+def deviation_link(anchor, report_dir):
+    """A link to a section of docs/DEVIATIONS.md, relative to the report."""
     target = os.path.relpath(DEVIATIONS, report_dir).replace(os.sep, "/")
-    return f"[DEVIATIONS.md#{setting}]({target}#{setting})"
+    return f"[DEVIATIONS.md#{anchor}]({target}#{anchor})"
 
 
 def _joined(values, missing):
@@ -97,6 +103,7 @@ def settings_rows(summaries, experiment, report_dir, also_link=()):
     printed = {k: printed_settings(s, experiment) for k, s in summaries.items()}
     keys = [k for k in dict.fromkeys(key for p in printed.values() for key in p)
             if k not in NOT_SETTINGS]
+    anchors = deviation_anchors()
     rows = []
     for key in keys:
         values = {k: v[key] for k, v in ours.items() if key in v}
@@ -106,7 +113,9 @@ def settings_rows(summaries, experiment, report_dir, also_link=()):
         differs = any(paper[k] is not None and values[k] != paper[k] for k in values)
         unprinted = all(p is None for p in paper.values())
         note = ["**differs**"] if differs else []
-        if differs or unprinted or key in also_link:
+        if key in anchors and (differs or unprinted or key in also_link):
             note.append(deviation_link(key, report_dir))
+        elif unprinted:  # a choice where the paper is silent
+            note.append(deviation_link("paper-silent", report_dir))
         rows.append([key, _joined(paper, "not given"), _joined(values, "—"), "; ".join(note)])
     return rows
