@@ -100,21 +100,34 @@ std::string choice_list() {
   }
   return text;
 }
+/// Whether `text` names a value of E; the value into *value if so.
+template <class E>
+bool find_choice(const std::string& text, E* value) {
+  for (const auto& [e, name] : Choices<E>::kNames)
+    if (text == name) {
+      *value = e;
+      return true;
+    }
+  return false;
+}
 /// The value named `text`; throws std::invalid_argument("\"<what>\" must be ...") otherwise.
 template <class E>
 E parse_choice(const std::string& text, const std::string& what) {
-  for (const auto& [e, name] : Choices<E>::kNames)
-    if (text == name) return e;
+  E value;
+  if (find_choice(text, &value)) return value;
   throw std::invalid_argument("\"" + what + "\" must be " + choice_list<E>());
 }
 
 inline const char* scheme_name(Scheme s) { return choice_name(s); }
-/// Parses "adc", "ac", "vg-robust", "vg-standard"; throws std::invalid_argument otherwise.
+/// Parses "adc", "ac", "vg-robust", "vg-standard"; throws std::invalid_argument("unknown
+/// scheme 'x' (known: adc, ac, vg-robust, vg-standard)") otherwise (the names of Choices).
 inline Scheme parse_scheme(const std::string& s) {
-  for (const auto& [e, name] : Choices<Scheme>::kNames)
-    if (s == name) return e;
-  throw std::invalid_argument("unknown scheme '" + s +
-                              "' (known: adc, ac, vg-robust, vg-standard)");
+  Scheme scheme;
+  if (find_choice(s, &scheme)) return scheme;
+  std::string known;
+  for (const auto& choice : Choices<Scheme>::kNames)
+    known += (known.empty() ? "" : ", ") + std::string(choice.second);
+  throw std::invalid_argument("unknown scheme '" + s + "' (known: " + known + ")");
 }
 
 /// What a setting is: its name in files, on the command line and in reports, what it means,
