@@ -184,8 +184,7 @@ class Learner {
 
   /// The input gain ∂f/∂u the value-gradient policy uses at x: the model's (D.9) or the plant's.
   Eigen::Matrix<double, n, m> input_gain(const State& x) const {
-    if (s_.input_gain == InputGain::kExact || !model_) return plant_gains(x).dfdu;
-    return model_->input_gain(x);
+    return gain_from_model() ? model_->input_gain(x) : plant_gains(x).dfdu;
   }
   /// ∂f̂/∂u at (x, u = 0) of the learned model through Jets (D.9).
   Eigen::Matrix<double, n, m> model_input_gain(const State& x) const {
@@ -266,6 +265,8 @@ class Learner {
   plant::PlantJacobians<Plant> plant_gains(const State& x) const {
     return plant::plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
   }
+  // Whether the value-gradient policy takes ∂f/∂u from the learned model (else the plant's).
+  bool gain_from_model() const { return s_.input_gain == InputGain::kLearnedModel && model_; }
   // Only the value-gradient policies (3.20, 3.21) read ∂V/∂x.
   bool needs_value_gradient() const { return is_value_gradient(s_.scheme); }
 
@@ -285,7 +286,7 @@ class Learner {
               const Eigen::Matrix<double, l, 1>& nw, Action* a) {
     const bool robust = disturb && is_robust(s_.scheme);
     if (is_value_gradient(s_.scheme)) {
-      Models* source = s_.input_gain == InputGain::kExact || !model_ ? nullptr : &*model_;
+      Models* source = gain_from_model() ? &*model_ : nullptr;
       value_gradient_.act(task_, x, grad_, robust, nu, nw, source, &a->u, &a->w);
     } else {
       actors_.act(task_, x.data(), critic_.features(), robust, nu, nw, &a->u, &a->w);
@@ -311,8 +312,7 @@ class Learner {
     if (model_ && is_value_gradient(s_.scheme)) {
       const State measured = (next - x_) / s_.dt;
       const State target = measured - value_gradient_.gains().dfdw * action_.w;  // (4.3, D.7)
-      model_->learn(x_, action_.u, target, s_.eta_model * s_.dt,
-                    s_.input_gain == InputGain::kLearnedModel);
+      model_->learn(x_, action_.u, target, s_.eta_model * s_.dt, gain_from_model());
     }
     const double v_next = critic_.next_value(next.data(), needs_value_gradient());
     const double td = q_ - v_next / s_.tau + (v_next - v_) / s_.dt;  // (3.7)
