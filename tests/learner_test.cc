@@ -18,6 +18,19 @@ namespace {
 // The feature-gradient input gain and the Jet one sum the same products in another order.
 constexpr double kGainAgreement = 1e-12;
 
+// The pendulum recipe's settings for `scheme` with the plant's exact input gain ∂f/∂u.
+learn::LearnerSettings ExactGainSettings(learn::Scheme scheme) {
+  learn::LearnerSettings s = recipes::PendulumSwingUpRecipe::default_settings(scheme);
+  s.input_gain = learn::InputGain::kExact;
+  return s;
+}
+
+// A pendulum learner on the recipe's networks.
+learn::NGnetLearner<problem::PendulumSwingUp> PendulumLearner(
+    const problem::PendulumSwingUp& task, const learn::LearnerSettings& s, std::uint64_t seed) {
+  return learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, seed);
+}
+
 double MeanAbsTd(recipes::LinearLearner& learner, const problem::LinearBalance& task, int trials) {
   double s = 0.0;
   for (int t = 0; t < trials; ++t)
@@ -53,11 +66,8 @@ TEST(ValueGradientPolicy, ActionHasTheSignOfTheValueGradient) {
   // (4.9) the opposite sign, on a critic with random weights.
   problem::PendulumSwingUp task;
   task.set_gamma(0.25);
-  auto settings =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
-  settings.input_gain = learn::InputGain::kExact;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 3);
+  auto settings = ExactGainSettings(learn::Scheme::kValueGradientRobust);
+  auto learner = PendulumLearner(task, settings, 3);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -83,11 +93,8 @@ TEST(ClosedLoop, ZeroWeightsGiveTheFreePendulumsPoles) {
   // V ≡ 0 gives u* ≡ 0: the closed loop is the free pendulum. At rest at the bottom (θ = π)
   // ml² θ̈ = -μ θ̇ - mgl (θ - π): poles -μ/(2ml²) ± i √(g/l - (μ/2ml²)²).
   problem::PendulumSwingUp task;
-  auto settings =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
-  settings.input_gain = learn::InputGain::kExact;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 1);
+  auto settings = ExactGainSettings(learn::Scheme::kValueGradientStandard);
+  auto learner = PendulumLearner(task, settings, 1);
   const Eigen::Matrix2d j = learner.closed_loop_jacobian(Eigen::Vector2d(reward::kPi, 0.0));
   const Eigen::Vector2cd poles = j.eigenvalues();
   const double decay = task.plant.mu / (2 * task.plant.m * task.plant.l * task.plant.l);
@@ -105,11 +112,8 @@ TEST(ClosedLoop, JacobianMatchesCentralDifferencesOfTheClosedLoopField) {
   // pendulum has no Coulomb friction, so the field is smooth. Both carry O(h²) truncation and
   // O(ε/h) rounding: they agree to 1e-5 relative to the largest entry.
   problem::PendulumSwingUp task;
-  auto settings =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
-  settings.input_gain = learn::InputGain::kExact;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), settings, 2);
+  auto settings = ExactGainSettings(learn::Scheme::kValueGradientStandard);
+  auto learner = PendulumLearner(task, settings, 2);
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 0.3);
   for (int k = 0; k < learner.critic().size(); ++k) learner.critic().weights()(0, k) = n(rng);
@@ -146,9 +150,9 @@ TEST(DynamicsModel, InputGainApproachesOneOverMassLengthSquared) {
   problem::PendulumSwingUp task;
   task.plant.m = 1.5;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  auto learner = learn::make_ngnet_learner(
-      task, recipes::PendulumSwingUpRecipe::architecture(),
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard), 5);
+  auto learner = PendulumLearner(
+      task, recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard),
+      5);
   learn::LearnedController<problem::PendulumSwingUp> record;
   learn::learn_trials(learner, 400, &record);
   // Over a grid of states a swing-up visits, the mean gain is within 10% and every one within
@@ -220,9 +224,9 @@ TEST(Learner, ModelInputGainFromFeaturesMatchesJets) {
 TEST(ControllerFile, ReloadsToTheSameActions) {
   problem::PendulumSwingUp task;
   task.set_gamma(0.45);
-  auto learner = learn::make_ngnet_learner(
-      task, recipes::PendulumSwingUpRecipe::architecture(),
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic), 11);
+  auto learner = PendulumLearner(
+      task, recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic),
+      11);
   learn::LearnedController<problem::PendulumSwingUp> record;
   learn::learn_trials(learner, 5, &record);
   const auto text = io::controller_to_json(learner, 11).dump();
@@ -251,9 +255,7 @@ TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
           std::nullopt, std::nullopt, std::nullopt, 1),
       std::invalid_argument);  // actor-critic without an actor
   s.kappa = 0.0;
-  EXPECT_THROW(
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
-      std::invalid_argument);
+  EXPECT_THROW(PendulumLearner(task, s, 1), std::invalid_argument);
   s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust);
   EXPECT_THROW(
       learn::NGnetLearner<problem::PendulumSwingUp>(
@@ -270,19 +272,13 @@ TEST(Learner, RejectsSettingsBeforeUsingThem) {
   learn::LearnerSettings s =
       recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.kappa = 1e-300;
-  EXPECT_THROW(
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
-      std::invalid_argument);
+  EXPECT_THROW(PendulumLearner(task, s, 1), std::invalid_argument);
   s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.tau_n = 0.0;
-  EXPECT_THROW(
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
-      std::invalid_argument);
+  EXPECT_THROW(PendulumLearner(task, s, 1), std::invalid_argument);
   s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
   s.state_bound = 0.0;
-  EXPECT_THROW(
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1),
-      std::invalid_argument);
+  EXPECT_THROW(PendulumLearner(task, s, 1), std::invalid_argument);
   EXPECT_THROW(learn::LazyTdTrace(10, 1.0, 0.01), std::invalid_argument);
   EXPECT_THROW(learn::LazyTdTrace(10, 0.5, 0.0), std::invalid_argument);
 }
@@ -290,11 +286,8 @@ TEST(Learner, RejectsSettingsBeforeUsingThem) {
 TEST(Learner, RejectsTrialsTooLongToCount) {
   // trial_duration / Δt beyond an int's range is an error, not a wrapped step count.
   problem::PendulumSwingUp task;
-  learn::LearnerSettings s =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
-  s.input_gain = learn::InputGain::kExact;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+  learn::LearnerSettings s = ExactGainSettings(learn::Scheme::kValueGradientStandard);
+  auto learner = PendulumLearner(task, s, 1);
   learner.task().trial_duration = 1e12;
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(3.0, 0.0), {learn::Mode::kGreedy}),
                std::invalid_argument);
@@ -308,12 +301,9 @@ TEST(Learner, StateBeyondTheBoundIsDivergence) {
   // untrained pendulum falls from θ = 0.9 rad past θ = 1 within a few steps. A start outside
   // the bound is bad input.
   problem::PendulumSwingUp task;
-  learn::LearnerSettings s =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
-  s.input_gain = learn::InputGain::kExact;
+  learn::LearnerSettings s = ExactGainSettings(learn::Scheme::kValueGradientStandard);
   s.state_bound = 1.0;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+  auto learner = PendulumLearner(task, s, 1);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), {learn::Mode::kLearn}),
                learn::DivergenceError);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), {learn::Mode::kGreedy}),
@@ -327,12 +317,9 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
   // the trial and the step, not carry NaN on.
   problem::PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  learn::LearnerSettings s =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  learn::LearnerSettings s = ExactGainSettings(learn::Scheme::kValueGradientStandard);
   s.eta = 1e9;
-  s.input_gain = learn::InputGain::kExact;
-  auto learner =
-      learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
+  auto learner = PendulumLearner(task, s, 1);
   try {
     for (int t = 0; t < 20; ++t)
       learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, t});
@@ -349,9 +336,7 @@ TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
   // stops that learner (complete = false); a learner that does not diverge finishes.
   problem::PendulumSwingUp task;
   task.set_gamma(std::numeric_limits<double>::infinity());
-  learn::LearnerSettings s =
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
-  s.input_gain = learn::InputGain::kExact;
+  learn::LearnerSettings s = ExactGainSettings(learn::Scheme::kValueGradientStandard);
   s.eta = 1e9;
   learn::LearnOptions options;
   options.trials = 20;
