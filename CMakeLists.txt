@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
-project(rrl VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in include/rrl/version.h.
+file(STRINGS include/rrl/version.h rrl_version_lines REGEX "#define RRL_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*#define RRL_VERSION_${part} ([0-9]+).*" "\\1" rrl_${part} "${rrl_version_lines}")
+endforeach()
+project(rrl VERSION ${rrl_MAJOR}.${rrl_MINOR}.${rrl_PATCH} LANGUAGES CXX)
 
 # Release by default: the learners are the hot path of every experiment.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

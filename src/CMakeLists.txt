@@ -4,8 +4,20 @@ add_library(rrl STATIC
   io/memory.cc
   io/output.cc
   search/boundary.cc
+  version.cc
 )
 add_library(rrl::rrl ALIAS rrl)
+# rrl_commit.h, rewritten at every build when the commit changes (cmake/commit.cmake).
+set(rrl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(rrl_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${rrl_generated}/rrl_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/commit.cmake
+  BYPRODUCTS ${rrl_generated}/rrl_commit.h
+  COMMENT "rrl: recording the git commit")
+add_dependencies(rrl rrl_commit)
+set_source_files_properties(version.cc PROPERTIES
+  INCLUDE_DIRECTORIES ${rrl_generated}
+  COMPILE_DEFINITIONS "RRL_BUILD_TYPE=\"$<IF:$<CONFIG:>,unspecified,$<CONFIG>>$<$<BOOL:${RRL_SANITIZE}>:+sanitize>\"")
 target_include_directories(rrl PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

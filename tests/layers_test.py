@@ -1,7 +1,8 @@
 """The library's layers run one way: a file under include/rrl/ or src/ may include headers of its
 own folder and of the layers below it, never one above. The order (README, "Layout"):
 
-    plant, hinf, autodiff.h   the plant concept and plants; the game Riccati solver
+    plant, hinf, autodiff.h,  the plant concept and plants; the game Riccati solver; Jets;
+    random.h, version.h       rrl's own random numbers; the version and what built the library
     approx                    function approximators (NGnet, quadratic form, linear map)
     reward                    costs and output functions
     problem                   plant + reward + trial protocol, knowing no learner
@@ -13,7 +14,8 @@ own folder and of the layers below it, never one above. The order (README, "Layo
 
 Each folder is one namespace: a file under include/rrl/FOLDER/ or src/FOLDER/ opens only
 namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::internal), a .cc
-file also anonymous ones; autodiff.h opens only rrl.
+file also anonymous ones; the files directly under include/rrl/ and src/ (autodiff.h,
+random.h, version.h, version.cc) open only rrl.
 
 Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
                                    and every namespace outside a file's folder)
@@ -25,7 +27,8 @@ import re
 import sys
 import tempfile
 
-LAYERS = [["plant", "hinf", "autodiff.h"], ["approx"], ["reward"], ["problem"], ["learn"], ["io"],
+LAYERS = [["plant", "hinf", "autodiff.h", "random.h", "version.h", "version.cc"], ["approx"],
+          ["reward"], ["problem"], ["learn"], ["io"],
           ["recipes"], ["search"], ["cli"]]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"rrl/([^/"]+)')
@@ -65,12 +68,13 @@ def namespaces(text):
 
 def namespace_violations(path, layer, text):
     """A namespace of the file at `path`, of folder `layer`, other than its folder's."""
-    own = ("rrl",) if layer == "autodiff.h" else ("rrl", layer)
+    top_level = layer.endswith((".h", ".cc"))  # a file directly under include/rrl/ or src/
+    own = ("rrl",) if top_level else ("rrl", layer)
     found = []
     for number, ns in namespaces(text):
         if path.endswith(".cc") and ns[-1] == "":
             continue  # a .cc file's anonymous namespace: the named ones around it are checked
-        inside = ns == own or (layer != "autodiff.h" and ns[:len(own)] == own and "" not in ns)
+        inside = ns == own or (not top_level and ns[:len(own)] == own and "" not in ns)
         if not inside:
             found.append(f"{path}:{number}: {layer} opens namespace "
                          f"{'::'.join(n or '(anonymous)' for n in ns)}, not {'::'.join(own)}")

@@ -11,6 +11,7 @@
 
 #include "rrl/io/text.h"
 #include "rrl/learn/learner.h"
+#include "rrl/version.h"
 
 namespace rrl::cli {
 
@@ -75,8 +76,12 @@ void parse(CLI::App& app, const std::vector<std::string>& argv) {
 
 int run(CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body) {
   const std::string name = app.get_name();
+  if (!app.get_version_ptr())
+    app.set_version_flag("--version", version_line(name), "Print rrl's version and commit, exit");
   try {
     parse(app, argv);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -26,7 +26,8 @@ void print_error(const std::string& program, const std::string& what);
 /// The command line as given (argv[0] first), for the records of io/output.h.
 std::vector<std::string> arguments(int argc, char** argv);
 
-/// Parses `argv` (argv[0] first) into `app` and runs `body`: --help exits 0; a parse error or
+/// Parses `argv` (argv[0] first) into `app` and runs `body`: --help and --version (the line of
+/// rrl::version_line, added unless the app has its own) exit 0; a parse error or
 /// std::invalid_argument is bad input (2), a DivergenceError 3, anything else (std::bad_alloc,
 /// a failed write) 1; each as one line "NAME: error: ..." (a subcommand's errors name it too).
 /// Returns body's exit code when it returns.
