@@ -131,7 +131,7 @@ template <class Learner>
 int evaluate_tests(Learner& learner, const EvaluateOptions& o, json out) {
   using Task = std::decay_t<decltype(learner.task())>;
   const Task& task = learner.task();
-  std::mt19937_64 rng(o.seed);
+  rrl::RandomEngine rng(o.seed);
   json theta0s = json::array(), t_ups = json::array();
   int successes = 0, failures = 0, diverged = 0, done = 0;
   const double stop_after =

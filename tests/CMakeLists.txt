@@ -21,6 +21,7 @@ add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
 rrl_add_test(learner_test)
 rrl_add_test(step_api_test)
 rrl_add_test(trace_test)
+rrl_add_test(random_test)
 rrl_add_test(allocation_test)
 
 # The experiment programs as a user runs them.

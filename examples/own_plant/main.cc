@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <random>
 
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/format.h"
@@ -21,6 +20,7 @@
 #include "rrl/cli/validators.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/problem/problem.h"
+#include "rrl/random.h"
 #include "rrl/search/robustness.h"
 
 namespace own {
@@ -81,7 +81,7 @@ struct LinkageSwingUp {
   }
   template <class Rng>
   Eigen::Vector2d initial_state(Rng& rng) const {
-    return {std::uniform_real_distribution<double>(-kPi, kPi)(rng), 0.0};
+    return {rrl::uniform(rng, -kPi, kPi), 0.0};
   }
   Eigen::Vector2d start_at(double theta0) const { return {theta0, 0.0}; }
   void validate() const {

@@ -22,7 +22,6 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <random>
 #include <stdexcept>
 #include <utility>
 
@@ -35,6 +34,7 @@
 #include "rrl/learn/value_gradient.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/rk4.h"
+#include "rrl/random.h"
 
 namespace rrl::learn {
 
@@ -96,7 +96,7 @@ class Learner {
   const Model* model() const { return model_ ? &model_->approximator() : nullptr; }
   Model* model() { return model_ ? &model_->approximator() : nullptr; }
   /// The random-number engine (for initial states drawn by the caller).
-  std::mt19937_64& rng() { return rng_; }
+  RandomEngine& rng() { return rng_; }
 
   // ---- the step-level interface ----
 
@@ -332,7 +332,7 @@ class Learner {
   ActorDisturberPolicy<Task, Actor, m, l> actors_;
   ValueGradientPolicy<Task> value_gradient_;
   std::optional<Models> model_;
-  std::mt19937_64 rng_;
+  RandomEngine rng_;
   FilteredNoise<m> noise_u_;
   FilteredNoise<l> noise_w_;
 

@@ -11,7 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include "rrl/random.h"
 
 namespace rrl::learn {
 
@@ -38,7 +38,7 @@ class FilteredNoise {
  private:
   double a_, b_;
   double n_[N > 0 ? N : 1];
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  StandardNormal normal_;
 };
 
 /// The value-modulated noise sizes of section 4.2.1.

@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "rrl/random.h"
 #include "rrl/plant/cart_pole.h"
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
@@ -49,8 +49,7 @@ struct CartPoleSwingUp {
   bool up(const Eigen::Vector4d& x) const { return std::abs(wrap_angle(x[2])) < up_angle; }
   template <class Rng>
   Eigen::Vector4d initial_state(Rng& rng) const {
-    std::uniform_real_distribution<double> u(-reward::kPi, reward::kPi);
-    return Eigen::Vector4d(0.0, 0.0, u(rng), 0.0);
+    return Eigen::Vector4d(0.0, 0.0, uniform(rng, -reward::kPi, reward::kPi), 0.0);
   }
   Eigen::Vector4d start_at(double theta0) const { return Eigen::Vector4d(0.0, 0.0, theta0, 0.0); }
   static constexpr int kAngle = 2;  ///< θ's index in the state

@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "rrl/random.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
@@ -40,9 +40,8 @@ struct LinearBalance {
   bool up(const Eigen::Vector2d& x) const { return std::abs(x[0]) <= limit; }
   template <class Rng>
   Eigen::Vector2d initial_state(Rng& rng) const {
-    std::uniform_real_distribution<double> u(-start_range, start_range);
-    const double a = u(rng);
-    return Eigen::Vector2d(a, u(rng));
+    const double a = uniform(rng, -start_range, start_range);  // θ drawn first, then ω
+    return Eigen::Vector2d(a, uniform(rng, -start_range, start_range));
   }
   void validate() const {
     plant::validate_parameters(plant);

@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "rrl/random.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
@@ -43,8 +43,7 @@ struct PendulumSwingUp {
   bool up(const Eigen::Vector2d& x) const { return std::abs(wrap_angle(x[0])) < up_angle; }
   template <class Rng>
   Eigen::Vector2d initial_state(Rng& rng) const {
-    std::uniform_real_distribution<double> u(-reward::kPi, reward::kPi);
-    return Eigen::Vector2d(u(rng), 0.0);
+    return Eigen::Vector2d(uniform(rng, -reward::kPi, reward::kPi), 0.0);
   }
   /// The state at rest at angle theta0 (Fig. 7 and Table 1 start from 5π/6).
   Eigen::Vector2d start_at(double theta0) const { return Eigen::Vector2d(theta0, 0.0); }
