@@ -6,8 +6,16 @@ foreach(part MAJOR MINOR PATCH)
 endforeach()
 project(rrl VERSION ${rrl_MAJOR}.${rrl_MINOR}.${rrl_PATCH} LANGUAGES CXX)
 
+# rrl built on its own, or pulled into a parent project (add_subdirectory, FetchContent): then
+# only the libraries are built by default, and nothing is decided for the parent.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(rrl_top_level ON)
+else()
+  set(rrl_top_level OFF)
+endif()
+
 # Release by default: the learners are the hot path of every experiment.
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(rrl_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -15,11 +23,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-option(RRL_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RRL_BUILD_EXPERIMENTS "Build the experiment programs" ON)
-option(RRL_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
+option(RRL_BUILD_TESTS "Build the GoogleTest suite" ${rrl_top_level})
+option(RRL_BUILD_EXPERIMENTS "Build the experiment programs" ${rrl_top_level})
+option(RRL_BUILD_BENCHMARKS "Build the Google Benchmark program" ${rrl_top_level})
+option(RRL_INSTALL "Install rules for the libraries, headers, programs and package config"
+       ${rrl_top_level})
 option(RRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RRL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
@@ -41,6 +51,7 @@ else()
   find_package(CLI11 QUIET)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 if(RRL_BUILD_EXPERIMENTS)
@@ -60,25 +71,27 @@ if(RRL_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# ---- install: headers, the library and a package config (find_package(rrl CONFIG)) ----
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(DIRECTORY include/rrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS rrl EXPORT rrlTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT rrlTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
-if(TARGET rrl_cli)  # rrl::cli, found with find_package(rrl CONFIG COMPONENTS cli)
-  install(TARGETS rrl_cli EXPORT rrlCliTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(EXPORT rrlCliTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+# ---- install: headers, the libraries, the programs and a package config (find_package(rrl)) ----
+if(RRL_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/rrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS rrl EXPORT rrlTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT rrlTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+  if(TARGET rrl_cli)  # rrl::cli, found with find_package(rrl CONFIG COMPONENTS cli)
+    install(TARGETS rrl_cli EXPORT rrlCliTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(EXPORT rrlCliTargets NAMESPACE rrl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+  endif()
+  configure_package_config_file(cmake/rrlConfig.cmake.in ${PROJECT_BINARY_DIR}/rrlConfig.cmake
+                                INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/rrlConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/rrlConfig.cmake ${PROJECT_BINARY_DIR}/rrlConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
+  install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rrl)
 endif()
-configure_package_config_file(cmake/rrlConfig.cmake.in ${CMAKE_BINARY_DIR}/rrlConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_BINARY_DIR}/rrlConfig.cmake ${CMAKE_BINARY_DIR}/rrlConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
 
 if(RRL_BUILD_FUZZ)
   add_subdirectory(fuzz)

@@ -7,6 +7,11 @@ function(rrl_add_experiment name)
   add_dependencies(experiments ${name})
   target_link_libraries(${name} PRIVATE rrl::cli)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  # Installed as rrl-NAME (rrl-evaluate, rrl-pendulum_swingup): plain names such as `evaluate`
+  # would collide with other software on a user's PATH.
+  if(RRL_INSTALL)
+    install(PROGRAMS $<TARGET_FILE:${name}> DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME rrl-${name})
+  endif()
 endfunction()
 
 rrl_add_experiment(linear_hinf)

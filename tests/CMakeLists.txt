@@ -18,6 +18,14 @@ rrl_add_test(hinf_test)
 add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/install_consumer)
+# The same outside plant in a parent project that takes rrl by add_subdirectory, without
+# GoogleTest, CLI11 or Google Benchmark: only the library is built.
+if(NOT RRL_SANITIZE)
+  add_test(NAME SubdirectoryConsumer.BuildsWithRrlAsASubproject
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/subdirectory_consumer/run.sh
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/subdirectory_consumer)
+  set_tests_properties(SubdirectoryConsumer.BuildsWithRrlAsASubproject PROPERTIES TIMEOUT 600)
+endif()
 rrl_add_test(learner_test)
 rrl_add_test(step_api_test)
 rrl_add_test(trace_test)
@@ -104,6 +112,11 @@ add_test(NAME Layers.IncludesRunDownTheLayers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME Layers.CheckerCatchesAnUpwardInclude
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py --self-test)
+if(RRL_BUILD_EXPERIMENTS)
+  add_test(NAME Version.ProgramsCitationAndPackageAgree
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/version_test.py ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/bin ${PROJECT_BINARY_DIR})
+endif()
 
 # The analysis package's own unit tests (no programs run).
 add_test(NAME Analysis.UnitTests
