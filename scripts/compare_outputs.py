@@ -2,13 +2,16 @@
 """Compare the OLD and NEW output folders of scripts/compare_outputs.sh.
 
     compare_outputs.py OLD NEW [--strict-images] [--failures FILE]
-                       [--old-path NAME=PATH]... [--new-path NAME=PATH]...
+                       [--old-path NAME=PATH]... [--new-path NAME=PATH]... [--close KEY=TOL]...
 
 Prints one line per file of OLD (and per file only in NEW), then the summary
 "N files compared, N identical, N with added keys, N differ". Exit status 0 only if no learned
 file differs and no command failed (FILE: one line per failed command, written by the shell
 script). --old-path/--new-path name folders of each side (checkout, binaries) that may appear in
 outputs; they are replaced by <NAME> before comparing, as OLD and NEW themselves are by <OUT>.
+--close KEY=TOL: numbers inside a JSON key KEY are equal when |a - b| <= TOL * max(1, |a|, |b|)
+(scripts/cross_toolchain.sh: the analytic H-infinity solution, which goes through std::complex,
+whose arithmetic each standard library writes its own way); such files count as "within TOL".
 """
 
 import argparse
@@ -93,7 +96,9 @@ class Paths:
 # --- JSON ------------------------------------------------------------------------------------
 
 class JsonDiff:
-    def __init__(self):
+    def __init__(self, close=None):
+        self.close = close or {}  # KEY -> TOL of --close
+        self.tolerated = []     # "where" of numbers that differ within a --close tolerance
         self.differences = []   # "where: what"
         self.added = []         # key paths only in NEW (list indices as [])
         self.learned_added = []  # the part of added inside learned data
@@ -119,8 +124,15 @@ def show(value):
     return text if len(text) <= 40 else text[:37] + "..."
 
 
-def compare_json(old, new, where, learned, diff, old_paths, new_paths):
-    """Every key of old must be in new with an identical value (RUN_KEYS aside)."""
+def close_enough(a, b, tol):
+    """Two numbers (no bools) within tol * max(1, |a|, |b|) of each other."""
+    numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (a, b))
+    return numbers and abs(a - b) <= tol * max(1.0, abs(a), abs(b))
+
+
+def compare_json(old, new, where, learned, diff, old_paths, new_paths, tol=None):
+    """Every key of old must be in new with an identical value (RUN_KEYS aside; numbers within
+    `tol` under a --close key)."""
     def at(key):
         return f"{where}.{key}" if where else str(key)
 
@@ -132,7 +144,7 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths):
                 diff.differences.append(f"{at(key)}: missing in NEW")
             else:
                 compare_json(value, new[key], at(key), learned or key in LEARNED_KEYS, diff,
-                             old_paths, new_paths)
+                             old_paths, new_paths, diff.close.get(key, tol))
         for key in new:
             if key not in old and key not in RUN_KEYS:
                 name = re.sub(r"\[\d+\]", "[]", at(key))
@@ -144,10 +156,12 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths):
         if len(old) != len(new):
             diff.differences.append(f"{where}: {len(old)} elements, NEW has {len(new)}")
         for i, (a, b) in enumerate(zip(old, new)):
-            compare_json(a, b, f"{where}[{i}]", learned, diff, old_paths, new_paths)
+            compare_json(a, b, f"{where}[{i}]", learned, diff, old_paths, new_paths, tol)
     elif isinstance(old, str) and isinstance(new, str):
         if old_paths(old) != new_paths(new):
             diff.differences.append(f"{where}: {show(old)} -> {show(new)}")
+    elif tol is not None and not same_scalar(old, new) and close_enough(old, new, tol):
+        diff.tolerated.append(where)
     elif not same_scalar(old, new):
         diff.differences.append(f"{where or 'value'}: {show(old)} -> {show(new)}")
 
@@ -162,7 +176,7 @@ def normalized_lines(path, paths):
 
 # --- one file --------------------------------------------------------------------------------
 
-def compare_file(rel, old_root, new_root, old_paths, new_paths):
+def compare_file(rel, old_root, new_root, old_paths, new_paths, close=None):
     """(kind, status text, extra lines); kind: same | added | differs | image | text."""
     old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.isfile(new):
@@ -179,7 +193,7 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths):
             if old_bytes == new_bytes:
                 return "same", "same", []
             return "differs", f"DIFFERS: not comparable as JSON ({e})", []
-        diff = JsonDiff()
+        diff = JsonDiff(close)
         compare_json(a, b, "", matches(name, LEARNED_FILES), diff, old_paths, new_paths)
         if diff.differences or diff.learned_added:
             problems = diff.differences + [f"{k}: added inside learned data"
@@ -189,6 +203,8 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths):
             return "differs", f"DIFFERS: {text}", []
         if diff.added:
             return "added", f"same (keys added: {', '.join(diff.added)})", []
+        if diff.tolerated:
+            return "same", f"same within --close ({', '.join(diff.tolerated)})", []
         return "same", "same", []
     if old_bytes == new_bytes:
         return "same", "same", []
@@ -225,7 +241,9 @@ def main():
     parser.add_argument("--failures", help="file with one line per failed command")
     parser.add_argument("--old-path", action="append", default=[], metavar="NAME=PATH")
     parser.add_argument("--new-path", action="append", default=[], metavar="NAME=PATH")
+    parser.add_argument("--close", action="append", default=[], metavar="KEY=TOL")
     args = parser.parse_args()
+    close = {key: float(tol) for key, tol in (c.split("=", 1) for c in args.close)}
     old_paths = Paths([("OUT", args.old)] + [p.split("=", 1) for p in args.old_path])
     new_paths = Paths([("OUT", args.new)] + [p.split("=", 1) for p in args.new_path])
 
@@ -244,7 +262,7 @@ def main():
     width = max([len(f) for f in old_files + new_only] + [10])
     counts = {"same": 0, "added": 0, "differs": 0, "image": 0, "text": 0}
     for rel in old_files:
-        kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths)
+        kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths, close)
         if kind == "image" and args.strict_images:
             status = "DIFFERS (image, --strict-images)"
         counts[kind] += 1
