@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "rrl/plant/cart_pole.h"
 #include "rrl/plant/jacobian.h"
+#include "rrl/plant/jacobian_check.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/plant/rk4.h"
 #include "rrl/reward/costs.h"
@@ -16,32 +18,49 @@
 namespace rrl {
 namespace {
 
-using rrl::testing::CentralDifferenceJacobian;
 using rrl::testing::MatricesNear;
 
-// Central differences with h = 1e-6 on functions whose third derivatives are O(10) carry a
-// truncation error ~h²·10 = 1e-11 and a rounding error ~ε·|f|/h ≈ 1e-9: agreement to 1e-7 is
-// far above both and far below any real mistake.
-constexpr double kFiniteDifferenceStep = 1e-6;
-constexpr double kFiniteDifferenceTolerance = 1e-7;
-
+// The library's check (rrl/plant/jacobian_check.h): the Jets' f is the double f bit for bit,
+// and the Jacobians equal central differences with h = 1e-6 to kJacobianTolerance = 1e-7 (on
+// these plants, whose third derivatives are O(10): truncation ~1e-11, rounding ~1e-9).
 template <class Plant>
 void ExpectJacobiansMatchFiniteDifferences(const Plant& plant, const plant::StateOf<Plant>& x,
                                            const plant::ControlOf<Plant>& u,
                                            const plant::DisturbanceOf<Plant>& w) {
-  const auto jac = plant::plant_jacobians(plant, x, u, w);
-  const Eigen::MatrixXd fd = CentralDifferenceJacobian(plant, x, u, w, kFiniteDifferenceStep);
-  constexpr int n = Plant::kStates, m = Plant::kControls;
-  EXPECT_TRUE(MatricesNear(jac.dfdx, fd.leftCols(n), kFiniteDifferenceTolerance))
-      << "df/dx at " << x.transpose();
-  EXPECT_TRUE(MatricesNear(jac.dfdu, fd.middleCols(n, m), kFiniteDifferenceTolerance))
-      << "df/du at " << x.transpose();
-  EXPECT_TRUE(
-      MatricesNear(jac.dfdw, fd.rightCols(Plant::kDisturbances), kFiniteDifferenceTolerance))
-      << "df/dw at " << x.transpose();
-  // The value part of the Jet evaluation is the double evaluation, to the last bit.
-  const plant::StateOf<Plant> f = plant::flow(plant, x, u, w);
-  for (int i = 0; i < n; ++i) EXPECT_EQ(jac.f[i], f[i]) << "row " << i;
+  const plant::JacobianCheck check = plant::check_jacobians<Plant>(plant, {{x, u, w}});
+  EXPECT_TRUE(check.passed()) << check.summary() << " at x = " << x.transpose();
+}
+
+// The check can fail: a plant whose Jet path differs from its double path in the value (a
+// branch on the scalar type) and one whose derivative is wrong (a kink hidden from the Jets).
+struct ValueBranchPlant {
+  static constexpr int kStates = 1, kControls = 1, kDisturbances = 1;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* w, T* xdot) const {
+    xdot[0] = x[0] + u[0] + w[0] + (std::is_same_v<T, double> ? 0.0 : 1e-12);
+  }
+};
+struct WrongDerivativePlant {
+  static constexpr int kStates = 1, kControls = 1, kDisturbances = 1;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* w, T* xdot) const {
+    if constexpr (std::is_same_v<T, double>)
+      xdot[0] = 2.0 * x[0] + u[0] + w[0];
+    else  // the same value, but the Jets see the slope 1, not 2
+      xdot[0] = x[0] + T(x[0].a) + u[0] + w[0];
+  }
+};
+TEST(JacobianCheck, CatchesAValueBranchAndAWrongDerivative) {
+  using V = Eigen::Matrix<double, 1, 1>;
+  const auto branch = plant::check_jacobians<ValueBranchPlant>({}, {{V(0.5), V(0.1), V(0.0)}});
+  EXPECT_FALSE(branch.passed());
+  EXPECT_EQ(branch.value_mismatches.size(), 1u);
+  const auto wrong =
+      plant::check_jacobians<WrongDerivativePlant>({}, {{V(0.5), V(0.1), V(0.0)}});
+  EXPECT_TRUE(wrong.value_mismatches.empty());
+  EXPECT_NEAR(wrong.worst_difference, 0.5, 1e-6);  // |1 - 2| / max(1, 2)
+  EXPECT_EQ(wrong.worst_column, 0);
+  EXPECT_FALSE(wrong.passed());
 }
 
 TEST(PendulumJacobian, MatchesCentralDifferences) {

@@ -1,6 +1,6 @@
 #pragma once
-// Shared helpers of the test suite: matrix comparison with a readable failure, central finite
-// differences of a plant's flow, and a scratch folder per test.
+// Shared helpers of the test suite: matrix comparison with a readable failure and a scratch
+// folder per test (central differences of a plant: rrl/plant/jacobian_check.h).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,8 +12,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "rrl/plant/plant.h"
 
 namespace rrl::testing {
 
@@ -37,32 +35,6 @@ template <class A, class B>
       }
     }
   return ::testing::AssertionSuccess();
-}
-
-/// Central differences of the flow with respect to all of (x, u, w), step h per coordinate.
-template <class Plant>
-Eigen::MatrixXd CentralDifferenceJacobian(const Plant& plant, const plant::StateOf<Plant>& x,
-                                          const plant::ControlOf<Plant>& u,
-                                          const plant::DisturbanceOf<Plant>& w, double h) {
-  constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
-  Eigen::Matrix<double, n + m + l, 1> z;
-  z << x, u, w;
-  Eigen::MatrixXd J(n, n + m + l);
-  for (int k = 0; k < n + m + l; ++k) {
-    auto zp = z, zm = z;
-    zp[k] += h;
-    zm[k] -= h;
-    const plant::StateOf<Plant> fp =
-        plant::flow(plant, plant::StateOf<Plant>(zp.template head<n>()),
-                    plant::ControlOf<Plant>(zp.template segment<m>(n)),
-                    plant::DisturbanceOf<Plant>(zp.template tail<l>()));
-    const plant::StateOf<Plant> fm =
-        plant::flow(plant, plant::StateOf<Plant>(zm.template head<n>()),
-                    plant::ControlOf<Plant>(zm.template segment<m>(n)),
-                    plant::DisturbanceOf<Plant>(zm.template tail<l>()));
-    J.col(k) = (fp - fm) / (2.0 * h);
-  }
-  return J;
 }
 
 /// A fixture with a fresh scratch folder dir_ (under the system's temporary folder), removed with

@@ -19,6 +19,7 @@
 #include "rrl/cli/run_report.h"
 #include "rrl/cli/validators.h"
 #include "rrl/plant/jacobian.h"
+#include "rrl/plant/jacobian_check.h"
 #include "rrl/problem/problem.h"
 #include "rrl/random.h"
 #include "rrl/search/robustness.h"
@@ -109,26 +110,16 @@ struct LinkageSwingUpRecipe {
   }
 };
 
-/// The largest difference between [∂f/∂x ∂f/∂u ∂f/∂w] through Jets and central differences
-/// (h = 1e-6: near 1e-9 expected) at points (θ, θ̇, u, w) where every term acts; ∞ when the
-/// Jets' value of f is not the double f bit for bit (plant.h's rules broken).
-double jacobian_error(const LinkagePendulum& plant) {
-  auto f = [&](const Eigen::Vector4d& v) {
-    return rrl::plant::flow<LinkagePendulum>(plant, v.head<2>(), v.segment<1>(2), v.segment<1>(3));
-  };
-  const Eigen::Matrix4d h = 1e-6 * Eigen::Matrix4d::Identity();
-  double worst = 0.0;
-  Eigen::Matrix4d points;  // one a column
-  points << 0, 2 * kPi / 3, kPi, -1, 0, -1.5, 4, 2, 0, 3, -7, 0.5, 0, 0.2, -1, 0;
-  for (const Eigen::Vector4d& p : points.colwise()) {
-    const auto jac = rrl::plant::plant_jacobians<LinkagePendulum>(plant, p.head<2>(),
-                                                                  p.segment<1>(2), p.segment<1>(3));
-    Eigen::Matrix<double, 2, 4> error;
-    error << jac.dfdx, jac.dfdu, jac.dfdw;
-    for (int k = 0; k < 4; ++k) error.col(k) -= (f(p + h.col(k)) - f(p - h.col(k))) / 2e-6;
-    worst = jac.f == f(p) ? std::max(worst, error.cwiseAbs().maxCoeff()) : INFINITY;
-  }
-  return worst;
+/// The library's Jacobian check (rrl/plant/jacobian_check.h) at points (θ, θ̇, u, w) where every
+/// term acts: the Jets' f is the double f bit for bit, and the Jacobians equal central
+/// differences.
+rrl::plant::JacobianCheck check_plant(const LinkagePendulum& plant) {
+  using V1 = Eigen::Matrix<double, 1, 1>;
+  return rrl::plant::check_jacobians<LinkagePendulum>(
+      plant, {{Eigen::Vector2d(0, 0), V1(0), V1(0)},
+              {Eigen::Vector2d(2 * kPi / 3, -1.5), V1(3), V1(0.2)},
+              {Eigen::Vector2d(kPi, 4), V1(-7), V1(-1)},
+              {Eigen::Vector2d(-1, 2), V1(0.5), V1(0)}});
 }
 
 struct Options {
@@ -194,10 +185,10 @@ int main(int argc, char** argv) {
     own::LinkageSwingUp task;
     rrl::cli::apply_sets(task.plant, o.set);
     task.validate();
-    const double error = own::jacobian_error(task.plant);
-    rrl::cli::print_result(rrl::cli::formatted(
-        "Jacobians through Jets against central differences: largest difference %.2e\n\n", error));
-    if (!(error < 1e-6)) return 4;
+    const rrl::plant::JacobianCheck check = own::check_plant(task.plant);
+    rrl::cli::print_result("Jacobians through Jets against central differences: " +
+                           check.summary() + "\n\n");
+    if (!check.passed()) return 4;
     const double robust =
         own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientRobust, o.gamma, o);
     const double standard = own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientStandard,

@@ -1,13 +1,15 @@
 // A plant rrl does not ship, defined outside the library: a forced, damped Duffing oscillator
 //   ẍ = -δ ẋ - α x - β x³ + b u + w.
-// Its Jacobians come from the installed library's adapter and are checked here against central
-// differences; exit code 0 only if they agree.
+// Its Jacobians come from the installed library's adapter and are checked here with the library's
+// check against central differences and against the closed forms; exit code 0 only if they agree.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "rrl/plant/jacobian.h"
+#include "rrl/plant/jacobian_check.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/plant/plant.h"
 
@@ -38,20 +40,12 @@ int main() {
   const Eigen::Vector2d x(0.7, -0.3);
   const Eigen::Matrix<double, 1, 1> u(0.4), w(0.1);
   const auto jac = rrl::plant::plant_jacobians(plant, x, u, w);
-  // ∂ẍ/∂x = -α - 3βx², ∂ẍ/∂ẋ = -δ, ∂ẍ/∂u = b, ∂ẍ/∂w = 1
-  const double h = 1e-6;
-  double worst = 0.0;
-  for (int k = 0; k < 2; ++k) {
-    Eigen::Vector2d xp = x, xm = x;
-    xp[k] += h;
-    xm[k] -= h;
-    const Eigen::Vector2d fd =
-        (rrl::plant::flow(plant, xp, u, w) - rrl::plant::flow(plant, xm, u, w)) / (2 * h);
-    worst = std::max(worst, (fd - jac.dfdx.col(k)).cwiseAbs().maxCoeff());
-  }
-  worst = std::max(worst, std::abs(jac.dfdu(1, 0) - plant.b));
+  // The library's check against central differences, and the closed forms
+  // ∂ẍ/∂x = -α - 3βx², ∂ẍ/∂u = b, ∂ẍ/∂w = 1.
+  const rrl::plant::JacobianCheck check = rrl::plant::check_jacobians<Duffing>(plant, {{x, u, w}});
+  double worst = std::abs(jac.dfdu(1, 0) - plant.b);
   worst = std::max(worst, std::abs(jac.dfdw(1, 0) - 1.0));
   worst = std::max(worst, std::abs(jac.dfdx(1, 0) - (-plant.alpha - 3 * plant.beta * x[0] * x[0])));
-  std::printf("duffing: largest Jacobian error against finite differences %.3g\n", worst);
-  return worst < 1e-7 ? 0 : 1;
+  std::printf("duffing: %s; closed forms within %.3g\n", check.summary().c_str(), worst);
+  return check.passed() && worst < 1e-12 ? 0 : 1;
 }
