@@ -182,7 +182,9 @@ int evaluate(const json& file, const EvaluateOptions& o) {
 }
 
 void add_options(CLI::App& app, EvaluateOptions& o) {
-  app.add_option("--controller", o.controller, "controller file (controller-<k>.json)")
+  app.add_option("--controller", o.controller,
+                 "controller file (controller-<k>.json) of a task this program knows: " +
+                     rrl::programs::ControllerRecipes::names())
       ->required()
       ->check(rrl::cli::non_empty());
   rrl::cli::add_set_flag(app, o.set);

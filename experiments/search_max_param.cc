@@ -82,7 +82,8 @@ int max_param(const json& file, const MaxParamOptions& o) {
 }
 
 void add_flags(CLI::App& c, MaxParamOptions& o) {
-  c.add_option("--controller", o.controller, "controller file")
+  c.add_option("--controller", o.controller,
+               "controller file of a task this program knows: " + ControllerRecipes::names())
       ->required()
       ->check(cli::non_empty());
   c.add_option("--param", o.param, "plant parameter to search")->required();

@@ -249,8 +249,8 @@ weight_null.json weight_null\.json.*weight
 weight_nan_literal.json weight_nan_literal\.json
 weight_overflow.json weight_overflow\.json
 task_cart_pole.json task_cart_pole\.json.*cart_pole
-task_linear.json task_linear\.json.*linear_balance
-task_unknown.json task_unknown\.json.*no_such_task
+task_linear.json task_linear\.json: unknown task 'linear_balance' \(known: pendulum_swing_up, cart_pole_swing_up\)
+task_unknown.json task_unknown\.json: unknown task 'no_such_task' \(known: pendulum_swing_up, cart_pole_swing_up\)
 weights_one_short.json weights_one_short\.json.*weight
 weight_rows_one_short.json weight_rows_one_short\.json
 no_critic.json no_critic\.json.*critic

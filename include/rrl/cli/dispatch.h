@@ -3,10 +3,12 @@
 /// The one place a program goes from a problem's name (a controller file's "task") to the
 /// recipe that learns it, and so to its types: RecipeList<A, B>::dispatch(name, where, f) calls
 /// f(Tag<A>{}) when `name` is A::Problem::kName, f(Tag<B>{}) when it is B's, and throws
-/// std::invalid_argument("WHERE: unknown task NAME") otherwise.
+/// std::invalid_argument("WHERE: unknown task 'NAME' (known: A's, B's)") otherwise.
 
 #include <stdexcept>
 #include <string>
+
+#include "rrl/io/text.h"
 
 namespace rrl::cli {
 
@@ -23,8 +25,16 @@ struct RecipeList {
     int code = 0;
     const bool known =
         ((name == Recipes::Problem::kName && ((code = f(Tag<Recipes>{})), true)) || ...);
-    if (!known) throw std::invalid_argument(where + ": unknown task " + name);
+    if (!known)
+      throw std::invalid_argument(where + ": unknown task " + io::quoted(name) + " (known: " +
+                                  names() + ")");
     return code;
+  }
+  /// The tasks this list knows, "pendulum_swing_up, cart_pole_swing_up".
+  static std::string names() {
+    std::string out;
+    ((out += (out.empty() ? "" : ", ") + std::string(Recipes::Problem::kName)), ...);
+    return out;
   }
 };
 
