@@ -3,6 +3,7 @@ add_library(rrl STATIC
   io/files.cc
   io/memory.cc
   io/output.cc
+  io/provenance.cc
   search/boundary.cc
   version.cc
 )

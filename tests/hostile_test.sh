@@ -659,11 +659,13 @@ class_folders() {
   complete "$d"
   finish
 
-  # 1 block of 1024 bytes: the result files fail (.rrl-run.json is smaller). D exists before the
-  # run, so the run must not remove it and its record must stay, saying "failed" (a folder the
-  # run created itself would be removed when it fails before writing any result).
-  local xfsz="trap '' XFSZ; ulimit -f 1"
-  begin "linear_hinf with writes failing (ulimit -f 1): exit 1, no result files, state \"failed\""
+  # 3 blocks of 1024 bytes: the record .rrl-run.json (about 1.2 KB with its provenance and
+  # settings) fits, the result files do not all fit (summary.json, controller files), and a
+  # run whose write fails removes the ones it wrote. D exists before the run, so the run must
+  # not remove it and its record must stay, saying "failed" (a folder the run created itself
+  # would be removed when it fails before writing any result).
+  local xfsz="trap '' XFSZ; ulimit -f 3"
+  begin "linear_hinf with writes failing (ulimit -f 3): exit 1, no result files, state \"failed\""
   d=$c_dir/D
   mkdir "$d"
   run -p "$xfsz" linear_hinf --trials 5 --out "$d"
@@ -678,7 +680,7 @@ class_folders() {
   if [ -f "$d/.rrl-run.json" ]; then jcheck "$d/.rrl-run.json" 'j["state"] == "failed"'; else problem "no .rrl-run.json"; fi
   finish
 
-  begin "pendulum_swingup with writes failing (ulimit -f 1): exit 1, no result files, state \"failed\""
+  begin "pendulum_swingup with writes failing (ulimit -f 3): exit 1, no result files, state \"failed\""
   d=$c_dir/D
   mkdir "$d"
   run -p "$xfsz" pendulum_swingup --scheme vg-robust --controllers 2 --trials 2 --threads 1 --quiet --out "$d"

@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "rrl/io/files.h"
+#include "rrl/io/provenance.h"
 
 namespace rrl::io {
 
@@ -78,7 +78,8 @@ void check_folder_writable(const std::string& dir, const std::string& flag) {
 #endif
   const std::string probe = dir + "/.rrl-probe." + std::to_string(::getpid());
   const int named = ::open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0600);
-  if (named < 0) refuse(flag, dir, std::string("cannot create a file there: ") + std::strerror(errno));
+  if (named < 0)
+    refuse(flag, dir, std::string("cannot create a file there: ") + std::strerror(errno));
   ::close(named);
   ::unlink(probe.c_str());
 }
@@ -168,10 +169,10 @@ void RunFolder::replace_earlier_run() {
       old.push_back(name);
   if (!has_record && old.empty()) return;
   if (!options_.replace) {
-    const std::string by = earlier.is_object() && earlier.contains("program") &&
-                                   earlier["program"].is_string()
-                               ? " of " + earlier["program"].get<std::string>()
-                               : "";
+    const std::string by =
+        earlier.is_object() && earlier.contains("program") && earlier["program"].is_string()
+            ? " of " + earlier["program"].get<std::string>()
+            : "";
     refuse(flag, path_,
            "holds an earlier run" + by + " (" + std::to_string(old.size()) +
                " files); give --replace to replace it, or choose another folder");
@@ -223,10 +224,12 @@ void RunFolder::finish(const std::string& state) {
 }
 
 void RunFolder::record(const std::string& state) const {
-  const nlohmann::json j = {{"format", "rrl-run"},          {"version", 1},
-                            {"program", options_.program},  {"arguments", options_.arguments},
-                            {"outputs", options_.outputs},  {"state", state},
-                            {"files", written_}};
+  nlohmann::json j = {
+      {"format", "rrl-run"},         {"version", 1},
+      {"program", options_.program}, {"arguments", options_.arguments},
+      {"outputs", options_.outputs}, {"state", state},
+      {"files", written_},           {"provenance", provenance(options_.arguments)}};
+  if (!options_.settings.is_null()) j["settings"] = options_.settings;
   write_file_atomically(path_ + "/" + kRecordName, j.dump(1) + "\n");
 }
 

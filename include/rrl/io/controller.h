@@ -1,9 +1,14 @@
 #pragma once
 /// \file
 /// Controller files: everything needed to run a learned controller again (task and plant with
-/// their parameters, costs, scheme and settings, every network's grid and weights), as JSON.
+/// their parameters, costs, scheme and settings, every network's grid and weights), as JSON
+/// (docs/FORMATS.md#controller-files, schemas/controller.schema.json).
 /// The reader checks every field and rejects a file for another task, or a truncated or corrupt
 /// one, with a one-line std::invalid_argument.
+///
+/// Version 1 has an optional "provenance" (io/provenance.h): what made the file, which the
+/// reader ignores, so files written before it existed load as before and readers that predate
+/// it load the new files. A change that a reader must understand gets version 2.
 
 #include <algorithm>
 #include <cstdio>
@@ -21,8 +26,11 @@ namespace rrl::io {
 
 inline constexpr const char* kControllerFormat = "rrl-controller";
 inline constexpr int kControllerVersion = 1;
+/// The controller file of `learner`, learned from `seed`; with `provenance` (io::provenance of
+/// the command line) unless it is null.
 template <class Task>
-json controller_to_json(const learn::NGnetLearner<Task>& learner, std::uint64_t seed) {
+json controller_to_json(const learn::NGnetLearner<Task>& learner, std::uint64_t seed,
+                        const json& provenance = nullptr) {
   const Task& task = learner.task();
   json j;
   j["format"] = kControllerFormat;
@@ -41,6 +49,7 @@ json controller_to_json(const learn::NGnetLearner<Task>& learner, std::uint64_t 
   j["actor"] = learner.actor() ? to_json(*learner.actor()) : json(nullptr);
   j["disturber"] = learner.disturber() ? to_json(*learner.disturber()) : json(nullptr);
   j["model"] = learner.model() ? to_json(*learner.model()) : json(nullptr);
+  if (!provenance.is_null()) j["provenance"] = provenance;
   return j;
 }
 

@@ -9,6 +9,7 @@
 ///     `.rrl-run.json`; a run that fails removes what it wrote.
 /// Every refusal is std::invalid_argument with one line naming the path (bad input, exit 2).
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,17 +26,20 @@ void check_result_file(const std::string& path, const std::vector<std::string>& 
 /// and removing it.
 void check_folder_writable(const std::string& dir, const std::string& flag);
 
-/// A run's output folder. The record `.rrl-run.json` names the program, its command line, the
-/// names it writes (`outputs`, `*` a wildcard: "controller-*.json"), the state (running,
-/// complete, interrupted, failed) and the files written.
+/// A run's output folder. The record `.rrl-run.json` (docs/FORMATS.md#run-record) names the
+/// program, its command line, the names it writes (`outputs`, `*` a wildcard:
+/// "controller-*.json"), the state (running, complete, interrupted, failed), the files written,
+/// the provenance (io/provenance.h) and, for a run that learns, its settings: the record of
+/// every file in the folder, the CSV files' included.
 class RunFolder {
  public:
   struct Options {
-    std::string flag = "--out";            ///< the flag that named the folder, for messages
-    std::string program;                   ///< recorded
-    std::vector<std::string> arguments;    ///< the command line, recorded
-    std::vector<std::string> outputs;      ///< the names this program may write
-    bool replace = false;                  ///< --replace: an earlier run's files are removed
+    std::string flag = "--out";          ///< the flag that named the folder, for messages
+    std::string program;                 ///< recorded
+    std::vector<std::string> arguments;  ///< the command line, recorded
+    std::vector<std::string> outputs;    ///< the names this program may write
+    bool replace = false;                ///< --replace: an earlier run's files are removed
+    nlohmann::json settings;             ///< the run's effective settings; recorded unless null
   };
   static constexpr const char* kRecordName = ".rrl-run.json";
 
@@ -55,9 +59,9 @@ class RunFolder {
   void finish(const std::string& state);
 
  private:
-  void open_or_create();          // the folder exists as one, or is created (created_)
-  void lock();                    // the folder's lock, or the refusal of a concurrent run
-  void replace_earlier_run();     // an earlier run's files removed, with --replace only
+  void open_or_create();       // the folder exists as one, or is created (created_)
+  void lock();                 // the folder's lock, or the refusal of a concurrent run
+  void replace_earlier_run();  // an earlier run's files removed, with --replace only
   void record(const std::string& state) const;
   void remove_created_folders();
   std::string path_;
