@@ -1,6 +1,8 @@
 // evaluate: runs a saved controller greedily (no exploration noise, no disturber, no learning)
 // on its plant with parameters changed by --set, from rest at --theta0, and prints one JSON
-// object: t_up, success (t_up > the task's success time), and what was run.
+// object: t_up, success (t_up > the task's success time), and what was run, with the
+// controller's settings and the provenance (docs/FORMATS.md#evaluate-result); it is also the
+// record of the --trace CSV, which it names.
 // With --tests N it runs N trials instead, from the task's random initial states (those of
 // learning: θ(0) ~ U(-π, π), the rest zero) drawn with --seed, and reports the success rate
 // (Fig. 8), how many trials ended by the task's failure condition, and every trial's θ(0) and
@@ -24,6 +26,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "recipes.h"
 #include "rrl/cli/assignments.h"
@@ -32,6 +35,8 @@
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
+#include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
 
 namespace {
@@ -49,7 +54,12 @@ struct EvaluateOptions {
   bool stop_at_success = false;
   bool linearize = false;
   std::uint64_t seed = 1;
+  std::vector<std::string> arguments;  // the command line, recorded in the result
 };
+
+// The result's format (docs/FORMATS.md#evaluate-result).
+constexpr const char* kResultFormat = "rrl-evaluation";
+constexpr int kResultVersion = 1;
 
 // V, ∂V/∂x, u*(x), the closed-loop Jacobian (rows) and its eigenvalues at x, by real part.
 template <class Learner, class State>
@@ -173,11 +183,16 @@ int evaluate(const json& file, const EvaluateOptions& o) {
     rrl::learn::check_trial_steps(o.duration, learner.settings().dt, "--duration");
     learner.task().trial_duration = o.duration;
   }
-  const json out = {{"controller", o.controller},
-                    {"task", Task::kName},
-                    {"scheme", rrl::learn::scheme_name(learner.settings().scheme)},
-                    {"parameters", rrl::io::parameters_to_json(learner.environment())},
-                    {"duration", learner.task().trial_duration}};
+  json out = {{"format", kResultFormat},
+              {"version", kResultVersion},
+              {"provenance", rrl::io::provenance(o.arguments)},
+              {"controller", o.controller},
+              {"task", Task::kName},
+              {"scheme", rrl::learn::scheme_name(learner.settings().scheme)},
+              {"settings", rrl::io::to_json(learner.settings())},
+              {"parameters", rrl::io::parameters_to_json(learner.environment())},
+              {"duration", learner.task().trial_duration}};
+  if (!o.trace.empty()) out["trace"] = o.trace;  // the CSV's record is this result
   return o.tests > 0 ? evaluate_tests(learner, o, out) : evaluate_trial(learner, o, out);
 }
 
@@ -214,7 +229,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Run a saved controller greedily and report t_up", "evaluate"};
   EvaluateOptions o;
   add_options(app, o);
-  return rrl::cli::run(app, argc, argv, [&] {
+  o.arguments = rrl::cli::arguments(argc, argv);
+  return rrl::cli::run(app, o.arguments, [&] {
     if (!o.trace.empty()) rrl::io::check_result_file(o.trace, {o.controller}, "--trace");
     return rrl::programs::with_controller_file(o.controller, [&](auto recipe, const json& file) {
       return evaluate<typename decltype(recipe)::type>(file, o);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "rrl/cli/program.h"
 #include "rrl/cli/stop.h"
@@ -19,6 +20,7 @@
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/recipes/linear_case.h"
 
@@ -28,6 +30,10 @@ using nlohmann::json;
 using rrl::recipes::LinearLearner;
 
 using rrl::io::matrix_json;
+
+// summary.json's format (docs/FORMATS.md#linear_hinf-summaryjson).
+constexpr const char* kSummaryFormat = "rrl-linear-summary";
+constexpr int kSummaryVersion = 1;
 
 // What one learner holds after a trial, in the convention V = -x'Px (+ c), u = K_u x, w = K_w x.
 struct Snapshot {
@@ -187,18 +193,19 @@ json relative_errors(const Snapshot& s, const rrl::hinf::GameSolution& exact) {
           {"K_w", max_relative_error(s.K_w, exact.K_w)}};
 }
 
-// Both learners' settings but the scheme, learned with and as printed; critic_offset is the
-// linear critic's own choice.
-void add_settings(json* summary, const rrl::learn::LearnerSettings& settings, bool critic_offset) {
-  json& learned = (*summary)["settings"] = rrl::io::to_json(settings);
-  learned["critic_offset"] = critic_offset;
-  learned.erase("scheme");
-  const rrl::recipes::PrintedSettings printed =
+// The settings `j` of both learners without the scheme (each has its own) and with
+// critic_offset, the linear critic's own choice.
+json linear_settings(json j, bool critic_offset) {
+  j["critic_offset"] = critic_offset;
+  j.erase("scheme");
+  return j;
+}
+
+// The settings as the paper prints them for 4.1; (4.2) has no offset: V = -x'Px.
+json printed_linear_settings() {
+  const rrl::recipes::PrintedSettings paper =
       rrl::recipes::linear_case_printed_settings(rrl::learn::Scheme::kActorDisturberCritic);
-  json& paper = (*summary)["printed_settings"] =
-      rrl::io::printed_to_json(printed.values, printed.not_printed);
-  paper["critic_offset"] = false;  // (4.2): V = -x'Px
-  paper.erase("scheme");
+  return linear_settings(rrl::io::printed_to_json(paper.values, paper.not_printed), false);
 }
 
 // Stopped by a signal: keeps the learner that finished, and says so.
@@ -225,11 +232,13 @@ int run(const Options& o, const std::vector<std::string>& arguments) {
   const double gamma_star = rrl::hinf::critical_gamma(game, 0.0, game.gamma, 1e-9);
   LinearLearner adc = rrl::recipes::make_linear_adc(task, options, o.seed);
   LinearLearner vg = rrl::recipes::make_linear_value_gradient(task, options, o.seed);
+  const json learned_settings = linear_settings(rrl::io::to_json(settings), options.critic_offset);
   rrl::io::RunFolder folder(o.out, {"--out",
                                     "linear_hinf",
                                     arguments,
                                     {"adc.csv", "value_gradient.csv", "summary.json"},
-                                    o.replace});
+                                    o.replace,
+                                    learned_settings});
   rrl::cli::install_stop_handlers();
   Snapshot adc_avg, adc_final, vg_avg, vg_final;
   const std::string adc_csv = learn(adc, task, o.trials, false, &adc_avg, &adc_final);
@@ -249,7 +258,11 @@ int run(const Options& o, const std::vector<std::string>& arguments) {
                   {"averaged_over_last_trials", std::max(1, o.trials / 4)}};
   summary["relative_errors"]["value_gradient"]["B1_hat"] =
       (vg_avg.B1_hat - b1).cwiseAbs().maxCoeff() / b1.cwiseAbs().maxCoeff();
-  add_settings(&summary, settings, options.critic_offset);
+  summary["settings"] = learned_settings;
+  summary["printed_settings"] = printed_linear_settings();
+  summary["format"] = kSummaryFormat;
+  summary["version"] = kSummaryVersion;
+  summary["provenance"] = rrl::io::provenance(arguments);
   folder.write("adc.csv", adc_csv);
   folder.write("value_gradient.csv", vg_csv);
   folder.write("summary.json", summary.dump(2) + "\n");

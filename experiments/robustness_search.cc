@@ -11,7 +11,8 @@
 // BUDGET (the sweep of min-gamma --method sweep takes no BUDGET and no --gamma-hi).
 //
 // `robustness_search --search NAME ...`, the old form, runs as `robustness_search NAME ...`.
-// Each prints one JSON object on stdout.
+// Each prints one JSON object on stdout (docs/FORMATS.md#search-results), with the command line
+// as given in its provenance.
 
 #include "rrl/cli/program.h"
 #include "rrl/cli/subcommand_alias.h"
@@ -26,11 +27,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);
-  const auto args =
-      rrl::cli::option_as_subcommand(rrl::cli::arguments(argc, argv), "--search", names);
+  const std::vector<std::string> command_line = rrl::cli::arguments(argc, argv);  // as given
+  const auto args = rrl::cli::option_as_subcommand(command_line, "--search", names);
   return rrl::cli::run(app, args, [&] {
     for (const auto& s : searches)
-      if (s.command->parsed()) return s.run();
+      if (s.command->parsed()) return s.run(command_line);
     return rrl::cli::kBadInput;  // unreachable: a subcommand is required
   });
 }

@@ -10,6 +10,7 @@
 #include "rrl/cli/validators.h"
 #include "rrl/io/files.h"
 #include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
 
 namespace rrl::programs {
 
@@ -24,6 +25,12 @@ void add_boundary_flags(CLI::App& command, BoundaryFlags& flags) {
       .add_option("--global-evaluations", flags.global_evaluations, "budget of the DIRECT-L phase")
       ->check(cli::whole_in(1, cli::kMaxEvaluations))
       ->capture_default_str();
+}
+
+void add_budget(nlohmann::json& out, const BoundaryFlags& flags) {
+  out["xtol"] = flags.xtol;
+  out["max_evaluations"] = flags.max_evaluations;
+  out["global_evaluations"] = flags.global_evaluations;
 }
 
 search::BoundarySearchOptions boundary_options(const BoundaryFlags& flags) {
@@ -60,7 +67,10 @@ nlohmann::json result_json(const search::BoundarySearchResult& r) {
           {"interrupted", r.interrupted}};
 }
 
-int finish_search(const std::string& result, const nlohmann::json& out, const std::string& text) {
+int finish_search(const std::string& result, nlohmann::json out, int indent,
+                  const std::vector<std::string>& command_line) {
+  out["provenance"] = io::provenance(command_line);
+  const std::string text = out.dump(indent) + "\n";
   if (!result.empty()) io::write_file_atomically(result, text);
   cli::print_result(text);
   if (out.value("interrupted", false)) {

@@ -23,6 +23,8 @@ struct BoundaryFlags {
   int global_evaluations = 20;
 };
 void add_boundary_flags(CLI::App& command, BoundaryFlags& flags);
+/// Records the budget in a result: xtol, max_evaluations, global_evaluations.
+void add_budget(nlohmann::json& out, const BoundaryFlags& flags);
 /// The boundary search options of `flags` (no range), stopped by the stop flag of cli/stop.h.
 search::BoundarySearchOptions boundary_options(const BoundaryFlags& flags);
 
@@ -43,19 +45,27 @@ void check_result(const std::string& result);
 /// found, value, evaluations, tried and interrupted of a boundary search.
 nlohmann::json result_json(const search::BoundarySearchResult& r);
 
-/// Writes `text`, the result `out` dumped, to stdout and to `result` when given; exit 130 and
-/// a line on stderr when `out` says "interrupted".
-int finish_search(const std::string& result, const nlohmann::json& out, const std::string& text);
+/// Version 1 of the search results' formats (docs/FORMATS.md#search-results): each result
+/// opens with {"format": "rrl-<search>", "version": 1}.
+inline constexpr int kSearchResultVersion = 1;
+
+/// Adds the provenance of `command_line` to `out` and writes it, dumped with `indent` (-1: on
+/// one line), to stdout and to `result` when given; exit 130 and a line on stderr when `out`
+/// says "interrupted".
+int finish_search(const std::string& result, nlohmann::json out, int indent,
+                  const std::vector<std::string>& command_line);
 
 /// The subcommand `name` of `app` with the flags add_flags(command, options) adds, running
-/// run(command, options) once the command line chose it.
+/// run(command, options, command_line) once the command line chose it.
 template <class Options, class AddFlags, class Run>
 Search make_search(CLI::App& app, const std::string& name, const std::string& description,
                    AddFlags add_flags, Run run) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(name, description);
   add_flags(*command, *options);
-  return {command, [=] { return run(*command, *options); }};
+  return {command, [=](const std::vector<std::string>& command_line) {
+            return run(*command, *options, command_line);
+          }};
 }
 
 }  // namespace rrl::programs

@@ -12,6 +12,7 @@
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
+#include "rrl/io/settings.h"
 #include "rrl/search/robustness.h"
 #include "search_common.h"
 #include "searches.h"
@@ -52,24 +53,30 @@ search::BoundarySearchOptions search_range(Learner& controller, const MaxParamOp
 }
 
 template <class Recipe>
-int max_param(const json& file, const MaxParamOptions& o) {
+int max_param(const json& file, const MaxParamOptions& o,
+              const std::vector<std::string>& command_line) {
   auto controller = io::controller_from_json<typename Recipe::Problem>(file, o.controller);
   cli::apply_sets(controller.environment(), o.set);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
   const search::BoundarySearchOptions s = search_range(controller, o);
   cli::install_stop_handlers();
   const auto r = search::max_parameter(controller, o.param, theta0, s);
-  json out = {{"param", o.param},
+  json out = {{"format", "rrl-max-param"},
+              {"version", kSearchResultVersion},
+              {"controller", o.controller},
+              {"task", Recipe::Problem::kName},
+              {"settings", io::to_json(controller.settings())},
+              {"param", o.param},
               {"value", r.found ? json(r.value) : json(nullptr)},
               {"found", r.found},
               {"evaluations", r.evaluations},
               {"method", "nlopt-direct-l"},
               {"lower", s.lower},
               {"upper", s.upper},
-              {"xtol", s.xtol},
               {"theta0", theta0},
               {"parameters", io::parameters_to_json(controller.environment())},
               {"interrupted", r.interrupted}};
+  add_budget(out, o.boundary);
   if (o.grid_step > 0 && !r.interrupted) {
     const auto g = search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper,
                                               o.grid_step, s.stop);
@@ -78,7 +85,7 @@ int max_param(const json& file, const MaxParamOptions& o) {
                    {"evaluations", g.evaluations}};
     out["interrupted"] = g.interrupted;
   }
-  return finish_search("", out, out.dump() + "\n");
+  return finish_search("", out, -1, command_line);
 }
 
 void add_flags(CLI::App& c, MaxParamOptions& o) {
@@ -104,9 +111,10 @@ void add_flags(CLI::App& c, MaxParamOptions& o) {
 Search add_max_param(CLI::App& app) {
   return make_search<MaxParamOptions>(
       app, "max-param", "the largest value of a plant parameter a saved controller copes with",
-      add_flags, [](const CLI::App&, const MaxParamOptions& o) {
+      add_flags,
+      [](const CLI::App&, const MaxParamOptions& o, const std::vector<std::string>& command_line) {
         return with_controller_file(o.controller, [&](auto recipe, const json& file) {
-          return max_param<typename decltype(recipe)::type>(file, o);
+          return max_param<typename decltype(recipe)::type>(file, o, command_line);
         });
       });
 }

@@ -75,7 +75,7 @@ json nlopt_json(const problem::PendulumSwingUp& task, const search::AcquisitionT
   json j = result_json(r);
   j["learner_runs"] = *runs;
   j["bounds"] = {o.gamma_lo, o.gamma_hi};
-  j["xtol"] = o.boundary.xtol;
+  add_budget(j, o.boundary);
   return j;
 }
 
@@ -94,7 +94,7 @@ json sweep_json(const problem::PendulumSwingUp& task, const search::AcquisitionT
   return j;
 }
 
-int min_gamma(const MinGammaOptions& o) {
+int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_line) {
   if (o.required < 1 || o.required > o.learn.controllers)
     throw std::invalid_argument("--required must be between 1 and --controllers");
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
@@ -111,10 +111,18 @@ int min_gamma(const MinGammaOptions& o) {
         static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
   };
   a.on_trial = [&] { progress->tick(); };
-  json out = {{"search", "min-gamma"},    {"scheme", o.scheme},
-              {"trials", o.learn.trials}, {"controllers", o.learn.controllers},
-              {"required", o.required},   {"seed", o.learn.seed},
-              {"theta0", a.theta0},       {"settings", io::to_json(a.settings)}};
+  json out = {{"format", "rrl-min-gamma"},
+              {"version", kSearchResultVersion},
+              {"search", "min-gamma"},
+              {"scheme", o.scheme},
+              {"method", o.method},
+              {"trials", o.learn.trials},
+              {"controllers", o.learn.controllers},
+              {"required", o.required},
+              {"seed", o.learn.seed},
+              {"theta0", a.theta0},
+              {"parameters", io::parameters_to_json(task.plant)},
+              {"settings", io::to_json(a.settings)}};
   cli::install_stop_handlers();
   bool interrupted = false;  // a search stopped before its end
   if (o.method == "nlopt" || o.method == "both") {
@@ -126,7 +134,7 @@ int min_gamma(const MinGammaOptions& o) {
     interrupted = out["sweep"]["interrupted"].get<bool>();
   }
   out["interrupted"] = interrupted;
-  return finish_search(o.result, out, out.dump(1) + "\n");
+  return finish_search(o.result, out, 1, command_line);
 }
 
 void add_flags(CLI::App& c, MinGammaOptions& o) {
@@ -154,10 +162,12 @@ void add_flags(CLI::App& c, MinGammaOptions& o) {
 Search add_min_gamma(CLI::App& app) {
   return make_search<MinGammaOptions>(
       app, "min-gamma", "the smallest γ with which a robust scheme still learns the swing-up",
-      add_flags, [](const CLI::App& command, const MinGammaOptions& o) {
+      add_flags,
+      [](const CLI::App& command, const MinGammaOptions& o,
+         const std::vector<std::string>& command_line) {
         refuse_for_sweep(command, o);
         check_result(o.result);
-        return min_gamma(o);
+        return min_gamma(o, command_line);
       });
 }
 

@@ -106,7 +106,7 @@ std::optional<json> table1_row(const Table1Options& o, double gamma,
               {"controllers", per}};
 }
 
-int table1(const Table1Options& o) {
+int table1(const Table1Options& o, const std::vector<std::string>& command_line) {
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
   const std::vector<learn::LearnerSettings> settings = row_settings(o);
   cli::Progress progress("table1: learning", 4L * o.learn.trials * o.learn.controllers,
@@ -118,17 +118,19 @@ int table1(const Table1Options& o) {
     if (!r) break;  // this row is not complete: left out
     rows.push_back(*r);
   }
-  json out = {{"search", "table1"},
+  json out = {{"format", "rrl-table1"},
+              {"version", kSearchResultVersion},
+              {"search", "table1"},
               {"trials", o.learn.trials},
               {"controllers", o.learn.controllers},
               {"seed", o.learn.seed},
               {"theta0", problem::PendulumSwingUp().test_angle},
               {"mu", 0.01},
-              {"xtol", o.boundary.xtol},
               {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},
               {"rows", rows}};
+  add_budget(out, o.boundary);
   if (cli::stop_requested().load()) out["interrupted"] = true;  // only then: as before
-  return finish_search(o.result, out, out.dump(1) + "\n");
+  return finish_search(o.result, out, 1, command_line);
 }
 
 }  // namespace
@@ -137,9 +139,9 @@ Search add_table1(CLI::App& app) {
   return make_search<Table1Options>(
       app, "table1", "Table 1: the heaviest pendulum swung up for γ = 0.25, 0.5, 1.0 and ∞",
       [](CLI::App& c, Table1Options& o) { add_learning_search_flags(c, o, "controller"); },
-      [](const CLI::App&, const Table1Options& o) {
+      [](const CLI::App&, const Table1Options& o, const std::vector<std::string>& command_line) {
         check_result(o.result);
-        return table1(o);
+        return table1(o, command_line);
       });
 }
 

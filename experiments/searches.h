@@ -4,12 +4,15 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace rrl::programs {
 
 struct Search {
-  CLI::App* command;         ///< the subcommand, parsed() when chosen
-  std::function<int()> run;  ///< the search with the parsed flags; the exit code
+  CLI::App* command;  ///< the subcommand, parsed() when chosen
+  /// The search with the parsed flags, given the command line to record; the exit code.
+  std::function<int(const std::vector<std::string>& command_line)> run;
 };
 
 /// max-param: the largest plant parameter a saved controller copes with (search_max_param.cc).

@@ -14,6 +14,7 @@
 #include "rrl/io/controller.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
 #include "swing_up_options.h"
@@ -36,13 +37,20 @@ void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
           std::to_string(o.learn.trials));
 }
 
-/// summary.json's keys about what was asked: program, task, scheme, γ or w^max, the input
-/// gain, the run's size, the plant, the settings learned with and those printed.
+/// summary.json's format (docs/FORMATS.md#swing-up-summaryjson).
+inline constexpr const char* kSwingUpSummaryFormat = "rrl-swing-up-summary";
+inline constexpr int kSwingUpSummaryVersion = 1;
+
+/// summary.json's keys about what was asked: format, provenance, program, task, scheme, γ or
+/// w^max, the input gain, the run's size, the plant, the settings learned with and those printed.
 template <class Recipe, class Task>
 nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o,
                                 learn::Scheme scheme, const Task& task,
                                 const learn::LearnerSettings& settings) {
-  nlohmann::json summary = {{"program", program},
+  nlohmann::json summary = {{"format", kSwingUpSummaryFormat},
+                            {"version", kSwingUpSummaryVersion},
+                            {"provenance", io::provenance(o.arguments)},
+                            {"program", program},
                             {"task", Task::kName},
                             {"scheme", o.scheme},
                             {"gamma", nullptr},
@@ -65,17 +73,18 @@ nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions
   return summary;
 }
 
-/// Writes the run into `folder`, each file atomically: the finished controllers, their
-/// learning curves, `extra(kept, folder)` (only for a run not interrupted) and the summary.
-/// Nothing when nothing finished and the run was interrupted.
+/// Writes the run into `folder`, each file atomically: the finished controllers (with the
+/// summary's provenance), their learning curves, `extra(kept, folder)` (only for a run not
+/// interrupted) and the summary. Nothing when nothing finished and the run was interrupted.
 template <class Task, class Extra>
 void write_swing_up(io::RunFolder& folder, std::vector<learn::LearnedController<Task>>& controllers,
                     const cli::RunReport& report, nlohmann::json summary, int trials,
                     const Extra& extra) {
-  for (int k : report.finished())
-    folder.write(
-        "controller-" + std::to_string(k) + ".json",
-        io::controller_to_json(*controllers[k].learner, controllers[k].seed).dump() + "\n");
+  for (int k : report.finished()) {
+    const nlohmann::json file =
+        io::controller_to_json(*controllers[k].learner, controllers[k].seed, summary["provenance"]);
+    folder.write("controller-" + std::to_string(k) + ".json", file.dump() + "\n");
+  }
   if (!report.finished().empty()) {
     folder.write("learning_curves.csv", report.learning_curves_csv(trials));
     if (!report.interrupted()) {
@@ -104,7 +113,8 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
                         program,
                         o.arguments,
                         {"controller-*.json", "learning_curves.csv", "summary.json", "surface.csv"},
-                        o.replace});
+                        o.replace,
+                        io::to_json(settings)});
   cli::Progress progress(program + " " + o.scheme,
                          static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
   cli::install_stop_handlers();
