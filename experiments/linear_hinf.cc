@@ -9,10 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "rrl/cli/format.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
@@ -72,15 +72,14 @@ Snapshot snapshot(const LinearLearner& learner, const rrl::problem::LinearBalanc
 }
 
 std::string csv_row(int trial, const Snapshot& s, bool model) {
-  std::ostringstream r;
-  r.precision(10);
-  r << trial << ',' << s.P(0, 0) << ',' << s.P(0, 1) << ',' << s.P(1, 1) << ',' << s.offset << ','
-    << s.K_u[0] << ',' << s.K_u[1] << ',' << s.K_w[0] << ',' << s.K_w[1];
+  std::vector<double> values = {s.P(0, 0), s.P(0, 1), s.P(1, 1), s.offset,
+                                s.K_u[0],  s.K_u[1],  s.K_w[0],  s.K_w[1]};
   if (model)
-    r << ',' << s.A_hat(0, 0) << ',' << s.A_hat(0, 1) << ',' << s.A_hat(1, 0) << ','
-      << s.A_hat(1, 1) << ',' << s.B1_hat[0] << ',' << s.B1_hat[1];
-  r << '\n';
-  return r.str();
+    values.insert(values.end(), {s.A_hat(0, 0), s.A_hat(0, 1), s.A_hat(1, 0), s.A_hat(1, 1),
+                                 s.B1_hat[0], s.B1_hat[1]});
+  std::string row = std::to_string(trial);
+  for (double v : values) row += "," + rrl::cli::format_double(v);
+  return row + "\n";
 }
 
 // Runs `trials` trials, returns the CSV and the average of the iterates over the last quarter of

@@ -4,16 +4,16 @@
 
 #include <cstdarg>
 #include <cstdio>
-#include <sstream>
 #include <vector>
 
 namespace rrl::cli {
 
 std::string format_double(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+  // printf, not std::to_chars: libc++ before 17 has no floating-point to_chars. 17 significant
+  // digits identify every double; "-1.2345678901234567e-300" is the longest text (24 bytes).
+  char text[32];
+  const int size = std::snprintf(text, sizeof text, "%.17g", v);
+  return std::string(text, size > 0 ? size : 0);
 }
 
 std::string formatted(const char* format, ...) {
