@@ -114,3 +114,13 @@ add_test(NAME CodeSize.FunctionsAndFilesWithinTheLimits
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/code_size.py --top 0
                  --max-function 60 --max-file 500 include src experiments examples analysis
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The programs' file formats (docs/FORMATS.md): their JSON outputs validate against schemas/,
+# carry this build's provenance and command line, and their CSV numbers round-trip; broken
+# documents are refused (tests/formats_test.py). Needs python3-jsonschema.
+if(RRL_BUILD_EXPERIMENTS)
+  add_test(NAME Formats.OutputsValidateAndRoundTrip
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/formats_test.py
+                   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/schemas)
+  set_tests_properties(Formats.OutputsValidateAndRoundTrip PROPERTIES TIMEOUT 120)
+endif()
