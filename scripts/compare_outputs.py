@@ -5,13 +5,15 @@
                        [--old-path NAME=PATH]... [--new-path NAME=PATH]...
 
 Prints one line per file of OLD (and per file only in NEW), then the summary
-"N files compared, N identical, N with added keys, N differ". Exit status 0 only if no learned
-file differs and no command failed (FILE: one line per failed command, written by the shell
-script). --old-path/--new-path name folders of each side (checkout, binaries) that may appear in
-outputs; they are replaced by <NAME> before comparing, as OLD and NEW themselves are by <OUT>.
+"N files compared, N identical, N with added keys, N same at OLD's precision, N differ". Exit
+status 0 only if no learned file differs and no command failed (FILE: one line per failed
+command, written by the shell script). --old-path/--new-path name folders of each side
+(checkout, binaries) that may appear in outputs; they are replaced by <NAME> before comparing,
+as OLD and NEW themselves are by <OUT>.
 """
 
 import argparse
+import csv
 import difflib
 import fnmatch
 import json
@@ -28,12 +30,19 @@ SKIPPED_FILES = [
     ".rrl-run.json",  # run record of every program's --out folder: arguments and file list
 ]
 # JSON keys that name the run itself rather than what was learned: ignored wherever they occur
-# (a changed or missing value is not a difference; a new one is not an added key).
+# (a changed or missing value is not a difference; a new one is not an added key). "provenance"
+# (every JSON output's rrl version, commit, compiler, build type and command line) differs
+# between two commits by design.
 RUN_KEYS = {
     "version", "program_version", "commit", "provenance",  # which build made the file
     "command", "commands", "arguments",                     # command lines (contain paths)
     "elapsed", "seconds", "started", "generated",           # wall-clock time
 }
+# CSV files: compared cell by cell. A number OLD wrote with 10 significant digits (the programs
+# before round-trip precision) equals NEW's when NEW's rounds to it ("%.10g"); listed as "same
+# at OLD's precision", not a difference. Any other cell must be identical.
+CSV_FILES = ["*.csv"]
+OLD_DIGITS = 10
 # Output-folder, checkout and binary paths differ between OLD and NEW: every string and text
 # line has them replaced by <OUT>, <SRC>, <BIN> (see --old-path/--new-path) before comparing.
 #
@@ -152,6 +161,45 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths):
         diff.differences.append(f"{where or 'value'}: {show(old)} -> {show(new)}")
 
 
+# --- CSV files -------------------------------------------------------------------------------
+
+def read_rows(path):
+    with open(path, newline="", encoding="utf-8", errors="replace") as f:
+        return list(csv.reader(f))
+
+
+def same_cell(old, new):
+    """(equal, only at OLD's precision): identical text, or NEW's number rounded to OLD's
+    digits is OLD's number."""
+    if old == new:
+        return True, False
+    try:
+        a, b = float(old), float(new)
+    except ValueError:
+        return False, False
+    rounded = float(f"%.{OLD_DIGITS}g" % b)
+    return (rounded == a or (math.isnan(a) and math.isnan(b))), True
+
+
+def compare_csv(old_path, new_path):
+    """(kind, status) of two CSV files; kind same | precision | differs."""
+    a, b = read_rows(old_path), read_rows(new_path)
+    if len(a) != len(b):
+        return "differs", f"DIFFERS: {len(a)} rows, NEW has {len(b)}"
+    rounded = 0
+    for line, (x, y) in enumerate(zip(a, b), 1):
+        if len(x) != len(y):
+            return "differs", f"DIFFERS: line {line}: {len(x)} cells, NEW has {len(y)}"
+        for old, new in zip(x, y):
+            equal, at_precision = same_cell(old, new)
+            if not equal:
+                return "differs", f"DIFFERS: line {line}: {show(old)} -> {show(new)}"
+            rounded += at_precision
+    if rounded:
+        return "precision", f"same at OLD's precision ({rounded} numbers have more digits)"
+    return "same", "same"
+
+
 # --- text reports ----------------------------------------------------------------------------
 
 def normalized_lines(path, paths):
@@ -163,7 +211,7 @@ def normalized_lines(path, paths):
 # --- one file --------------------------------------------------------------------------------
 
 def compare_file(rel, old_root, new_root, old_paths, new_paths):
-    """(kind, status text, extra lines); kind: same | added | differs | image | text."""
+    """(kind, status text, extra lines); kind: same | added | precision | differs | image | text."""
     old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.isfile(new):
         return "differs", "DIFFERS: missing in NEW", []
@@ -192,6 +240,9 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths):
         return "same", "same", []
     if old_bytes == new_bytes:
         return "same", "same", []
+    if matches(name, CSV_FILES):
+        kind, status = compare_csv(old, new)
+        return kind, status, []
     if matches(name, IMAGE_FILES):
         return "image", "differs (image)", []
     if matches(name, TEXT_FILES):
@@ -242,7 +293,7 @@ def main():
                                                                  SKIPPED_FILES)
                 and not os.path.isfile(os.path.join(args.old, f))]
     width = max([len(f) for f in old_files + new_only] + [10])
-    counts = {"same": 0, "added": 0, "differs": 0, "image": 0, "text": 0}
+    counts = {"same": 0, "added": 0, "precision": 0, "differs": 0, "image": 0, "text": 0}
     for rel in old_files:
         kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths)
         if kind == "image" and args.strict_images:
@@ -258,7 +309,8 @@ def main():
     failed = counts["differs"] + (counts["image"] if args.strict_images else 0)
     print()
     print(f"{len(old_files)} files compared, {counts['same']} identical, "
-          f"{counts['added']} with added keys, {failed} differ")
+          f"{counts['added']} with added keys, {counts['precision']} same at OLD's precision, "
+          f"{failed} differ")
     print(f"(not counted: {counts['text']} text reports differ, "
           f"{0 if args.strict_images else counts['image']} images differ; {skipped} run records "
           f"skipped; {len(new_only)} files only in NEW; {len(failures)} commands failed)")
