@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Checks of the experiment programs as a user runs them.
 #   experiment_checks.sh BIN_DIR linear-targets SEED   Fig. 3 targets (issue 3, item 4) with the defaults
-#   experiment_checks.sh BIN_DIR thread-determinism    byte-identical results for any --threads
+#   experiment_checks.sh BIN_DIR thread-determinism    identical results for any --threads (the
+#                                                      provenance's command line aside)
 #   experiment_checks.sh BIN_DIR evaluate-tests        evaluate --tests agrees with single trials
 #   experiment_checks.sh BIN_DIR w-max                 cartpole_swingup --w-max reaches the learner
 set -euo pipefail
 bin=$1 check=$2
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -46,11 +48,13 @@ PY
       "$bin/pendulum_swingup" --scheme vg-robust --controllers 3 --trials 15 --threads $t --out "$work/t$t" --quiet > /dev/null
       "$bin/pendulum_swingup" --scheme adc --controllers 2 --trials 10 --threads $t --out "$work/a$t" --quiet > /dev/null
     done
-    diff -r -x .rrl-run.json "$work/t1" "$work/t2" > /dev/null || { echo "vg-robust results differ between --threads 1 and 2"; exit 1; }
-    diff -r -x .rrl-run.json "$work/a1" "$work/a2" > /dev/null || { echo "adc results differ between --threads 1 and 2"; exit 1; }
+    # Identical but for the provenance, whose command line names the folder and --threads.
+    same() { /usr/bin/python3 "$here/same_outputs.py" "$@"; }
+    same "$work/t1" "$work/t2" > /dev/null || { echo "vg-robust results differ between --threads 1 and 2"; exit 1; }
+    same "$work/a1" "$work/a2" > /dev/null || { echo "adc results differ between --threads 1 and 2"; exit 1; }
     # and a rerun with the same seed is byte-identical too
     "$bin/pendulum_swingup" --scheme vg-robust --controllers 3 --trials 15 --threads 2 --out "$work/again" --quiet > /dev/null
-    diff -r -x .rrl-run.json "$work/t1" "$work/again" > /dev/null || { echo "a rerun with the same seed differs"; exit 1; }
+    same "$work/t1" "$work/again" > /dev/null || { echo "a rerun with the same seed differs"; exit 1; }
     echo "identical for --threads 1 and 2, and on a rerun"
     ;;
   evaluate-tests)

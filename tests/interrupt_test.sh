@@ -157,7 +157,8 @@ PY
     if ! "$bin/$prog" --scheme vg-robust --controllers 1 --trials $trials --seed $((seed + k)) \
          --threads 1 --quiet --out "$work/ref" > /dev/null 2> "$work/ref.err"; then
       fail "the reference run of controller $k failed: $(head -n 1 "$work/ref.err")"
-    elif ! cmp -s "$work/ref/controller-0.json" "$out/controller-$k.json"; then
+    elif ! /usr/bin/python3 "$here/same_outputs.py" "$work/ref/controller-0.json" \
+         "$out/controller-$k.json" > /dev/null; then  # the same but for the provenance
       fail "SIG$signal: controller-$k.json differs from the same controller learned without interruption"
     fi
   done
