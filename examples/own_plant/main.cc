@@ -4,7 +4,9 @@
 // pendulum each swings up; flags, progress, errors and exit codes through rrl::cli (rrl/cli/).
 //
 //   own_plant [--controllers K] [--trials N] [--seed S] [--threads J] [--quiet] [--gamma G]
-//             [--set NAME=VALUE]... [--exact-gain] [--expect-robust-wins]
+//             [--set NAME=VALUE]... [--exact-gain] [--expect-robust-wins] [--record FILE]
+// --record also writes the results as JSON, with rrl's provenance (rrl/io/provenance.h: which
+// rrl, built how, and this command line) and the settings each scheme learned with.
 // Exit codes: rrl::cli's (0 done, 2 bad input, 1 a failed write), and 4 when the Jacobians
 // disagree or, with --expect-robust-wins, the robust controllers tolerate no larger mass.
 
@@ -18,6 +20,10 @@
 #include "rrl/cli/program.h"
 #include "rrl/cli/run_report.h"
 #include "rrl/cli/validators.h"
+#include "rrl/io/files.h"
+#include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
+#include "rrl/io/settings.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/problem/problem.h"
 #include "rrl/random.h"
@@ -136,13 +142,15 @@ struct Options {
   double gamma = 0.5;
   std::vector<std::string> set;
   bool exact_gain = false, expect_robust_wins = false;
+  std::string record;  // --record FILE: empty for none
 };
 
 /// Learns one scheme's controllers and prints, for each, the heaviest m in [1, 20] kg it swings
 /// up from 5π/6 (Table 1's test; 0 when not even m = 1, or when its learning diverged) beside
-/// the input gain its policy uses upright and hanging (the plant's: 3 and 1). Returns their mean.
-double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamma,
-                     const Options& o) {
+/// the input gain its policy uses upright and hanging (the plant's: 3 and 1). Returns their mean;
+/// `record` gets the scheme's settings and masses.
+double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamma, const Options& o,
+                     nlohmann::json* record) {
   task.set_gamma(gamma);
   rrl::learn::LearnerSettings settings = LinkageSwingUpRecipe::default_settings(scheme);
   settings.input_gain =
@@ -174,6 +182,10 @@ double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamm
       "%s (gamma = %g):\n  seed learn t_up   b^(0)  b^(pi)    max m\n", name.c_str(), gamma);
   for (const std::string& row : rows) text += row;
   rrl::cli::print_result(text + rrl::cli::formatted("  mean max m %.3f kg\n\n", mean));
+  (*record)[name] = {{"gamma", rrl::io::inf_or_number(gamma)},
+                     {"settings", rrl::io::to_json(settings)},
+                     {"max_m", max_m},
+                     {"mean_max_m", mean}};
   return mean;
 }
 
@@ -190,18 +202,29 @@ int main(int argc, char** argv) {
   app.add_flag("--exact-gain", o.exact_gain, "learn with the plant's ∂f/∂u, not the model's");
   app.add_flag("--expect-robust-wins", o.expect_robust_wins,
                "exit 4 unless the robust controllers tolerate a larger mass on average");
-  return rrl::cli::run(app, argc, argv, [&] {
+  app.add_option("--record", o.record, "also write the results, with rrl's provenance, as JSON")
+      ->check(rrl::cli::non_empty());
+  const std::vector<std::string> command_line = rrl::cli::arguments(argc, argv);
+  return rrl::cli::run(app, command_line, [&] {
+    if (!o.record.empty()) rrl::io::check_result_file(o.record, {}, "--record");  // before work
     own::LinkageSwingUp task;
     rrl::cli::apply_sets(task.plant, o.set);
     task.validate();
+    nlohmann::json record = {{"program", "own_plant"},
+                             {"provenance", rrl::io::provenance(command_line)},
+                             {"parameters", rrl::io::parameters_to_json(task.plant)},
+                             {"trials", o.learn.trials},
+                             {"controllers", o.learn.controllers},
+                             {"seed", o.learn.seed}};
     const double error = own::jacobian_error(task.plant);
     rrl::cli::print_result(rrl::cli::formatted(
         "Jacobians through Jets against central differences: largest difference %.2e\n\n", error));
     if (!(error < 1e-6)) return 4;
     const double robust =
-        own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientRobust, o.gamma, o);
+        own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientRobust, o.gamma, o, &record);
     const double standard = own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientStandard,
-                                               std::numeric_limits<double>::infinity(), o);
+                                               std::numeric_limits<double>::infinity(), o, &record);
+    if (!o.record.empty()) rrl::io::write_file_atomically(o.record, record.dump(1) + "\n");
     rrl::cli::print_result(
         rrl::cli::formatted("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",
                             robust > standard ? "yes" : "no", robust, standard));
