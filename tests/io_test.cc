@@ -17,7 +17,9 @@
 #include "rrl/learn/controllers.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
+#include "rrl/io/provenance.h"
 #include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/version.h"
 #include "test_util.h"
 
 namespace rrl {
@@ -139,6 +141,32 @@ TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
         loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), {learn::Mode::kGreedy});
     EXPECT_TRUE(r.failed);
   } catch (const learn::DivergenceError&) {
+  }
+}
+
+// The provenance (rrl/io/provenance.h) is what build_info() says and the command line as given;
+// a controller file with it and one without (as written before it existed) load alike.
+TEST(ControllerFile, ProvenanceIsOptionalAndIgnoredByTheReader) {
+  const io::json p = io::provenance({"prog", "--out", "dir"});
+  EXPECT_EQ(p["rrl_version"], build_info().version);
+  EXPECT_EQ(p["commit"], build_info().commit);
+  EXPECT_EQ(p["compiler"], build_info().compiler);
+  EXPECT_EQ(p["standard_library"], build_info().library);
+  EXPECT_EQ(p["build_type"], build_info().build_type);
+  EXPECT_EQ(p["command_line"], io::json({"prog", "--out", "dir"}));
+  EXPECT_EQ(p.size(), 6u);
+
+  const auto learner = learn::make_ngnet_learner(
+      problem::PendulumSwingUp(), recipes::PendulumSwingUpRecipe::architecture(),
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust), 7);
+  const io::json with = io::controller_to_json(learner, 7, p);
+  io::json without = with;
+  without.erase("provenance");
+  EXPECT_EQ(with["provenance"], p);
+  EXPECT_EQ(without, io::controller_to_json(learner, 7));
+  for (const io::json& file : {with, without}) {
+    const auto loaded = io::controller_from_json<problem::PendulumSwingUp>(file, "controller");
+    EXPECT_EQ(io::controller_to_json(loaded, 7), without);
   }
 }
 
