@@ -43,6 +43,14 @@ RUN_KEYS = {
 # at OLD's precision", not a difference. Any other cell must be identical.
 CSV_FILES = ["*.csv"]
 OLD_DIGITS = 10
+# The figures' data records that analysis/reproduce.py computes from those CSV files
+# (<figure>_<name>.json and .csv). When some CSV of OLD was written at 10 digits, these differ
+# after about the 10th digit (finite differences over the surface grid amplify the rounding to
+# ~1e-9): then, and only then, a number in them equals NEW's within the relative
+# DERIVED_TOLERANCE ("same within ..."). The programs' own outputs are compared as above.
+DERIVED_FILES = ["*_stats.json", "*_stats.csv", "*_pairs.json", "*_pairs.csv", "*_rates.json",
+                 "*_rates.csv"]
+DERIVED_TOLERANCE = 1e-8
 # Output-folder, checkout and binary paths differ between OLD and NEW: every string and text
 # line has them replaced by <OUT>, <SRC>, <BIN> (see --old-path/--new-path) before comparing.
 #
@@ -102,10 +110,12 @@ class Paths:
 # --- JSON ------------------------------------------------------------------------------------
 
 class JsonDiff:
-    def __init__(self):
+    def __init__(self, tolerance=0.0):
         self.differences = []   # "where: what"
         self.added = []         # key paths only in NEW (list indices as [])
         self.learned_added = []  # the part of added inside learned data
+        self.tolerance = tolerance  # relative, for numbers (DERIVED_FILES); 0: exact
+        self.approximate = 0    # numbers equal only within the tolerance
 
 
 def load_json(path):
@@ -121,6 +131,12 @@ def same_scalar(a, b):
         return a == b or (isinstance(a, float) and isinstance(b, float)
                           and math.isnan(a) and math.isnan(b))
     return type(a) is type(b) and a == b
+
+
+def close(a, b, tolerance):
+    """Two numbers (no bools) within a relative tolerance > 0."""
+    numbers = all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b))
+    return tolerance > 0 and numbers and abs(a - b) <= tolerance * max(abs(a), abs(b))
 
 
 def show(value):
@@ -157,6 +173,8 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths):
     elif isinstance(old, str) and isinstance(new, str):
         if old_paths(old) != new_paths(new):
             diff.differences.append(f"{where}: {show(old)} -> {show(new)}")
+    elif close(old, new, diff.tolerance) and not same_scalar(old, new):
+        diff.approximate += 1
     elif not same_scalar(old, new):
         diff.differences.append(f"{where or 'value'}: {show(old)} -> {show(new)}")
 
@@ -181,8 +199,9 @@ def same_cell(old, new):
     return (rounded == a or (math.isnan(a) and math.isnan(b))), True
 
 
-def compare_csv(old_path, new_path):
-    """(kind, status) of two CSV files; kind same | precision | differs."""
+def compare_csv(old_path, new_path, tolerance=0.0):
+    """(kind, status) of two CSV files; kind same | precision | differs. With a tolerance
+    (DERIVED_FILES), numbers within it are equal too."""
     a, b = read_rows(old_path), read_rows(new_path)
     if len(a) != len(b):
         return "differs", f"DIFFERS: {len(a)} rows, NEW has {len(b)}"
@@ -192,6 +211,8 @@ def compare_csv(old_path, new_path):
             return "differs", f"DIFFERS: line {line}: {len(x)} cells, NEW has {len(y)}"
         for old, new in zip(x, y):
             equal, at_precision = same_cell(old, new)
+            if not equal and tolerance > 0 and at_precision:
+                equal = close(float(old), float(new), tolerance)
             if not equal:
                 return "differs", f"DIFFERS: line {line}: {show(old)} -> {show(new)}"
             rounded += at_precision
@@ -210,8 +231,9 @@ def normalized_lines(path, paths):
 
 # --- one file --------------------------------------------------------------------------------
 
-def compare_file(rel, old_root, new_root, old_paths, new_paths):
-    """(kind, status text, extra lines); kind: same | added | precision | differs | image | text."""
+def compare_file(rel, old_root, new_root, old_paths, new_paths, tolerance=0.0):
+    """(kind, status text, extra lines); kind: same | added | precision | differs | image | text.
+    `tolerance`: relative, for the numbers of DERIVED_FILES (0: exact)."""
     old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.isfile(new):
         return "differs", "DIFFERS: missing in NEW", []
@@ -227,7 +249,7 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths):
             if old_bytes == new_bytes:
                 return "same", "same", []
             return "differs", f"DIFFERS: not comparable as JSON ({e})", []
-        diff = JsonDiff()
+        diff = JsonDiff(tolerance)
         compare_json(a, b, "", matches(name, LEARNED_FILES), diff, old_paths, new_paths)
         if diff.differences or diff.learned_added:
             problems = diff.differences + [f"{k}: added inside learned data"
@@ -235,13 +257,14 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths):
             more = len(problems) - DETAILS_SHOWN
             text = "; ".join(problems[:DETAILS_SHOWN]) + (f"; (+{more} more)" if more > 0 else "")
             return "differs", f"DIFFERS: {text}", []
+        within = f" within {tolerance:g} ({diff.approximate} numbers)" if diff.approximate else ""
         if diff.added:
-            return "added", f"same (keys added: {', '.join(diff.added)})", []
-        return "same", "same", []
+            return "added", f"same{within} (keys added: {', '.join(diff.added)})", []
+        return ("precision", f"same{within}", []) if within else ("same", "same", [])
     if old_bytes == new_bytes:
         return "same", "same", []
     if matches(name, CSV_FILES):
-        kind, status = compare_csv(old, new)
+        kind, status = compare_csv(old, new, tolerance)
         return kind, status, []
     if matches(name, IMAGE_FILES):
         return "image", "differs (image)", []
@@ -266,6 +289,19 @@ def first_difference(old_bytes, new_bytes):
             return f"line {i + 1}: {show(x.decode(errors='replace'))} -> " \
                    f"{show(y.decode(errors='replace'))}"
     return f"{len(a)} lines, NEW has {len(b)}" if len(a) != len(b) else "line endings differ"
+
+
+def compare_all(old_files, args, old_paths, new_paths):
+    """[(file, compare_file's result)]; DERIVED_FILES again within DERIVED_TOLERANCE when a CSV
+    of OLD had fewer digits than NEW's."""
+    results = [(rel, compare_file(rel, args.old, args.new, old_paths, new_paths))
+               for rel in old_files]
+    if not any(matches(os.path.basename(rel), CSV_FILES) and r[0] == "precision"
+               for rel, r in results):
+        return results
+    return [(rel, compare_file(rel, args.old, args.new, old_paths, new_paths, DERIVED_TOLERANCE)
+             if r[0] == "differs" and matches(os.path.basename(rel), DERIVED_FILES) else r)
+            for rel, r in results]
 
 
 def main():
@@ -294,8 +330,7 @@ def main():
                 and not os.path.isfile(os.path.join(args.old, f))]
     width = max([len(f) for f in old_files + new_only] + [10])
     counts = {"same": 0, "added": 0, "precision": 0, "differs": 0, "image": 0, "text": 0}
-    for rel in old_files:
-        kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths)
+    for rel, (kind, status, extra) in compare_all(old_files, args, old_paths, new_paths):
         if kind == "image" and args.strict_images:
             status = "DIFFERS (image, --strict-images)"
         counts[kind] += 1
@@ -309,7 +344,8 @@ def main():
     failed = counts["differs"] + (counts["image"] if args.strict_images else 0)
     print()
     print(f"{len(old_files)} files compared, {counts['same']} identical, "
-          f"{counts['added']} with added keys, {counts['precision']} same at OLD's precision, "
+          f"{counts['added']} with added keys, {counts['precision']} same at OLD's precision "
+          f"(or derived from it, within {DERIVED_TOLERANCE:g}), "
           f"{failed} differ")
     print(f"(not counted: {counts['text']} text reports differ, "
           f"{0 if args.strict_images else counts['image']} images differ; {skipped} run records "
