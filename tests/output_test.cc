@@ -16,6 +16,7 @@
 #include "rrl/io/json.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
 #include "rrl/io/text.h"
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
@@ -78,7 +79,12 @@ TEST_F(Scratch, ResultFileRefusesAnInputOfTheRunByAnyName) {
 
 TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
   const std::string out = at("a/b/run");
-  RunFolder::Options o{"--out", "prog", {"prog", "--out", out}, {"c-*.json", "summary.json"}, false};
+  RunFolder::Options o{"--out",
+                       "prog",
+                       {"prog", "--out", out},
+                       {"c-*.json", "summary.json"},
+                       false,
+                       {{"eta", 10.0}}};
   {
     RunFolder folder(out, o);
     folder.write("c-0.json", "{}\n");
@@ -88,6 +94,8 @@ TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
   const json record = json::parse(read_file(out + "/.rrl-run.json"));
   EXPECT_EQ(record["state"], "complete");
   EXPECT_EQ(record["files"], json({"c-0.json", "summary.json"}));
+  EXPECT_EQ(record["provenance"], rrl::io::provenance({"prog", "--out", out}));  // the files'
+  EXPECT_EQ(record["settings"], json({{"eta", 10.0}}));
   EXPECT_TRUE(has(refusal([&] { RunFolder again(out, o); }), "--replace"));
   EXPECT_EQ(read_file(out + "/c-0.json"), "{}\n");
   // --replace: the earlier run's files go, a foreign file stays.
@@ -104,13 +112,13 @@ TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
 }
 
 TEST_F(Scratch, RunFolderIsLockedForTheRunsLife) {
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr};
   RunFolder first(at("run"), o);
   EXPECT_TRUE(has(refusal([&] { RunFolder second(at("run"), o); }), "in use"));
 }
 
 TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false, nullptr};
   { RunFolder nothing_written(at("fresh/run"), o); }  // e.g. refused after the claim
   EXPECT_FALSE(fs::exists(at("fresh")));              // the folders it made are gone
   {
@@ -123,7 +131,7 @@ TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
 
 TEST_F(Scratch, RunFolderRefusesAFileAndAnUnwritablePlace) {
   put("file", "keep");
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr};
   EXPECT_TRUE(has(refusal([&] { RunFolder f(at("file"), o); }), "not a folder"));
   EXPECT_TRUE(has(refusal([&] { RunFolder f("/proc/rrl-output-test", o); }), "/proc"));
   EXPECT_EQ(read_file(at("file")), "keep");
