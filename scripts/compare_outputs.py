@@ -5,16 +5,18 @@
                        [--old-path NAME=PATH]... [--new-path NAME=PATH]... [--close KEY=TOL]...
 
 Prints one line per file of OLD (and per file only in NEW), then the summary
-"N files compared, N identical, N with added keys, N differ". Exit status 0 only if no learned
-file differs and no command failed (FILE: one line per failed command, written by the shell
-script). --old-path/--new-path name folders of each side (checkout, binaries) that may appear in
-outputs; they are replaced by <NAME> before comparing, as OLD and NEW themselves are by <OUT>.
---close KEY=TOL: numbers inside a JSON key KEY are equal when |a - b| <= TOL * max(1, |a|, |b|)
-(scripts/cross_toolchain.sh: the analytic H-infinity solution, which goes through std::complex,
-whose arithmetic each standard library writes its own way); such files count as "within TOL".
+"N files compared, N identical, N with added keys, N same at OLD's precision, N differ". Exit
+status 0 only if no learned file differs and no command failed (FILE: one line per failed
+command, written by the shell script). --old-path/--new-path name folders of each side
+(checkout, binaries) that may appear in outputs; they are replaced by <NAME> before comparing,
+as OLD and NEW themselves are by <OUT>. --close KEY=TOL: numbers inside a JSON key KEY are
+equal when |a - b| <= TOL * max(1, |a|, |b|) (scripts/cross_toolchain.sh: the analytic H-infinity
+solution, which goes through std::complex, whose arithmetic each standard library writes its own
+way); such files count as "same at OLD's precision".
 """
 
 import argparse
+import csv
 import difflib
 import fnmatch
 import json
@@ -31,12 +33,27 @@ SKIPPED_FILES = [
     ".rrl-run.json",  # run record of every program's --out folder: arguments and file list
 ]
 # JSON keys that name the run itself rather than what was learned: ignored wherever they occur
-# (a changed or missing value is not a difference; a new one is not an added key).
+# (a changed or missing value is not a difference; a new one is not an added key). "provenance"
+# (every JSON output's rrl version, commit, compiler, build type and command line) differs
+# between two commits by design.
 RUN_KEYS = {
     "version", "program_version", "commit", "provenance",  # which build made the file
     "command", "commands", "arguments",                     # command lines (contain paths)
     "elapsed", "seconds", "started", "generated",           # wall-clock time
 }
+# CSV files: compared cell by cell. A number OLD wrote with 10 significant digits (the programs
+# before round-trip precision) equals NEW's when NEW's rounds to it ("%.10g"); listed as "same
+# at OLD's precision", not a difference. Any other cell must be identical.
+CSV_FILES = ["*.csv"]
+OLD_DIGITS = 10
+# The figures' data records that analysis/reproduce.py computes from those CSV files
+# (<figure>_<name>.json and .csv). When some CSV of OLD was written at 10 digits, these differ
+# after about the 10th digit (finite differences over the surface grid amplify the rounding to
+# ~1e-9): then, and only then, a number in them equals NEW's within the relative
+# DERIVED_TOLERANCE ("same within ..."). The programs' own outputs are compared as above.
+DERIVED_FILES = ["*_stats.json", "*_stats.csv", "*_pairs.json", "*_pairs.csv", "*_rates.json",
+                 "*_rates.csv"]
+DERIVED_TOLERANCE = 1e-8
 # Output-folder, checkout and binary paths differ between OLD and NEW: every string and text
 # line has them replaced by <OUT>, <SRC>, <BIN> (see --old-path/--new-path) before comparing.
 #
@@ -96,12 +113,13 @@ class Paths:
 # --- JSON ------------------------------------------------------------------------------------
 
 class JsonDiff:
-    def __init__(self, close=None):
-        self.close = close or {}  # KEY -> TOL of --close
-        self.tolerated = []     # "where" of numbers that differ within a --close tolerance
+    def __init__(self, tolerance=0.0, keyed=None):
+        self.keyed = keyed or {}  # KEY -> TOL of --close
         self.differences = []   # "where: what"
         self.added = []         # key paths only in NEW (list indices as [])
         self.learned_added = []  # the part of added inside learned data
+        self.tolerance = tolerance  # relative, for numbers (DERIVED_FILES); 0: exact
+        self.approximate = 0    # numbers equal only within the tolerance
 
 
 def load_json(path):
@@ -119,20 +137,26 @@ def same_scalar(a, b):
     return type(a) is type(b) and a == b
 
 
+def close(a, b, tolerance):
+    """Two numbers (no bools) within a relative tolerance > 0."""
+    numbers = all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b))
+    return tolerance > 0 and numbers and abs(a - b) <= tolerance * max(abs(a), abs(b))
+
+
+def close_to_scale(a, b, tolerance):
+    """Two numbers (no bools) within tolerance * max(1, |a|, |b|) (--close)."""
+    numbers = all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b))
+    return numbers and abs(a - b) <= tolerance * max(1.0, abs(a), abs(b))
+
+
 def show(value):
     text = json.dumps(value)
     return text if len(text) <= 40 else text[:37] + "..."
 
 
-def close_enough(a, b, tol):
-    """Two numbers (no bools) within tol * max(1, |a|, |b|) of each other."""
-    numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (a, b))
-    return numbers and abs(a - b) <= tol * max(1.0, abs(a), abs(b))
-
-
-def compare_json(old, new, where, learned, diff, old_paths, new_paths, tol=None):
-    """Every key of old must be in new with an identical value (RUN_KEYS aside; numbers within
-    `tol` under a --close key)."""
+def compare_json(old, new, where, learned, diff, old_paths, new_paths, keyed_tol=None):
+    """Every key of old must be in new with an identical value (RUN_KEYS aside; numbers under a
+    --close key within its tolerance, keyed_tol)."""
     def at(key):
         return f"{where}.{key}" if where else str(key)
 
@@ -144,7 +168,7 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths, tol=None)
                 diff.differences.append(f"{at(key)}: missing in NEW")
             else:
                 compare_json(value, new[key], at(key), learned or key in LEARNED_KEYS, diff,
-                             old_paths, new_paths, diff.close.get(key, tol))
+                             old_paths, new_paths, diff.keyed.get(key, keyed_tol))
         for key in new:
             if key not in old and key not in RUN_KEYS:
                 name = re.sub(r"\[\d+\]", "[]", at(key))
@@ -156,14 +180,58 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths, tol=None)
         if len(old) != len(new):
             diff.differences.append(f"{where}: {len(old)} elements, NEW has {len(new)}")
         for i, (a, b) in enumerate(zip(old, new)):
-            compare_json(a, b, f"{where}[{i}]", learned, diff, old_paths, new_paths, tol)
+            compare_json(a, b, f"{where}[{i}]", learned, diff, old_paths, new_paths, keyed_tol)
     elif isinstance(old, str) and isinstance(new, str):
         if old_paths(old) != new_paths(new):
             diff.differences.append(f"{where}: {show(old)} -> {show(new)}")
-    elif tol is not None and not same_scalar(old, new) and close_enough(old, new, tol):
-        diff.tolerated.append(where)
+    elif not same_scalar(old, new) and (
+            close(old, new, diff.tolerance) or
+            (keyed_tol is not None and close_to_scale(old, new, keyed_tol))):
+        diff.approximate += 1
     elif not same_scalar(old, new):
         diff.differences.append(f"{where or 'value'}: {show(old)} -> {show(new)}")
+
+
+# --- CSV files -------------------------------------------------------------------------------
+
+def read_rows(path):
+    with open(path, newline="", encoding="utf-8", errors="replace") as f:
+        return list(csv.reader(f))
+
+
+def same_cell(old, new):
+    """(equal, only at OLD's precision): identical text, or NEW's number rounded to OLD's
+    digits is OLD's number."""
+    if old == new:
+        return True, False
+    try:
+        a, b = float(old), float(new)
+    except ValueError:
+        return False, False
+    rounded = float(f"%.{OLD_DIGITS}g" % b)
+    return (rounded == a or (math.isnan(a) and math.isnan(b))), True
+
+
+def compare_csv(old_path, new_path, tolerance=0.0):
+    """(kind, status) of two CSV files; kind same | precision | differs. With a tolerance
+    (DERIVED_FILES), numbers within it are equal too."""
+    a, b = read_rows(old_path), read_rows(new_path)
+    if len(a) != len(b):
+        return "differs", f"DIFFERS: {len(a)} rows, NEW has {len(b)}"
+    rounded = 0
+    for line, (x, y) in enumerate(zip(a, b), 1):
+        if len(x) != len(y):
+            return "differs", f"DIFFERS: line {line}: {len(x)} cells, NEW has {len(y)}"
+        for old, new in zip(x, y):
+            equal, at_precision = same_cell(old, new)
+            if not equal and tolerance > 0 and at_precision:
+                equal = close(float(old), float(new), tolerance)
+            if not equal:
+                return "differs", f"DIFFERS: line {line}: {show(old)} -> {show(new)}"
+            rounded += at_precision
+    if rounded:
+        return "precision", f"same at OLD's precision ({rounded} numbers have more digits)"
+    return "same", "same"
 
 
 # --- text reports ----------------------------------------------------------------------------
@@ -176,8 +244,9 @@ def normalized_lines(path, paths):
 
 # --- one file --------------------------------------------------------------------------------
 
-def compare_file(rel, old_root, new_root, old_paths, new_paths, close=None):
-    """(kind, status text, extra lines); kind: same | added | differs | image | text."""
+def compare_file(rel, old_root, new_root, old_paths, new_paths, tolerance=0.0, keyed=None):
+    """(kind, status text, extra lines); kind: same | added | precision | differs | image | text.
+    `tolerance`: relative, for the numbers of DERIVED_FILES (0: exact)."""
     old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.isfile(new):
         return "differs", "DIFFERS: missing in NEW", []
@@ -193,7 +262,7 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths, close=None):
             if old_bytes == new_bytes:
                 return "same", "same", []
             return "differs", f"DIFFERS: not comparable as JSON ({e})", []
-        diff = JsonDiff(close)
+        diff = JsonDiff(tolerance, keyed)
         compare_json(a, b, "", matches(name, LEARNED_FILES), diff, old_paths, new_paths)
         if diff.differences or diff.learned_added:
             problems = diff.differences + [f"{k}: added inside learned data"
@@ -201,13 +270,16 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths, close=None):
             more = len(problems) - DETAILS_SHOWN
             text = "; ".join(problems[:DETAILS_SHOWN]) + (f"; (+{more} more)" if more > 0 else "")
             return "differs", f"DIFFERS: {text}", []
+        bound = f"{tolerance:g}" if tolerance else "--close"
+        within = f" within {bound} ({diff.approximate} numbers)" if diff.approximate else ""
         if diff.added:
-            return "added", f"same (keys added: {', '.join(diff.added)})", []
-        if diff.tolerated:
-            return "same", f"same within --close ({', '.join(diff.tolerated)})", []
-        return "same", "same", []
+            return "added", f"same{within} (keys added: {', '.join(diff.added)})", []
+        return ("precision", f"same{within}", []) if within else ("same", "same", [])
     if old_bytes == new_bytes:
         return "same", "same", []
+    if matches(name, CSV_FILES):
+        kind, status = compare_csv(old, new, tolerance)
+        return kind, status, []
     if matches(name, IMAGE_FILES):
         return "image", "differs (image)", []
     if matches(name, TEXT_FILES):
@@ -233,6 +305,20 @@ def first_difference(old_bytes, new_bytes):
     return f"{len(a)} lines, NEW has {len(b)}" if len(a) != len(b) else "line endings differ"
 
 
+def compare_all(old_files, args, old_paths, new_paths):
+    """[(file, compare_file's result)]; DERIVED_FILES again within DERIVED_TOLERANCE when a CSV
+    of OLD had fewer digits than NEW's."""
+    results = [(rel, compare_file(rel, args.old, args.new, old_paths, new_paths, 0.0, args.keyed))
+               for rel in old_files]
+    if not any(matches(os.path.basename(rel), CSV_FILES) and r[0] == "precision"
+               for rel, r in results):
+        return results
+    return [(rel, compare_file(rel, args.old, args.new, old_paths, new_paths, DERIVED_TOLERANCE,
+                               args.keyed)
+             if r[0] == "differs" and matches(os.path.basename(rel), DERIVED_FILES) else r)
+            for rel, r in results]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("old")
@@ -243,7 +329,7 @@ def main():
     parser.add_argument("--new-path", action="append", default=[], metavar="NAME=PATH")
     parser.add_argument("--close", action="append", default=[], metavar="KEY=TOL")
     args = parser.parse_args()
-    close = {key: float(tol) for key, tol in (c.split("=", 1) for c in args.close)}
+    args.keyed = {key: float(tol) for key, tol in (c.split("=", 1) for c in args.close)}
     old_paths = Paths([("OUT", args.old)] + [p.split("=", 1) for p in args.old_path])
     new_paths = Paths([("OUT", args.new)] + [p.split("=", 1) for p in args.new_path])
 
@@ -260,9 +346,8 @@ def main():
                                                                  SKIPPED_FILES)
                 and not os.path.isfile(os.path.join(args.old, f))]
     width = max([len(f) for f in old_files + new_only] + [10])
-    counts = {"same": 0, "added": 0, "differs": 0, "image": 0, "text": 0}
-    for rel in old_files:
-        kind, status, extra = compare_file(rel, args.old, args.new, old_paths, new_paths, close)
+    counts = {"same": 0, "added": 0, "precision": 0, "differs": 0, "image": 0, "text": 0}
+    for rel, (kind, status, extra) in compare_all(old_files, args, old_paths, new_paths):
         if kind == "image" and args.strict_images:
             status = "DIFFERS (image, --strict-images)"
         counts[kind] += 1
@@ -276,7 +361,10 @@ def main():
     failed = counts["differs"] + (counts["image"] if args.strict_images else 0)
     print()
     print(f"{len(old_files)} files compared, {counts['same']} identical, "
-          f"{counts['added']} with added keys, {failed} differ")
+          f"{counts['added']} with added keys, {counts['precision']} same at OLD's precision "
+          f"(or derived from it, within {DERIVED_TOLERANCE:g}"
+          f"{'; or within --close' if args.keyed else ''}), "
+          f"{failed} differ")
     print(f"(not counted: {counts['text']} text reports differ, "
           f"{0 if args.strict_images else counts['image']} images differ; {skipped} run records "
           f"skipped; {len(new_only)} files only in NEW; {len(failures)} commands failed)")
