@@ -21,14 +21,25 @@ constexpr double kInputSymmetryTol = 1e-10;
 constexpr double kImagAxisTol = 1e-9;
 // X1 (or [W12; W22]) with reciprocal condition number below this counts as singular.
 constexpr double kSingularRcond = 1e-13;
-// X2 X1^-1 with a larger relative asymmetry does not come from a Lagrangian subspace.
+// X2 X1^-1 with a larger relative asymmetry does not come from a Lagrangian subspace; nor does
+// an orthonormal basis [X1; X2] with ||X1^* X2 - X2^* X1||_F above it.
 constexpr double kLagrangianTol = 1e-6;
-// A computed P with a larger relative residual is rejected as not a solution.
+// A computed P with a larger normwise relative residual (normwise_residual) is rejected as not
+// a solution.
 constexpr double kAcceptResidual = 1e-8;
 // P with min eig < -kPsdTol * ||P||_2 is not PSD.
 constexpr double kPsdTol = 1e-9;
 // At most this many Newton polishing steps after the Schur solve.
 constexpr int kPolishSteps = 4;
+// A polishing step that changes P by more than this (relative, Frobenius) is not taken. Newton
+// steps are to remove rounding-level errors of the Schur solution (the pendulum's: <= 1e-14).
+// Where P is large (near a gamma* where it grows without bound, or (A_s, B1) nearly
+// uncontrollable) the residual they are computed from is at its rounding floor
+// eps ||S|| ||P||^2 and A_s - SP is far from normal, so the step is amplified rounding noise:
+// such steps reached 5e-4 ||P|| and made P that much less accurate, while the Schur P itself
+// was accurate to ~1e-10 (tests/hinf_reference, docs/LINEAR.md). 1e-12 rather than smaller:
+// smaller thresholds also dropped a few useful steps of ~1e-12.
+constexpr double kMaxPolishStep = 1e-12;
 // Sign iteration: stop after this many steps; switch scaling off and finish when the relative
 // change drops below the given thresholds.
 constexpr int kSignMaxIter = 100;
@@ -125,7 +136,8 @@ MatrixXd solve_lyapunov(const MatrixXd& Ac, const MatrixXd& C) {
 }
 
 /// Newton (Kleinman) refinement of a stabilising ARE solution: Res(P + X) = -X S X for
-/// (A_s - SP)'X + X(A_s - SP) = -Res(P). A step is kept only if it lowers the residual.
+/// (A_s - SP)'X + X(A_s - SP) = -Res(P). A step is kept only if it lowers the residual and
+/// changes P by at most kMaxPolishStep ||P||; the first step that does not ends the polishing.
 MatrixXd polish(const GameProblem& p, MatrixXd P) {
   const MatrixXd As = p.shifted_A(), S = p.S();
   double res = analyse_game_solution(p, P).residual;
@@ -133,6 +145,7 @@ MatrixXd polish(const GameProblem& p, MatrixXd P) {
     const MatrixXd Ac = As - S * P;
     if (!(max_real_eig(Ac) < 0)) break;
     const MatrixXd Pn = sym(P + solve_lyapunov(Ac, game_riccati_residual(p, P)));
+    if (!((Pn - P).norm() <= kMaxPolishStep * P.norm())) break;
     const double rn = analyse_game_solution(p, Pn).residual;
     if (!(rn < res)) break;
     P = Pn;
@@ -141,14 +154,28 @@ MatrixXd polish(const GameProblem& p, MatrixXd P) {
   return P;
 }
 
+/// ||Res||_F / (||Q|| + 2 ||A|| ||P|| + ||S|| ||P||^2 + ||P|| / tau) (Frobenius norms): the
+/// residual relative to the rounding error of evaluating it. GameSolution::residual divides by
+/// the norms of the terms instead, ||A'P|| + ||PA|| + ||PSP|| + ..., which are much smaller than
+/// these products when P is large near a gamma* where P grows without bound (the terms of PSP
+/// cancel): its floor there is about eps ||P|| ||S|| / ||A||, so an accurate P would fail a
+/// fixed threshold on it. This one is never larger than GameSolution::residual.
+double normwise_residual(const GameProblem& p, const MatrixXd& P) {
+  const double np = P.norm();
+  const double scale = p.Q.norm() + 2 * p.A.norm() * np + p.S().norm() * np * np +
+                       p.inverse_tau() * np;
+  const double res = game_riccati_residual(p, P).norm();
+  return scale > 0 ? res / scale : res;
+}
+
 /// Throws NoStabilisingSolution unless s is an accurate, PSD, stabilising solution.
 void require_acceptable(const GameProblem& p, const GameSolution& s) {
   std::ostringstream why;
   if (!(s.min_eig_P >= -kPsdTol * std::max(1.0, s.P.operatorNorm()))) {
     why << "the stabilising solution P is not positive semidefinite (min eig " << s.min_eig_P
         << ")";
-  } else if (!(s.residual <= kAcceptResidual)) {
-    why << "computed P is not an accurate solution (relative residual " << s.residual << ")";
+  } else if (const double res = normwise_residual(p, s.P); !(res <= kAcceptResidual)) {
+    why << "computed P is not an accurate solution (normwise relative residual " << res << ")";
   } else if (!s.game_shifted_hurwitz) {
     why << "the game closed loop A_s - SP is not Hurwitz (max Re eig " << s.max_re_game_shifted
         << ")";
@@ -156,6 +183,53 @@ void require_acceptable(const GameProblem& p, const GameSolution& s) {
     return;
   }
   throw NoStabilisingSolution(p.gamma, why.str());
+}
+
+/// The first stage of solve_game_riccati: P = X2 X1^-1 (real part, not symmetrised) from the
+/// stable invariant subspace [X1; X2] of H, an orthonormal basis from the ordered complex Schur
+/// form. Throws NoStabilisingSolution if H has imaginary-axis eigenvalues, no n-dimensional
+/// stable subspace, or X1 has reciprocal condition number <= min_rcond. If `lagrangian` is
+/// given, it receives ||X1^* X2 - X2^* X1||_F (zero for the exact stable subspace, which is
+/// Lagrangian).
+MatrixXd stable_subspace_P(const GameProblem& p, double min_rcond, double* lagrangian) {
+  const Index n = p.n();
+  const MatrixXd H = hamiltonian(p);
+  Eigen::ComplexSchur<MatrixXcd> schur(H.cast<cd>());
+  MatrixXcd T = schur.matrixT(), U = schur.matrixU();
+  const double axis_tol = kImagAxisTol * H.norm();
+  for (Index i = 0; i < 2 * n; ++i)
+    if (std::abs(T(i, i).real()) <= axis_tol)
+      throw NoStabilisingSolution(p.gamma, "the Hamiltonian has eigenvalues on the imaginary axis");
+  if (order_stable_first(T, U) != n)
+    throw NoStabilisingSolution(p.gamma, "the Hamiltonian has no n-dimensional stable subspace");
+  const MatrixXcd X1 = U.topLeftCorner(n, n), X2 = U.bottomLeftCorner(n, n);
+  const Eigen::PartialPivLU<MatrixXcd> lu(X1.transpose());
+  if (!(lu.rcond() > min_rcond))
+    throw NoStabilisingSolution(p.gamma, "the stable-subspace basis X1 is singular");
+  if (lagrangian) *lagrangian = (X1.adjoint() * X2 - X2.adjoint() * X1).norm();
+  // P = X2 X1^-1, computed as (X1^-T X2^T)^T.
+  const MatrixXcd Pc = lu.solve(X2.transpose()).transpose();
+  return Pc.real();
+}
+
+/// critical_gamma's test: H has an n-dimensional stable subspace, Lagrangian to rounding, whose
+/// P = X2 X1^-1 is finite and PSD. Unlike solve_game_riccati it does not ask whether P itself
+/// can be computed accurately (X1 well conditioned, X2 X1^-1 symmetric, a small residual, the
+/// computed A_s - SP Hurwitz; the eigenvalues of A_s - SP are the stable ones of H). Those tests
+/// fail first near a gamma* where P grows without bound (their floors grow with ||P||), while
+/// the basis [X1; X2] stays well conditioned and the smallest eigenvalue of P jumps from >= 0
+/// to about -||P|| across gamma*.
+bool has_stabilising_psd_solution(const GameProblem& p) {
+  try {
+    double lagrangian = 0.0;
+    const MatrixXd P = sym(stable_subspace_P(p, 0.0, &lagrangian));
+    if (!(lagrangian <= kLagrangianTol) || !P.allFinite()) return false;
+    const double min_eig =
+        Eigen::SelfAdjointEigenSolver<MatrixXd>(P, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    return min_eig >= -kPsdTol * std::max(1.0, P.operatorNorm());
+  } catch (const NoStabilisingSolution&) {
+    return false;
+  }
 }
 
 /// Largest singular value of G(j omega) = C (j omega I - A)^-1 B + D.
@@ -261,23 +335,7 @@ GameSolution analyse_game_solution(const GameProblem& p, const MatrixXd& P) {
 
 GameSolution solve_game_riccati(const GameProblem& p) {
   p.validate();
-  const Index n = p.n();
-  const MatrixXd H = hamiltonian(p);
-  Eigen::ComplexSchur<MatrixXcd> schur(H.cast<cd>());
-  MatrixXcd T = schur.matrixT(), U = schur.matrixU();
-  const double axis_tol = kImagAxisTol * H.norm();
-  for (Index i = 0; i < 2 * n; ++i)
-    if (std::abs(T(i, i).real()) <= axis_tol)
-      throw NoStabilisingSolution(p.gamma, "the Hamiltonian has eigenvalues on the imaginary axis");
-  if (order_stable_first(T, U) != n)
-    throw NoStabilisingSolution(p.gamma, "the Hamiltonian has no n-dimensional stable subspace");
-  const MatrixXcd X1 = U.topLeftCorner(n, n), X2 = U.bottomLeftCorner(n, n);
-  const Eigen::PartialPivLU<MatrixXcd> lu(X1.transpose());
-  if (!(lu.rcond() > kSingularRcond))
-    throw NoStabilisingSolution(p.gamma, "the stable-subspace basis X1 is singular");
-  // P = X2 X1^-1, computed as (X1^-T X2^T)^T.
-  const MatrixXcd Pc = lu.solve(X2.transpose()).transpose();
-  const MatrixXd P = Pc.real();
+  const MatrixXd P = stable_subspace_P(p, kSingularRcond, nullptr);
   const double asym = rel_asym(P);
   if (!(asym <= kLagrangianTol))
     throw NoStabilisingSolution(p.gamma,
@@ -340,13 +398,7 @@ double critical_gamma(const GameProblem& problem, double lo, double hi, double t
     throw std::invalid_argument("critical_gamma: need 0 <= lo < hi < inf and 0 < tol < 1");
   problem.with_gamma(hi).validate();
   const auto solvable = [&](double g) {
-    if (g <= 0) return false;
-    try {
-      solve_game_riccati(problem.with_gamma(g));
-      return true;
-    } catch (const NoStabilisingSolution&) {
-      return false;
-    }
+    return g > 0 && has_stabilising_psd_solution(problem.with_gamma(g));
   };
   for (int i = 0; !solvable(hi); ++i, hi *= 2) {
     lo = hi;

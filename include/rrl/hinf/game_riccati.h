@@ -67,7 +67,9 @@ struct GameProblem {
 
 /// Thrown when the game ARE has no stabilising positive semidefinite solution, i.e. gamma is
 /// at or below the critical gamma* (the Hamiltonian has imaginary-axis eigenvalues, the basis X1
-/// of its stable subspace is singular, or the resulting P is not PSD / not an accurate solution).
+/// of its stable subspace is singular, or the resulting P is not PSD / not an accurate solution),
+/// and also just above a gamma* at which P grows without bound, where P cannot be computed
+/// accurately enough (see solve_game_riccati).
 class NoStabilisingSolution : public std::runtime_error {
  public:
   /// `reason` is a short phrase describing which test failed; the message includes gamma.
@@ -109,9 +111,18 @@ GameSolution analyse_game_solution(const GameProblem& problem, const Eigen::Matr
 
 /// Stabilising PSD solution of the corrected eq. 3.24 by the Hamiltonian (Laub) method:
 /// ordered complex Schur form of H = [A_s, -S; -Q, -A_s'], P = X2 X1^-1 from the stable
-/// invariant subspace [X1; X2], then Newton (Kleinman) polishing steps on the ARE.
+/// invariant subspace [X1; X2], then up to 4 Newton (Kleinman) polishing steps on the ARE, each
+/// kept only if it lowers the residual and changes P by at most 1e-12 relative (a larger step
+/// is rounding noise: it is what the residual's floor gives when P is large). P is accepted if
+/// PSD, A_s - SP is Hurwitz and ||Res||_F <= 1e-8 (||Q|| + 2||A|| ||P|| + ||S|| ||P||^2 +
+/// ||P||/tau) (the rounding floor of evaluating Res; GameSolution::residual is much larger
+/// than that floor when P is large).
 /// Throws std::invalid_argument for an invalid problem and NoStabilisingSolution when gamma is
-/// at or below gamma* (never returns a matrix then).
+/// at or below gamma* (never returns a matrix then). Near a gamma* at which P grows without
+/// bound (||P|| ~ 1/(gamma - gamma*)), P's own rounding error (~eps ||S|| ||P||^2) makes the
+/// computed A_s - SP unreliable, and gammas within about 1e-6 (relative) above gamma* may be
+/// refused (mostly as "not Hurwitz"); tests/hinf_reference solved every gamma >= gamma* (1 + 1e-6)
+/// (docs/LINEAR.md, "The solver against an outside reference").
 GameSolution solve_game_riccati(const GameProblem& problem);
 
 /// The same P by an independent method: matrix sign function of H (determinant-scaled Newton
@@ -121,12 +132,18 @@ GameSolution solve_game_riccati(const GameProblem& problem);
 Eigen::MatrixXd solve_game_riccati_sign(const GameProblem& problem);
 
 /// gamma*, the infimum of the gammas for which the game ARE has a stabilising PSD solution
-/// (problem.gamma is ignored), by bisection on "solve_game_riccati succeeds".
+/// (problem.gamma is ignored), by bisection on "the Hamiltonian has an n-dimensional stable
+/// subspace (no eigenvalue within 1e-9 ||H||_F of the imaginary axis), Lagrangian to rounding,
+/// whose P = X2 X1^-1 is finite and PSD". That is solve_game_riccati's test without its
+/// accuracy checks on P, which fail first near a gamma* at which P grows without bound
+/// (bisecting on them was up to 1.3e-3 off; docs/LINEAR.md).
 /// Bracketing: `hi` is doubled (up to 60 times) until it is solvable, otherwise
 /// std::runtime_error is thrown (e.g. (A_s, B1) not stabilisable); `lo` (>= 0, < hi) is halved
 /// (up to 60 times) while it is solvable; lo = 0 is taken as unsolvable without being tried.
-/// Bisection then runs until hi - lo <= tol * hi. Returns the final `hi`, i.e. a gamma that
-/// is solvable and within relative tol of gamma*.
+/// Bisection then runs until hi - lo <= tol * hi. Returns the final `hi`: within relative tol
+/// above gamma*, up to rounding of the data (rounding S moves gamma* by about
+/// eps gamma*^2 ||B1 R^-1 B1'|| / ||B2 B2'|| relative, large when the disturbance channel is
+/// weak). If P grows without bound at gamma*, solve_game_riccati may refuse this gamma.
 double critical_gamma(const GameProblem& problem, double lo = 0.0, double hi = 1.0,
                       double tol = 1e-9);
 
@@ -135,6 +152,10 @@ double critical_gamma(const GameProblem& problem, double lo = 0.0, double hi = 1
 /// eigenvalue of the Hamiltonian M(gamma); the lower bound is raised to the largest sigma_max at
 /// the midpoints of the imaginary-eigenvalue frequencies of M((1 + 2 tol) lower bound) until
 /// there are none. Returns the final lower bound (an attained sigma_max, relative accuracy tol).
+/// Eigenvalues count as imaginary when |Re| <= 1e-8 ||M||_F; where that is coarser than the
+/// slowest pole of A (badly scaled systems, e.g. huge gains from a large P) the eigenvalues that
+/// mark the peak can be lost and the result can be low by more than tol (3e-9 with tol = 1e-10
+/// in tests/hinf_reference), never high.
 /// D may be a zero matrix (or empty: then it is taken as zero). Throws std::invalid_argument
 /// on inconsistent sizes or if A is not Hurwitz.
 double hinf_norm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
