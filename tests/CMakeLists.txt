@@ -113,3 +113,15 @@ add_test(NAME CodeSize.FunctionsAndFilesWithinTheLimits
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/code_size.py --top 0
                  --max-function 60 --max-file 500 include src experiments examples analysis
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The H-infinity solver against an outside reference (tests/hinf_reference/): hinf_cases writes
+# what rrl computes for JSON problems; the Python test compares it with scipy (P by
+# solve_continuous_are, gamma* by its own bisection, the norm by a frequency sweep).
+add_executable(hinf_cases hinf_reference/hinf_cases.cc)
+target_link_libraries(hinf_cases PRIVATE rrl::rrl nlohmann_json::nlohmann_json)
+target_compile_options(hinf_cases PRIVATE -Wall -Wextra)
+set_target_properties(hinf_cases PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME HinfReference.AgreesWithScipy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hinf_reference/test_hinf_reference.py
+                 --cases $<TARGET_FILE:hinf_cases>)
+set_tests_properties(HinfReference.AgreesWithScipy PROPERTIES TIMEOUT 120)
