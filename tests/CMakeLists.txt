@@ -137,3 +137,15 @@ if(RRL_BUILD_EXPERIMENTS)
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/schemas)
   set_tests_properties(Formats.OutputsValidateAndRoundTrip PROPERTIES TIMEOUT 120)
 endif()
+
+# The H-infinity solver against an outside reference (tests/hinf_reference/): hinf_cases writes
+# what rrl computes for JSON problems; the Python test compares it with scipy (P by
+# solve_continuous_are, gamma* by its own bisection, the norm by a frequency sweep).
+add_executable(hinf_cases hinf_reference/hinf_cases.cc)
+target_link_libraries(hinf_cases PRIVATE rrl::rrl nlohmann_json::nlohmann_json)
+target_compile_options(hinf_cases PRIVATE -Wall -Wextra)
+set_target_properties(hinf_cases PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME HinfReference.AgreesWithScipy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hinf_reference/test_hinf_reference.py
+                 --cases $<TARGET_FILE:hinf_cases>)
+set_tests_properties(HinfReference.AgreesWithScipy PROPERTIES TIMEOUT 120)
