@@ -91,6 +91,7 @@ if(RRL_INSTALL)
   install(FILES ${PROJECT_BINARY_DIR}/rrlConfig.cmake ${PROJECT_BINARY_DIR}/rrlConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rrl)
   install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rrl)
+  install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rrl/schemas)  # docs/FORMATS.md
 endif()
 
 if(RRL_BUILD_FUZZ)
