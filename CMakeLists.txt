@@ -93,6 +93,29 @@ if(RRL_INSTALL)
   install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rrl)
 endif()
 
+# ---- Python: the package rrl (python/; docs/PYTHON.md), built when pybind11 and the
+# development headers of Debian's /usr/bin/python3 are found ----
+if(rrl_top_level AND TARGET CLI11::CLI11)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package rrl is built for")
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  set(rrl_python_default OFF)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(rrl_python_default ON)
+  endif()
+  option(RRL_BUILD_PYTHON "Build the Python package rrl (pybind11)" ${rrl_python_default})
+  if(RRL_BUILD_PYTHON)
+    add_subdirectory(python)
+  elseif(RRL_BUILD_TESTS)
+    message(STATUS "rrl: pybind11 or the Python 3 headers not found: no Python package, "
+                   "and the pytest suite is skipped")
+    add_test(NAME Python.Pytest COMMAND ${CMAKE_COMMAND} -E echo
+             "skipped: pybind11 or the Python headers were not found at configure time")
+  endif()
+endif()
+
 if(RRL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,160 @@
+#pragma once
+// A learner of one swing-up recipe for Python, which is also what a controller file holds
+// (io::controller_from_json rebuilds it): made from the options the swing-up programs take
+// (experiments/swing_up_options.h builds the task and the settings, so a learner made here is
+// the program's controller k = 0 of the same seed), learning trials in C++ with the GIL
+// released, the step-level interface for a Python simulator, and the learned functions.
+
+#include <atomic>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common.h"
+#include "plant_binding.h"
+#include "rrl/io/controller.h"
+#include "rrl/learn/controllers.h"
+#include "swing_up_options.h"
+
+namespace rrl::python {
+
+template <class Recipe>
+struct PyLearner {
+  using Task = typename Recipe::Problem;
+  using Plant = typename Task::Plant;
+  using Learner = learn::NGnetLearner<Task>;
+  Learner learner;
+  std::uint64_t seed = 0;
+  bool in_trial = false;  // begin_trial called, end_trial not yet
+  bool acted = false;     // act() called, observe() not yet
+};
+
+// "name=value" as the programs' --set and --setting read it: numbers with 17 digits (exact),
+// true/false, or a word.
+inline std::string assignment_text(const std::string& name, const py::handle& value,
+                                   bool words) {
+  if (py::isinstance<py::bool_>(value) && words)
+    return name + "=" + (value.cast<bool>() ? "true" : "false");
+  if (py::isinstance<py::str>(value) && words) return name + "=" + value.cast<std::string>();
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", to_number(value, name));
+  return name + "=" + text;
+}
+
+inline std::vector<std::string> assignments(const py::object& values, bool words,
+                                            const std::string& what) {
+  std::vector<std::string> out;
+  if (values.is_none()) return out;
+  if (!py::isinstance<py::dict>(values))
+    throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
+  for (const auto& [key, value] : values.cast<py::dict>())
+    out.push_back(assignment_text(py::str(key), value, words));
+  return out;
+}
+
+// The options of `pendulum_swingup` / `cartpole_swingup` with these values.
+inline programs::SwingUpOptions swing_up_options(const std::string& scheme,
+                                                 const py::object& gamma,
+                                                 const py::object& w_max,
+                                                 const py::object& settings,
+                                                 const std::string& input_gain,
+                                                 const py::object& plant) {
+  programs::SwingUpOptions o;
+  o.scheme = scheme;
+  if (!gamma.is_none()) {
+    o.gamma = to_finite(gamma, "gamma");
+    if (!(o.gamma > 0)) throw std::invalid_argument("gamma must be > 0");
+  }
+  if (!w_max.is_none())
+    for (const auto& v : w_max) o.w_max.push_back(to_finite(v, "w_max"));
+  if (!input_gain.empty() && input_gain != "model" && input_gain != "exact")
+    throw std::invalid_argument("input_gain must be \"model\" or \"exact\"");
+  o.input_gain = input_gain;
+  o.setting = assignments(settings, true, "settings");
+  o.set = assignments(plant, false, "plant");
+  return o;
+}
+
+template <class Recipe>
+PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
+                               const programs::SwingUpOptions& o, std::uint64_t seed) {
+  using Task = typename Recipe::Problem;
+  bool known = false;
+  std::string names;
+  for (const std::string& s : schemes) {
+    known = known || s == o.scheme;
+    names += (names.empty() ? "" : ", ") + s;
+  }
+  if (!known)
+    throw std::invalid_argument(std::string(Task::kName) + ": unknown scheme '" + o.scheme +
+                                "' (known: " + names + ")");
+  const learn::Scheme scheme = learn::parse_scheme(o.scheme);
+  const Task task = programs::swing_up_task<Recipe>(o, scheme);
+  const learn::LearnerSettings settings = programs::swing_up_settings<Recipe>(o, scheme, task);
+  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed), seed};
+}
+
+template <class Recipe>
+PyLearner<Recipe> load_learner(const nlohmann::json& file, const std::string& path) {
+  auto learner = io::controller_from_json<typename Recipe::Problem>(file, path);
+  return {std::move(learner), file["seed"].get<std::uint64_t>()};
+}
+
+template <class Recipe>
+std::string controller_text(const PyLearner<Recipe>& self) {
+  return io::controller_to_json(self.learner, self.seed).dump() + "\n";
+}
+
+template <class Recipe>
+void outside_trial(const PyLearner<Recipe>& self, const char* what) {
+  if (self.in_trial)
+    throw std::runtime_error(std::string(what) + ": a trial is under way (call end_trial first)");
+}
+
+// The learning trials of the program's learn_controllers for this learner, in C++ with the GIL
+// released; progress(trial, t_up) after each one, Ctrl-C stops after the trial under way.
+template <class Recipe>
+py::dict learn_trials(PyLearner<Recipe>& self, int trials, const py::object& progress) {
+  outside_trial(self, "learn");
+  if (trials < 1) throw std::invalid_argument("trials must be >= 1");
+  learn::LearnedController<typename Recipe::Problem> record;
+  record.t_up.reserve(trials);
+  std::atomic<bool> stop{false};
+  std::optional<py::error_already_set> error;
+  {
+    py::gil_scoped_release release;
+    learn::learn_trials(
+        self.learner, trials, &record,
+        [&](int t) {
+          py::gil_scoped_acquire acquire;
+          try {
+            if (!progress.is_none()) progress(t, record.t_up.back());
+            if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          } catch (py::error_already_set& e) {
+            error.emplace(std::move(e));
+            stop = true;
+          }
+        },
+        &stop);
+  }
+  if (error) throw std::move(*error);
+  py::dict out;
+  out["t_up"] = py::array_t<double>(record.t_up.size(), record.t_up.data());
+  std::vector<bool> failed = record.failed;
+  out["failed"] = py::array(py::cast(failed)).attr("astype")("bool");
+  out["complete"] = record.complete;
+  out["divergence"] = record.divergence.empty() ? py::object(py::none()) : py::str(record.divergence);
+  return out;
+}
+
+inline py::dict trial_dict(const learn::TrialResult& r) {
+  py::dict d;
+  d["t_up"] = r.t_up;
+  d["duration"] = r.duration;
+  d["failed"] = r.failed;
+  d["mean_abs_td"] = r.mean_abs_td;
+  return d;
+}
+
+}  // namespace rrl::python

@@ -1,0 +1,19 @@
+// rrl._rrl: the C++ part of the Python package rrl (python/rrl/__init__.py re-exports it).
+// Every function here calls the library code the programs run.
+
+#include "common.h"
+#include "rrl/version.h"
+
+PYBIND11_MODULE(_rrl, m) {
+  m.doc() =
+      "rrl: robust reinforcement learning in continuous time (Morimoto & Doya 2005). Plants "
+      "with exact Jacobians, learners and learned controllers, the H-infinity solver and the "
+      "robustness searches; C++ errors arrive as ValueError (bad input) or RuntimeError.";
+  m.attr("__version__") = rrl::build_info().version;
+  m.attr("build_info") = rrl::version_line("rrl python module");
+  rrl::python::bind_plants(m);
+  rrl::python::bind_tasks(m);
+  rrl::python::bind_learners(m);
+  rrl::python::bind_hinf(m);
+  rrl::python::bind_search(m);
+}
