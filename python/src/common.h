@@ -62,6 +62,11 @@ inline py::object to_python(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
+/// A str or os.PathLike as a path string (os.fspath's rule).
+inline std::string path_of(const py::handle& path) {
+  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+}
+
 void bind_plants(py::module_& m);
 void bind_tasks(py::module_& m);
 void bind_learners(py::module_& m);

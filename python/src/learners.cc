@@ -105,8 +105,8 @@ void bind_evaluation(Class<Recipe>& c) {
         py::arg("stop_at_success") = false, py::arg("plant") = py::none(),
         py::arg("duration") = py::none(),
         "evaluate --tests N: greedy trials from the task's random starts; the success rate.");
-  c.def("save", [](const Self& s, const std::string& path) {
-    io::write_file_atomically(path, controller_text(s));
+  c.def("save", [](const Self& s, const py::object& path) {
+    io::write_file_atomically(path_of(path), controller_text(s));
   }, py::arg("path"), "Writes the controller file (the programs' controller-<k>.json format).");
   c.def("to_json", &controller_text<Recipe>, "The controller file's text.");
   c.def("copy", [](const Self& s) { return s; });
@@ -182,7 +182,8 @@ void bind_learner(py::module_& m, const char* name, const char* program,
 
 // A controller file of either task into its learner class (the message of the programs for a
 // task none knows).
-py::object load_controller(const std::string& path) {
+py::object load_controller(const py::object& path_like) {
+  const std::string path = path_of(path_like);
   const nlohmann::json file = io::parse_controller_text(io::read_file(path), path);
   const std::string task = io::controller_task(file, path);
   if (task == recipes::PendulumSwingUpRecipe::Problem::kName)
