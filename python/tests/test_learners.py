@@ -1,11 +1,13 @@
 """Learners from Python: learn() and a Python-driven learner (the step-level interface with a
 numpy RK4 loop over the plant's f) end with the program's controller file, byte for byte."""
 
+import json
+
 import numpy as np
 import pytest
 
 import rrl
-from conftest import learn_with_program, same_controller_files
+from conftest import learn_with_program, run_program, same_controller_files
 from test_plants import python_rk4
 
 TRIALS = 8  # enough for the terminal phase and the model to be exercised; the loop is Python
@@ -106,3 +108,20 @@ def test_cart_pole_learner_acts_within_its_force_limit():
     u, w = learner.act()
     assert u.shape == (1,) and w.shape == (2,)
     assert abs(u[0]) < 20.0 and np.all(np.abs(w) < [1.0, 10.0])
+
+
+def test_min_gamma_matches_the_program():
+    flags = {"trials": 3, "controllers": 2, "required": 1, "seed": 4, "threads": 1,
+             "max_evaluations": 4, "global_evaluations": 3, "xtol": 0.1}
+    args = []
+    for name, value in flags.items():
+        args += ["--" + name.replace("_", "-"), value]
+    expected = json.loads(run_program("robustness_search", "min-gamma", "--scheme", "vg-robust",
+                                      "--quiet", *args))["nlopt"]
+    got = rrl.min_gamma("vg-robust", **flags)
+    assert got["evaluations"] == expected["evaluations"] <= 4
+    assert [list(t) for t in got["tried"]] == expected["tried"]
+    assert got["found"] == expected["found"] and got["value"] == expected["value"]
+    assert got["learner_runs"] == expected["learner_runs"] > 0
+    with pytest.raises(ValueError, match="scheme must be adc or vg-robust"):
+        rrl.min_gamma("vg-standard", trials=1)
