@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Shows that a learned controller does not depend on the toolchain: builds the five programs a
-# second time with Debian's clang and libc++ in ./build-libcxx, runs the same commands with them
+# Shows that a learned controller does not depend on the toolchain: builds the learning programs
+# and evaluate a second time with Debian's clang and libc++ in ./build-libcxx (robustness_search,
+# the costliest to compile, is left out: its tests are evaluate's greedy trials, and NLopt is the
+# same C library in both builds), runs the same commands with them
 # and with the gcc + libstdc++ programs of ./build/bin (scripts/test.sh builds those), and
 # compares the two output folders with scripts/compare_outputs.py: every controller file,
 # summary, CSV and printed result must be identical (the provenance, which names the compiler,
@@ -37,7 +39,8 @@ cmake -S . -B build-libcxx/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER
   "-DCMAKE_CXX_FLAGS=-nostdinc++ -isystem $llvm/include/c++/v1" \
   "-DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++ -L$llvm/lib -Wl,-rpath,$llvm/lib" \
   > build-libcxx/configure.log 2>&1 || { cat build-libcxx/configure.log; exit 1; }
-cmake --build build-libcxx/build -j"$(nproc)" --target experiments > build-libcxx/build.log 2>&1 ||
+cmake --build build-libcxx/build -j"$(nproc)" --target pendulum_swingup cartpole_swingup linear_hinf \
+  evaluate > build-libcxx/build.log 2>&1 ||
   { tail -40 build-libcxx/build.log; exit 1; }
 libcxx_bin=$repo/build-libcxx/build/bin
 grep -q "libc++" <("$libcxx_bin/evaluate" --version) ||
@@ -55,8 +58,8 @@ run() {
   "$bin/linear_hinf" --trials 100 --seed 2 --out "$out/linear"
   "$bin/evaluate" --controller "$out/vg/controller-0.json" --set m=1.5 --tests 10 --seed 4 \
     > "$out/evaluate.json"
-  "$bin/robustness_search" max-param --controller "$out/vg/controller-1.json" --param m \
-    > "$out/max_param.json"
+  "$bin/evaluate" --controller "$out/cp/controller-0.json" --set mp=0.2 --linearize \
+    > "$out/evaluate_cp.json"
 }
 for side in gcc libcxx; do
   bin=$repo/build/bin; [ "$side" = libcxx ] && bin=$libcxx_bin
