@@ -125,7 +125,7 @@ add_test(NAME Analysis.UnitTests
 # A function fits on a screen, a file holds one idea (scripts/code_size.py; README, "Layout").
 add_test(NAME CodeSize.FunctionsAndFilesWithinTheLimits
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/code_size.py --top 0
-                 --max-function 60 --max-file 500 include src experiments examples analysis
+                 --max-function 60 --max-file 500 include src experiments examples analysis python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The programs' file formats (docs/FORMATS.md): their JSON outputs validate against schemas/,
