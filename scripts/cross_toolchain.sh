@@ -30,7 +30,8 @@ llvm=$repo/build-libcxx/libcxx/usr/lib/llvm-14
 if [ ! -f "$llvm/include/c++/v1/vector" ]; then
   mkdir -p build-libcxx/debs
   (cd build-libcxx/debs && apt-get download -qq libc++-14-dev libc++1-14 libc++abi-14-dev \
-     libc++abi1-14 libunwind-14 2> /dev/null)
+     libc++abi1-14 libunwind-14 2> ../download.log) ||
+    { echo "cross_toolchain: cannot download libc++ 14 (build-libcxx/download.log)" >&2; exit 1; }
   for deb in build-libcxx/debs/*.deb; do dpkg -x "$deb" build-libcxx/libcxx; done
   ln -sf libunwind.so.1 "$llvm/lib/libunwind.so"  # the link name libunwind-14-dev would add
 fi
