@@ -20,7 +20,7 @@ using ControllerRecipes =
 /// Reads the controller file `path` and returns f(Tag<Recipe>{}, file) for the recipe of its
 /// task; std::invalid_argument for a file that is not a controller or of a task none knows.
 template <class F>
-int with_controller_file(const std::string& path, F&& f) {
+auto with_controller_file(const std::string& path, F&& f) {
   const nlohmann::json file = io::parse_controller_text(io::read_file(path), path);
   return ControllerRecipes::dispatch(io::controller_task(file, path), path,
                                      [&](auto recipe) { return f(recipe, file); });

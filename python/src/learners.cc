@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "evaluation.h"
+#include "recipes.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
@@ -180,17 +181,13 @@ void bind_learner(py::module_& m, const char* name, const char* program,
   bind_evaluation(c);
 }
 
-// A controller file of either task into its learner class (the message of the programs for a
-// task none knows).
+// A controller file of either task into its learner class, through the programs' own dispatch
+// (experiments/recipes.h), with their message for a task none knows.
 py::object load_controller(const py::object& path_like) {
   const std::string path = path_of(path_like);
-  const nlohmann::json file = io::parse_controller_text(io::read_file(path), path);
-  const std::string task = io::controller_task(file, path);
-  if (task == recipes::PendulumSwingUpRecipe::Problem::kName)
-    return py::cast(load_learner<recipes::PendulumSwingUpRecipe>(file, path));
-  if (task == recipes::CartPoleSwingUpRecipe::Problem::kName)
-    return py::cast(load_learner<recipes::CartPoleSwingUpRecipe>(file, path));
-  throw std::invalid_argument(path + ": unknown task " + task);
+  return programs::with_controller_file(path, [&](auto recipe, const nlohmann::json& file) {
+    return py::cast(load_learner<typename decltype(recipe)::type>(file, path));
+  });
 }
 
 }  // namespace

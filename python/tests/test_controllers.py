@@ -85,7 +85,8 @@ def test_bad_controller_files_raise_value_errors(tmp_path):
         rrl.load_controller(str(tmp_path / "nothing.json"))
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "rrl-controller", "version": 1, "task": "juggling"}')
-    with pytest.raises(ValueError, match=r"bad.json: unknown task juggling$"):
+    with pytest.raises(ValueError, match=r"bad.json: unknown task 'juggling' "
+                       r"\(known: pendulum_swing_up, cart_pole_swing_up\)$"):
         rrl.load_controller(str(bad))
     bad.write_text('{"format": "rrl-controller", "version": 1,')
     with pytest.raises(ValueError, match="not valid JSON"):
