@@ -1,6 +1,7 @@
 // hinf_cases: the C++ side of tests/hinf_reference/test_hinf_reference.py. Reads game problems
-// (and plain systems) as JSON and writes what rrl/hinf/game_riccati.h computes for each, every
-// number at 17 significant digits so that the Python side sees the doubles rrl produced.
+// (and plain systems) as JSON and writes what rrl/hinf/game_riccati.h computes for each; json's
+// dump() writes each double in its shortest form that reads back exactly (non-finite as null),
+// so the Python side sees the doubles rrl produced.
 //
 // Usage: hinf_cases [FILE]      (no FILE, or "-": read standard input; output on stdout)
 //
@@ -19,8 +20,6 @@
 //   system RESULT: "hinf_norm": number or {"error": ...}.
 // Exit code 0, or 2 with a message on stderr for unreadable input.
 
-#include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -143,34 +142,6 @@ json system_result(const json& c) {
            })}};
 }
 
-// JSON text like json::dump(), but every floating-point number with 17 significant digits
-// (dump() writes the shortest round-trip form); non-finite numbers become null.
-void write(std::ostream& os, const json& j) {
-  if (j.is_object()) {
-    os << '{';
-    const char* sep = "";
-    for (auto it = j.begin(); it != j.end(); ++it, sep = ", ") {
-      os << sep << json(it.key()).dump() << ": ";
-      write(os, it.value());
-    }
-    os << '}';
-  } else if (j.is_array()) {
-    os << '[';
-    for (size_t i = 0; i < j.size(); ++i) {
-      if (i) os << ", ";
-      write(os, j[i]);
-    }
-    os << ']';
-  } else if (j.is_number_float()) {
-    const double v = j.get<double>();
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    os << (std::isfinite(v) ? buf : "null");
-  } else {
-    os << j.dump();
-  }
-}
-
 json read_input(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : "-";
   if (path == "-") return json::parse(std::cin);
@@ -198,7 +169,7 @@ int main(int argc, char** argv) {
       results.push_back({{"error", std::string("bad case: ") + e.what()}});
     }
   }
-  write(std::cout, json{{"results", results}});
+  std::cout << json{{"results", results}}.dump();
   std::cout << "\n";
   return 0;
 }
