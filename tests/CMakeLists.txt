@@ -149,3 +149,27 @@ add_test(NAME HinfReference.AgreesWithScipy
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hinf_reference/test_hinf_reference.py
                  --cases $<TARGET_FILE:hinf_cases>)
 set_tests_properties(HinfReference.AgreesWithScipy PROPERTIES TIMEOUT 120)
+
+# The concept checks (plant/, problem/, approx/ concept.h): a three-state plant and problem that
+# compile and learn, and three typical mistakes in them, each of which must stop the build with
+# the one message that names it (the targets are built only by these tests; one at a time, as
+# they share the build tree).
+add_executable(concept_correct concepts/correct.cc)
+target_link_libraries(concept_correct PRIVATE rrl::rrl)
+add_test(NAME Concepts.CorrectThreeStateProblemCompiles COMMAND concept_correct)
+foreach(mistake no_name periodic_size state_type)
+  add_executable(concept_${mistake} EXCLUDE_FROM_ALL concepts/${mistake}.cc)
+  target_link_libraries(concept_${mistake} PRIVATE rrl::rrl)
+endforeach()
+function(rrl_concept_error_test name mistake message)
+  add_test(NAME Concepts.${name}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target concept_${mistake})
+  set_tests_properties(Concepts.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}"
+                       RESOURCE_LOCK concept_build)
+endfunction()
+rrl_concept_error_test(MissingNameIsNamed no_name
+  "static assertion failed: rrl plant concept [^\n]*static constexpr const char\\* kName")
+rrl_concept_error_test(PeriodicOfWrongSizeIsNamed periodic_size
+  "static assertion failed: rrl plant concept [^\n]*periodic\\(\\);` is missing or not of kStates")
+rrl_concept_error_test(StateOfWrongSizeIsNamed state_type
+  "static assertion failed: rrl problem concept [^\n]*initial_state[^\n]*returns another type")

@@ -2,7 +2,8 @@
 own folder and of the layers below it, never one above. The order (README, "Layout"):
 
     plant, hinf, autodiff.h,  the plant concept and plants; the game Riccati solver; Jets;
-    random.h, version.h       rrl's own random numbers; the version and what built the library
+    detect.h, random.h,       the concept checks' detection idiom; rrl's own random numbers;
+    version.h                 the version and what built the library
     approx                    function approximators (NGnet, quadratic form, linear map)
     reward                    costs and output functions
     problem                   plant + reward + trial protocol, knowing no learner
@@ -15,7 +16,7 @@ own folder and of the layers below it, never one above. The order (README, "Layo
 Each folder is one namespace: a file under include/rrl/FOLDER/ or src/FOLDER/ opens only
 namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::internal), a .cc
 file also anonymous ones; the files directly under include/rrl/ and src/ (autodiff.h,
-random.h, version.h, version.cc) open only rrl.
+detect.h, random.h, version.h, version.cc) open only rrl.
 
 Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
                                    and every namespace outside a file's folder)
@@ -27,7 +28,8 @@ import re
 import sys
 import tempfile
 
-LAYERS = [["plant", "hinf", "autodiff.h", "random.h", "version.h", "version.cc"], ["approx"],
+LAYERS = [["plant", "hinf", "autodiff.h", "detect.h", "random.h", "version.h", "version.cc"],
+          ["approx"],
           ["reward"], ["problem"], ["learn"], ["io"],
           ["recipes"], ["search"], ["cli"]]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}

@@ -1,6 +1,7 @@
 // The normalized Gaussian network (appendix D): partition of unity, exact gradient, double/Jet
 // agreement, periodic seam, truncated windows against the dense network.
 
+#include "rrl/approx/feature_energy.h"
 #include "rrl/approx/ngnet.h"
 
 #include <gtest/gtest.h>
@@ -341,16 +342,15 @@ TEST(NGnet, SharesFeaturesOnlyWithTheSameGridAndWindow) {
   }
 }
 
-TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
-  // The reason the cart-pole learns with η = 100 (CartPoleSwingUpRecipe::default_settings): a TD step
-  // moves V(x) by η κ δ |φ(x)|², and the mean |φ|² over the box is 0.162 for the pendulum's
-  // 21×21 critic but 0.029 for the cart-pole's 7×7×21×21 (each axis contributes Σ_j β_j² ≈ 0.4
-  // with widths equal to the spacing). 4000 uniform points in each box; the sampling error of
-  // the means is below 0.002.
-  constexpr double kTolerance = 0.004;
-  auto mean_energy = [](const std::vector<approx::Axis>& axes) {
+TEST(NGnet, MeanFeatureEnergyIsTheMeanOfTheFullNetworksPhiSquared) {
+  // approx::mean_feature_energy multiplies per-axis means of Σβ² (the product form of b_k); a
+  // sample of 4000 uniform points of the full network must agree within its sampling error
+  // (below 0.002 for these grids). Grids: the pendulum's 21×21 critic (0.162), the cart-pole's
+  // 7×7×21×21 (0.029), and a bounded 3-axis grid.
+  constexpr double kSamplingTolerance = 0.004;
+  auto sampled_energy = [](const std::vector<approx::Axis>& axes) {
     std::mt19937 rng(2);
-    approx::NGnet net(axes, 1, 4);  // the learners' window (kDefaultWindowRadius)
+    approx::NGnet net(axes, 1, learn::kDefaultWindowRadius);
     auto f = net.make_features();
     double sum = 0.0;
     constexpr int kPoints = 4000;
@@ -361,11 +361,45 @@ TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
     }
     return sum / kPoints;
   };
-  const double pendulum = mean_energy(recipes::PendulumSwingUpRecipe::architecture().value_grid);
-  const double cart_pole = mean_energy(recipes::CartPoleSwingUpRecipe::architecture().value_grid);
-  EXPECT_NEAR(pendulum, 0.162, kTolerance);
-  EXPECT_NEAR(cart_pole, 0.029, kTolerance);
-  // η|φ|²: pendulum 10 × 0.162 = 1.6; cart-pole 20 × 0.029 = 0.58 as printed, 100 × 0.029 = 2.9.
+  const auto pendulum = recipes::PendulumSwingUpRecipe::architecture().value_grid;
+  const auto cart_pole = recipes::CartPoleSwingUpRecipe::architecture().value_grid;
+  const std::vector<approx::Axis> bounded = {{-3, 3, 21, false}, {-6, 6, 21, false}, {-2, 2, 7, false}};
+  for (const auto& axes : {pendulum, cart_pole, bounded})
+    EXPECT_NEAR(approx::mean_feature_energy(axes, learn::kDefaultWindowRadius),
+                sampled_energy(axes), kSamplingTolerance);
+  EXPECT_NEAR(approx::mean_feature_energy(pendulum, learn::kDefaultWindowRadius), 0.162, 0.001);
+  EXPECT_NEAR(approx::mean_feature_energy(cart_pole, learn::kDefaultWindowRadius), 0.029, 0.001);
+}
+
+TEST(NGnet, MeanFeatureEnergyOfAPeriodicAxisIsItsMeanOverOnePeriod) {
+  // A periodic axis' Σβ² has the period of its spacing, so the mean over any whole number of
+  // cells is the same: the midpoint rule over 21 cells equals one over a single cell of the
+  // same axis shifted, to rounding; and a finer rule changes it by less than 1e-12.
+  const approx::Axis axis{-reward::kPi, reward::kPi, 21, true};
+  const double e = approx::mean_axis_energy(axis, learn::kDefaultWindowRadius);
+  approx::NGnet line({axis}, 1, learn::kDefaultWindowRadius);
+  auto f = line.make_features();
+  double fine = 0.0;
+  constexpr int kFine = 10000;
+  for (int p = 0; p < kFine; ++p) {
+    const double x = axis.lo + (p + 0.5) * axis.spacing() / kFine;  // one cell, finely
+    line.features(&x, &f, false);
+    for (int j = 0; j < f.active; ++j) fine += f.b[j] * f.b[j];
+  }
+  EXPECT_NEAR(e, fine / kFine, 1e-12);
+  // More centres over the same range: the same per-cell shape, so the same mean.
+  EXPECT_NEAR(approx::mean_axis_energy({-reward::kPi, reward::kPi, 42, true}, 4), e, 1e-12);
+}
+
+TEST(NGnet, CartPoleCriticHasLessFeatureEnergyThanThePendulums) {
+  // The reason the cart-pole learns with η = 100 (CartPoleSwingUpRecipe::default_settings): a TD
+  // step moves V(x) by η κ δ |φ(x)|², and E|φ|² is 0.162 for the pendulum's critic but 0.029 for
+  // the cart-pole's (each axis contributes Σ_j β_j² ≈ 0.4 with widths equal to the spacing).
+  // η E|φ|²: pendulum 10 × 0.162 = 1.6; cart-pole 20 × 0.029 = 0.58 as printed, 100 × 0.029 = 2.9.
+  const double pendulum = approx::mean_feature_energy(
+      recipes::PendulumSwingUpRecipe::architecture().value_grid, learn::kDefaultWindowRadius);
+  const double cart_pole = approx::mean_feature_energy(
+      recipes::CartPoleSwingUpRecipe::architecture().value_grid, learn::kDefaultWindowRadius);
   EXPECT_LT(20.0 * cart_pole, 0.5 * 10.0 * pendulum);
   EXPECT_GT(
       recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard).eta *

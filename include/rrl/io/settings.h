@@ -36,6 +36,25 @@ void read_setting(const json& j, const char* key, const std::string& where, T* v
     }
   }
 }
+/// Sets the setting `name` from `text` (a number of io/text.h's rule, true/false, or a choice's
+/// name); std::invalid_argument("<flag>...") for a bad value.
+template <class T>
+void assign_text(const std::string& text, const std::string& flag, const char* name, T* value) {
+  if constexpr (std::is_same_v<T, double>) {
+    *value = parse_number(text, flag + " " + name);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (text != "true" && text != "false")
+      throw std::invalid_argument(flag + " " + name + "=" + text +
+                                  ": the value must be true or false");
+    *value = text == "true";
+  } else {
+    try {
+      *value = learn::parse_choice<T>(text, name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(flag + ": " + e.what());
+    }
+  }
+}
 }  // namespace internal
 
 /// The settings that files hold, as a JSON object (every field with in_files).
@@ -56,14 +75,16 @@ inline json printed_to_json(const learn::LearnerSettings& values,
   return j;
 }
 
-/// Reads and validates the settings of a file; a setting with optional_in_files may be absent
-/// (files written before it existed) and then keeps its default.
+/// Reads and validates the settings of a file; a setting with `if_absent` may be absent (files
+/// written before it existed) and then has that value.
 inline learn::LearnerSettings settings_from_json(const json& j, const std::string& where) {
   learn::LearnerSettings s;
   learn::visit_settings(s, [&](const learn::SettingInfo& info, auto& value) {
-    if (!info.in_files || (info.optional_in_files && j.is_object() && !j.contains(info.name)))
-      return;
-    internal::read_setting(j, info.name, where, &value);
+    if (!info.in_files) return;
+    if (info.if_absent && j.is_object() && !j.contains(info.name))
+      internal::assign_text(info.if_absent, where, info.name, &value);
+    else
+      internal::read_setting(j, info.name, where, &value);
   });
   try {
     s.validate();
@@ -92,21 +113,7 @@ inline void assign_setting(learn::LearnerSettings* s, const std::string& name,
   learn::visit_settings(*s, [&](const learn::SettingInfo& info, auto& value) {
     if (found || !info.settable || name != info.name) return;
     found = true;
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, double>) {
-      value = parse_number(text, flag + " " + name);
-    } else if constexpr (std::is_same_v<T, bool>) {
-      if (text != "true" && text != "false")
-        throw std::invalid_argument(flag + " " + name + "=" + text +
-                                    ": the value must be true or false");
-      value = text == "true";
-    } else {
-      try {
-        value = learn::parse_choice<T>(text, name);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(flag + ": " + e.what());
-      }
-    }
+    internal::assign_text(text, flag, info.name, &value);
   });
   if (!found)
     throw std::invalid_argument(flag + ": unknown setting '" + name + "' (known: " +

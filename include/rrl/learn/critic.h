@@ -9,12 +9,40 @@
 /// Both values in δ_k use the current weights; the lazy trace (trace.h) makes a step cost
 /// O(active features).
 
+#include <stdexcept>
+#include <type_traits>
 #include <utility>
 
+#include "rrl/approx/feature_energy.h"
 #include "rrl/approx/features.h"
+#include "rrl/learn/settings.h"
 #include "rrl/learn/trace.h"
 
 namespace rrl::learn {
+
+namespace internal {
+template <class Approx, class = void>
+struct HasFeatureEnergy : std::false_type {};
+template <class Approx>
+struct HasFeatureEnergy<
+    Approx, std::void_t<decltype(approx::mean_feature_energy(std::declval<const Approx&>()))>>
+    : std::true_type {};
+}  // namespace internal
+
+/// The critic's learning rate η (3.9) that the settings' eta and eta_rule give for `critic`:
+/// eta itself, or eta / E|φ|² (EtaRule::kFeatureEnergy, for approximators with bounded features
+/// whose mean energy approx/feature_energy.h knows, i.e. the NGnet).
+template <class Approx>
+double critic_rate(const LearnerSettings& s, const Approx& critic) {
+  if (s.eta_rule == EtaRule::kFixed) return s.eta;
+  if constexpr (internal::HasFeatureEnergy<Approx>::value) {
+    return s.eta / approx::mean_feature_energy(critic);
+  } else {
+    throw std::invalid_argument(
+        "setting eta_rule = feature_energy needs a critic of bounded features (an NGnet); "
+        "this one needs eta_rule = fixed");
+  }
+}
 
 template <class Approx, int n>
 class TdCritic {
@@ -23,6 +51,7 @@ class TdCritic {
   TdCritic(Approx approx, double dt, double kappa, double eta, double tau)
       : approx_(std::move(approx)),
         trace_(approx_.size(), 1.0 - dt / kappa, dt),
+        eta_(eta),
         step_scale_(dt * eta),
         tau_(tau) {
     phi_ = approx_.make_features();
@@ -34,6 +63,8 @@ class TdCritic {
 
   const Approx& approximator() const { return approx_; }
   Approx& approximator() { return approx_; }
+  /// η, the learning rate (3.9).
+  double rate() const { return eta_; }
   /// The features of the current state (an actor on the critic's grid reads them).
   const approx::Features& features() const { return phi_; }
 
@@ -95,6 +126,7 @@ class TdCritic {
   Approx approx_;
   LazyTdTrace trace_;
   approx::Features phi_, phi_next_;
+  double eta_;
   double step_scale_;  // Δt η
   double tau_;
 };

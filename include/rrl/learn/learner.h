@@ -25,6 +25,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rrl/approx/concept.h"
 #include "rrl/learn/actor_disturber.h"
 #include "rrl/learn/critic.h"
 #include "rrl/learn/model.h"
@@ -34,6 +35,7 @@
 #include "rrl/learn/value_gradient.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/rk4.h"
+#include "rrl/problem/concept.h"
 #include "rrl/random.h"
 
 namespace rrl::learn {
@@ -42,6 +44,11 @@ namespace rrl::learn {
 /// and disturber take the state, the model takes (x, u) and predicts ẋ - ∂f/∂w w.
 template <class Task, class Critic, class Actor = Critic, class Model = Critic>
 class Learner {
+  // The user's types first, each with one message naming what is missing (*/concept.h).
+  static_assert(problem::check_problem<Task>());
+  static_assert(approx::check_approximator<Critic>() && approx::check_approximator<Actor>() &&
+                approx::check_approximator<Model>());
+
  public:
   using Plant = typename Task::Plant;
   static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
@@ -63,7 +70,7 @@ class Learner {
       : task_(std::move(task)),
         environment_(task_.plant),
         s_(validated(settings, task_)),
-        critic_(checked_critic(std::move(critic)), s_.dt, s_.kappa, s_.eta, s_.tau),
+        critic_(make_critic(std::move(critic), s_)),
         actors_(checked_actor(std::move(actor)), checked_disturber(std::move(disturber)),
                 critic_.approximator(), s_),
         value_gradient_(s_),
@@ -86,6 +93,8 @@ class Learner {
   const Plant& environment() const { return environment_; }
   Plant& environment() { return environment_; }
   const LearnerSettings& settings() const { return s_; }
+  /// η, the critic's learning rate that settings().eta and eta_rule give on its grid (3.9).
+  double critic_rate() const { return critic_.rate(); }
   const Critic& critic() const { return critic_.approximator(); }
   Critic& critic() { return critic_.approximator(); }
   const std::optional<Actor>& actor() const { return actors_.actor(); }
@@ -244,10 +253,13 @@ class Learner {
     check_step_counts(task, settings, "settings");
     return settings;
   }
-  static Critic checked_critic(Critic critic) {
+  static Critics make_critic(Critic critic, const LearnerSettings& s) {
     if (critic.dims() != n || critic.outputs() != 1)
       throw std::invalid_argument("critic must take the state and have one output");
-    return critic;
+    const double eta = learn::critic_rate(s, critic);
+    if (!(std::isfinite(eta) && eta >= 0.0))
+      throw std::invalid_argument("the critic's rate eta_rule gives is not finite and >= 0");
+    return Critics(std::move(critic), s.dt, s.kappa, eta, s.tau);
   }
   std::optional<Actor> checked_actor(std::optional<Actor> actor) const {
     if (!is_value_gradient(s_.scheme) && (!actor || actor->dims() != n || actor->outputs() != m))

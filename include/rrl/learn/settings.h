@@ -56,6 +56,16 @@ enum class NoisePlacement {
   kOnAction,
 };
 
+/// How the setting `eta` gives the critic's learning rate η (3.9).
+enum class EtaRule {
+  kFixed,  ///< η = eta, whatever the critic's grid (the paper's recipes)
+  /// η = eta / E|φ|², E|φ|² the critic's mean feature energy over its box
+  /// (approx/feature_energy.h): a TD step then moves V by about eta κ δ at a typical state on
+  /// any grid, so one eta serves grids of any size and dimension (docs/TUTORIAL.md
+  /// #the-critics-learning-rate). The pendulum's η = 10 is eta = 1.62 under this rule.
+  kFeatureEnergy,
+};
+
 /// The names of an enum's values in files and on the command line, in declaration order.
 template <class E>
 struct Choices;
@@ -81,6 +91,12 @@ template <>
 struct Choices<NoisePlacement> {
   static constexpr std::array<std::pair<NoisePlacement, const char*>, 2> kNames{
       {{NoisePlacement::kOnAction, "on_action"}, {NoisePlacement::kInsideOutput, "inside_output"}}};
+};
+
+template <>
+struct Choices<EtaRule> {
+  static constexpr std::array<std::pair<EtaRule, const char*>, 2> kNames{
+      {{EtaRule::kFixed, "fixed"}, {EtaRule::kFeatureEnergy, "feature_energy"}}};
 };
 
 template <class E>
@@ -142,13 +158,19 @@ struct SettingInfo {
   bool in_files = true;
   /// `--setting NAME=VALUE` may change it (false: another flag or the program decides).
   bool settable = true;
-  /// Files written before the setting existed lack it; they read as the struct's default.
-  bool optional_in_files = false;
+  /// Files written before the setting existed lack it: they mean this value (as `--setting`
+  /// text); null for a setting every file has.
+  const char* if_absent = nullptr;
 };
 
+/// The default `eta` under EtaRule::kFeatureEnergy (docs/TUTORIAL.md#the-critics-learning-rate
+/// has the runs it was chosen from).
+inline constexpr double kDefaultNormalizedEta = 3.0;
+
 /// Settings of a learner. The member defaults are the pendulum's of 4.2.1 with rrl's noise
-/// placement; each paper recipe (include/rrl/recipes/) says which values its sections print and
-/// which rrl learns with instead (docs/DEVIATIONS.md).
+/// placement, except the critic's rate, which by default follows the rule that transfers between
+/// grids (eta_rule); each paper recipe (include/rrl/recipes/) says which values its sections
+/// print and which rrl learns with instead (docs/DEVIATIONS.md).
 struct LearnerSettings {
   Scheme scheme = Scheme::kValueGradientRobust;
   InputGain input_gain = InputGain::kLearnedModel;
@@ -157,7 +179,8 @@ struct LearnerSettings {
   double dt = plant::kPaperTimeStep;
   double tau = 1.5;
   double kappa = 0.1;
-  double eta = 10.0;
+  EtaRule eta_rule = EtaRule::kFeatureEnergy;
+  double eta = kDefaultNormalizedEta;
   double eta_u = 5.0;
   double eta_w = 5.0;
   double eta_model = 10.0;
@@ -192,7 +215,13 @@ void visit_settings(Settings& s, Visitor&& visit) {
   visit(SettingInfo{"tau", "τ, time constant of evaluation (3.2) [s]", R::kPositive}, s.tau);
   visit(SettingInfo{"kappa", "κ, eligibility-trace time constant (3.10) [s]", R::kPositive},
         s.kappa);
-  visit(SettingInfo{"eta", "η, critic learning rate (3.9)", R::kNonnegative}, s.eta);
+  // Files written before eta_rule existed held the rate itself.
+  visit(SettingInfo{"eta_rule", "how eta sets the critic's rate: fixed (η = eta) or "
+                    "feature_energy (η = eta / E|φ|²)", R::kNone, true, true, "fixed"},
+        s.eta_rule);
+  visit(SettingInfo{"eta", "η (3.9), or η E|φ|² under eta_rule = feature_energy",
+                    R::kNonnegative},
+        s.eta);
   visit(SettingInfo{"eta_u", "η_u, actor learning rate (3.13)", R::kNonnegative}, s.eta_u);
   visit(SettingInfo{"eta_w", "η_w, disturber learning rate (3.14)", R::kNonnegative}, s.eta_w);
   visit(SettingInfo{"eta_model", "η_M, dynamics-model learning rate (D.8)", R::kNonnegative},
@@ -213,7 +242,7 @@ void visit_settings(Settings& s, Visitor&& visit) {
   visit(SettingInfo{"v1", "V1, maximal level of expected reward (4.2.1)", R::kFinite}, s.v1);
   // Every critic weight; the NGnet's bases sum to 1, so V ≡ initial_value. 4.2.1 prints v = 0.
   visit(SettingInfo{"initial_value", "the critic's V before learning", R::kFinite, true, true,
-                    true},
+                    "0"},
         s.initial_value);
   // A state component beyond ±state_bound counts as divergence, like NaN: the plant's model is
   // meaningless there and the features' window arithmetic would overflow.

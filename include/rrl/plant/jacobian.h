@@ -4,6 +4,7 @@
 /// disturbance gain) of any plant at (x, u, w), through ceres::Jet (autodiff.h).
 
 #include "rrl/autodiff.h"
+#include "rrl/plant/concept.h"
 #include "rrl/plant/plant.h"
 
 namespace rrl::plant {
@@ -11,6 +12,7 @@ namespace rrl::plant {
 /// The flow and its three Jacobians at one point.
 template <class Plant>
 struct PlantJacobians {
+  static_assert(check_flow<Plant>());  // one message naming what the plant lacks
   static constexpr int n = Plant::kStates, m = Plant::kControls, l = Plant::kDisturbances;
   Eigen::Matrix<double, n, 1> f;     ///< f(x, u, w)
   Eigen::Matrix<double, n, n> dfdx;  ///< ∂f/∂x

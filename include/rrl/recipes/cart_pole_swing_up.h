@@ -36,6 +36,7 @@ struct CartPoleSwingUpRecipe {
     learn::LearnerSettings& s = p.values;
     s.scheme = scheme;
     s.noise = learn::NoisePlacement::kInsideOutput;
+    s.eta_rule = learn::EtaRule::kFixed;  // η = 20 as printed, on this grid
     s.eta = 20.0;
     s.tau = 1.0;
     s.kappa = 0.3;

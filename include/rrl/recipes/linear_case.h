@@ -40,6 +40,7 @@ inline PrintedSettings linear_case_printed_settings(learn::Scheme scheme) {
   s.noise = learn::NoisePlacement::kInsideOutput;
   s.tau = 1.0;
   s.kappa = 0.1;
+  s.eta_rule = learn::EtaRule::kFixed;  // linear features are unbounded: no feature energy
   s.eta = 1.0;
   s.eta_u = 0.1;
   s.eta_w = 0.1;

@@ -36,6 +36,8 @@ struct PendulumSwingUpRecipe {
     PrintedSettings p;
     p.values.scheme = scheme;
     p.values.noise = learn::NoisePlacement::kInsideOutput;
+    p.values.eta_rule = learn::EtaRule::kFixed;  // η = 10 as printed, on this grid
+    p.values.eta = 10.0;
     return p;
   }
 
