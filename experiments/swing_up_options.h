@@ -11,6 +11,7 @@
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/learn_flags.h"
 #include "rrl/cli/validators.h"
+#include "rrl/learn/angle_grid.h"
 #include "rrl/learn/settings.h"
 
 namespace rrl::programs {
@@ -20,6 +21,7 @@ struct SwingUpOptions {
   double gamma = 0.0;      // 0: the paper's γ for the scheme
   cli::LearnFlags learn;   // --trials 1000 --controllers 10 --seed 1, all cores
   std::string input_gain;  // empty: not given (model)
+  std::string angle_grid = "periodic";  // the networks' angle axes (learn/angle_grid.h)
   std::string out;
   bool replace = false;
   std::vector<std::string> set;
@@ -41,6 +43,13 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
   app.add_option("--input-gain", o.input_gain,
                  "value-gradient input gain: model (D.9, the default) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
+  std::vector<std::string> grids;
+  for (const auto& choice : learn::Choices<learn::AngleGrid>::kNames) grids.push_back(choice.second);
+  app.add_option("--angle-grid", o.angle_grid,
+                 "the networks' axes over the pole angle: periodic (one period [-pi, pi), the "
+                 "default) or bounded (centres over [-pi, pi] inclusive, fed the angle unwrapped "
+                 "as the plant integrates it)")
+      ->check(CLI::IsMember(grids));
   cli::add_set_flag(app, o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   cli::add_setting_flag(app, o.setting);
   app.add_option("--w-max", o.w_max,
@@ -98,6 +107,14 @@ typename Recipe::Problem swing_up_task(const SwingUpOptions& o, learn::Scheme sc
   set_robustness<Recipe>(o, scheme, task);
   task.validate();
   return task;
+}
+
+/// The networks of a swing-up run: the recipe's, with --angle-grid applied to the angle axes.
+template <class Recipe>
+learn::NGnetArchitecture swing_up_architecture(const SwingUpOptions& o) {
+  using Plant = typename Recipe::Problem::Plant;
+  return learn::with_angle_grid<Plant>(
+      Recipe::architecture(), learn::parse_choice<learn::AngleGrid>(o.angle_grid, "--angle-grid"));
 }
 
 /// The learner settings of a swing-up run, checked with the rules of the controller reader.

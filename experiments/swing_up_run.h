@@ -23,10 +23,11 @@ namespace rrl::programs {
 
 /// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
 /// learner and its learning curve until the end, and one controller at a time is serialised.
-template <class Recipe, class Task>
+template <class Task>
 void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
+                           const learn::NGnetArchitecture& architecture,
                            const learn::LearnerSettings& settings) {
-  const auto one = learn::make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
+  const auto one = learn::make_ngnet_learner(task, architecture, settings, o.learn.seed);
   const double learner = learn::learner_memory_bytes(one);
   // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
   constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
@@ -42,7 +43,7 @@ inline constexpr const char* kSwingUpSummaryFormat = "rrl-swing-up-summary";
 inline constexpr int kSwingUpSummaryVersion = 1;
 
 /// summary.json's keys about what was asked: format, provenance, program, task, scheme, γ or
-/// w^max, the input gain, the run's size, the plant, the settings learned with and those printed.
+/// w^max, the input gain, the angle grid, the run's size, the plant, the settings learned with and those printed.
 template <class Recipe, class Task>
 nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o,
                                 learn::Scheme scheme, const Task& task,
@@ -68,6 +69,7 @@ nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions
   }
   summary["input_gain"] =
       learn::is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
+  summary["angle_grid"] = o.angle_grid;
   const recipes::PrintedSettings printed = Recipe::printed_settings(scheme);
   summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
   return summary;
@@ -107,7 +109,8 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
   const auto task = swing_up_task<Recipe>(o, scheme);
   const learn::LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
-  check_swing_up_memory<Recipe>(o, task, settings);
+  const learn::NGnetArchitecture architecture = swing_up_architecture<Recipe>(o);
+  check_swing_up_memory(o, task, architecture, settings);
   io::RunFolder folder(o.out,
                        {"--out",
                         program,
@@ -118,7 +121,7 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   cli::Progress progress(program + " " + o.scheme,
                          static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
   cli::install_stop_handlers();
-  auto controllers = learn::learn_controllers(task, Recipe::architecture(), settings,
+  auto controllers = learn::learn_controllers(task, architecture, settings,
                                               cli::learn_options(o.learn, progress));
   const cli::RunReport report(controllers);
   write_swing_up(folder, controllers, report,

@@ -11,6 +11,7 @@ endfunction()
 
 rrl_add_test(plant_test)
 rrl_add_test(ngnet_test)
+rrl_add_test(angle_grid_test)
 rrl_add_test(costs_test)
 rrl_add_test(hinf_test)
 

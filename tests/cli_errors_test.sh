@@ -309,6 +309,7 @@ swing_up_common() {
   expect_error "--scheme" $p "${base[@]}" --scheme bogus
   expect_error "--scheme" $p "${base[@]}" --scheme ""
   expect_error "--input-gain" $p "${base[@]}" --input-gain bogus
+  expect_error "--angle-grid" $p "${base[@]}" --angle-grid bogus
   bad_sets "$mass" l $p "${base[@]}"
   expect_error "--setting.*unknown.*bogus" $p "${base[@]}" --setting bogus=1
   expect_error "--setting.*unknown.*scheme" $p "${base[@]}" --setting scheme=1
