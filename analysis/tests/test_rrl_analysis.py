@@ -92,5 +92,24 @@ class Runner(unittest.TestCase):
         self.assertEqual(runner.command_text(["a b", "c"], "o u t"), "'a b' c > 'o u t'")
 
 
+class AngleGridStudy(unittest.TestCase):
+    def test_bottom_rows_read_the_slope_and_the_poles(self):
+        import angle_grid_study as study
+        # Two cart-pole closed loops at the bottom: swing pair ±4j growing at 0.3 and -0.1,
+        # cart modes 0.2 and -0.5; ∂V/∂θ (index 2) 0.5 and -0.1.
+        loops = [{"value_gradient": [0.0, 0.0, 0.5, 0.0], "poles_real": [0.3, 0.3, 0.2, -1.0],
+                  "poles_imag": [4.0, -4.0, 0.0, 0.0]},
+                 {"value_gradient": [0.0, 0.0, -0.1, 0.0], "poles_real": [-0.1, -0.1, -0.5, -2.0],
+                  "poles_imag": [4.2, -4.2, 0.0, 0.0]}]
+        rows = dict(study.bottom_rows({"vg-robust": loops, "vg-standard": loops[:1]}, 2, "c"))
+        self.assertEqual(rows["c: ∂V/∂θ at rest at θ = π, vg-robust (mean (min to max))"],
+                         "+0.200 (-0.100 to +0.500)")
+        self.assertEqual(rows["c: swing growth [1/s] there, vg-robust (pumping: > 0)"],
+                         "0.10 (-0.10 to 0.30); 1 of 2 pump")
+        self.assertEqual(rows["c: fastest other mode [1/s], vg-robust (> 0: the cart drifts)"],
+                         "-0.15 (-0.50 to 0.20)")
+        self.assertEqual(rows["c: \\|∇V\\| there, vg-standard"], "0.500 (0.500 to 0.500)")
+
+
 if __name__ == "__main__":
     unittest.main()
