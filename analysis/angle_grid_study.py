@@ -252,6 +252,9 @@ def bottom_rows(loops, angle, label, gradient=True):
             rows.append((f"{label}: ∂V/∂θ at rest at θ = π, {scheme} (mean (min to max))",
                          rng(dtheta, "{:+.3f}")))
             rows.append((f"{label}: \\|∇V\\| there, {scheme}", rng(norm, "{:.3f}")))
+            u = [c["control"][0] for c in cl]
+            rows.append((f"{label}: greedy u there [N or N·m], {scheme} (mean \\|u\\|; u's range)",
+                         f"{np.mean(np.abs(u)):.2f}; {min(u):+.2f} to {max(u):+.2f}"))
         rows.append((f"{label}: swing growth [1/s] there, {scheme} (pumping: > 0)",
                      f"{rng(swing)}; {sum(g > 0 for g in swing)} of {len(swing)} pump"))
         other = [g for g in poles["other_growth"] if g is not None]

@@ -98,9 +98,9 @@ class AngleGridStudy(unittest.TestCase):
         # Two cart-pole closed loops at the bottom: swing pair ±4j growing at 0.3 and -0.1,
         # cart modes 0.2 and -0.5; ∂V/∂θ (index 2) 0.5 and -0.1.
         loops = [{"value_gradient": [0.0, 0.0, 0.5, 0.0], "poles_real": [0.3, 0.3, 0.2, -1.0],
-                  "poles_imag": [4.0, -4.0, 0.0, 0.0]},
+                  "poles_imag": [4.0, -4.0, 0.0, 0.0], "control": [0.5]},
                  {"value_gradient": [0.0, 0.0, -0.1, 0.0], "poles_real": [-0.1, -0.1, -0.5, -2.0],
-                  "poles_imag": [4.2, -4.2, 0.0, 0.0]}]
+                  "poles_imag": [4.2, -4.2, 0.0, 0.0], "control": [-1.5]}]
         rows = dict(study.bottom_rows({"vg-robust": loops, "vg-standard": loops[:1]}, 2, "c"))
         self.assertEqual(rows["c: ∂V/∂θ at rest at θ = π, vg-robust (mean (min to max))"],
                          "+0.200 (-0.100 to +0.500)")
