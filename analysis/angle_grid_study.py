@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""The angle representation of the swing-up critics (issue 22): periodic against bounded.
+"""The angle representation of the swing-up critics (issue 22): periodic, bounded, wrapped.
 
-    /usr/bin/python3 analysis/angle_grid_study.py --out DIR [--grids periodic,bounded]
+    /usr/bin/python3 analysis/angle_grid_study.py --out DIR [--grids periodic,bounded,wrapped]
         [--only cartpole,pendulum] [--controllers 10] [--trials 1000] [--seed 1]
         [--threads 2] [--jobs 2] [--table-only]
 
@@ -46,7 +46,7 @@ from rrl_analysis.files import write_text
 from rrl_analysis.runner import Failure, Log, command_text, run_batch, run_command, shown
 
 PROGRAM = "angle_grid_study.py"
-GRIDS = ("periodic", "bounded")
+GRIDS = ("periodic", "bounded", "wrapped")
 SCHEMES = ("vg-robust", "vg-standard")
 TABLE1_RUNS = (("0.25", "vg-robust"), ("0.5", "gamma-0.5"), ("1.0", "gamma-1.0"),
                ("∞", "vg-standard"))                  # Table 1's rows: γ and run folder

@@ -47,8 +47,9 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
   for (const auto& choice : learn::Choices<learn::AngleGrid>::kNames) grids.push_back(choice.second);
   app.add_option("--angle-grid", o.angle_grid,
                  "the networks' axes over the pole angle: periodic (one period [-pi, pi), the "
-                 "default) or bounded (centres over [-pi, pi] inclusive, fed the angle unwrapped "
-                 "as the plant integrates it)")
+                 "default), bounded (centres over [-pi, pi] inclusive, fed the angle unwrapped "
+                 "as the plant integrates it) or wrapped (the same centres, fed the angle wrapped "
+                 "into [-pi, pi))")
       ->check(CLI::IsMember(grids));
   cli::add_set_flag(app, o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   cli::add_setting_flag(app, o.setting);

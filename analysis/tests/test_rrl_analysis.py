@@ -109,6 +109,8 @@ class AngleGridStudy(unittest.TestCase):
         self.assertEqual(rows["c: fastest other mode [1/s], vg-robust (> 0: the cart drifts)"],
                          "-0.15 (-0.50 to 0.20)")
         self.assertEqual(rows["c: \\|∇V\\| there, vg-standard"], "0.500 (0.500 to 0.500)")
+        u_row = "c: greedy u there [N or N·m], vg-robust (mean \\|u\\|; u's range)"
+        self.assertEqual(rows[u_row], "1.00; -1.50 to +0.50")
 
 
 if __name__ == "__main__":

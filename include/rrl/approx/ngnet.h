@@ -16,7 +16,8 @@
 /// for individual input variables" of appendix D, exactly, not as an approximation.
 ///
 /// Periodic axes (angles) place `count` centres over one period [lo, hi) and measure x_d - c
-/// modulo the period (the nearest image), so the network is periodic in x_d.
+/// modulo the period (the nearest image), so the network is periodic in x_d. A wrapped axis is
+/// a plain grid over [lo, hi] fed x_d less whole periods, in [lo, hi) (Axis::input).
 ///
 /// Truncation (docs/DEVIATIONS.md#window_radius): α decays like exp(-(distance/σ)²). With
 /// `window_radius` r > 0 only the 2r + 1 centres nearest to x_d on each axis are evaluated (all
@@ -34,42 +35,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "rrl/approx/axis.h"
 #include "rrl/approx/features.h"
 
 namespace rrl::approx {
-
-/// The value part of a double or a ceres::Jet (what a comparison sees).
-inline double scalar_value(double x) { return x; }
-template <typename T, int N>
-inline double scalar_value(const ceres::Jet<T, N>& x) {
-  return scalar_value(x.a);
-}
-
-/// One input dimension of a grid network.
-struct Axis {
-  double lo = 0.0;        ///< lower end of the box
-  double hi = 1.0;        ///< upper end of the box (for periodic axes: lo + period)
-  int count = 1;          ///< number of centres, >= 1
-  bool periodic = false;  ///< an angle with period hi - lo
-
-  /// Grid spacing σ: the period / count on a periodic axis, (hi - lo)/(count - 1) otherwise
-  /// (hi - lo for a single centre).
-  double spacing() const {
-    if (periodic) return (hi - lo) / count;
-    return count > 1 ? (hi - lo) / (count - 1) : (hi - lo);
-  }
-  /// Centre i: lo + i σ (a single centre on a non-periodic axis sits in the middle).
-  double center(int i) const {
-    if (!periodic && count == 1) return 0.5 * (lo + hi);
-    return lo + i * spacing();
-  }
-  /// Throws std::invalid_argument if the axis is unusable.
-  void validate() const {
-    if (count < 1) throw std::invalid_argument("NGnet axis: grid size must be >= 1");
-    if (!(std::isfinite(lo) && std::isfinite(hi) && hi > lo))
-      throw std::invalid_argument("NGnet axis: needs finite lo < hi");
-  }
-};
 
 /// Normalized Gaussian network with grid centres (appendix D).
 class NGnet {
@@ -346,8 +315,9 @@ class NGnet {
   // window's first centre index (may be negative or past the end on a periodic axis: wrap it),
   // and, when dalpha is non-null, α'/Σα into dalpha and Σα'/Σα into *dsum. Returns the length.
   template <class T>
-  int axis_activations(int d, const T& x, T* beta, int* first, T* dalpha, T* dsum) const {
+  int axis_activations(int d, const T& x_in, T* beta, int* first, T* dalpha, T* dsum) const {
     const int len = geometry_[d].len;
+    const T x = axes_[d].input(x_in);
     *first = window_start(d, scalar_value(x));
     const T z0 = window_distance(d, x, *first);
     unnormalised_activations(z0, len, beta);
@@ -491,7 +461,8 @@ inline bool shares_features(const NGnet& a, const NGnet& b) {
   if (a.window_radius() != b.window_radius() || a.dims() != b.dims()) return false;
   for (int d = 0; d < a.dims(); ++d) {
     const Axis &p = a.axes()[d], &q = b.axes()[d];
-    if (p.lo != q.lo || p.hi != q.hi || p.count != q.count || p.periodic != q.periodic)
+    if (p.lo != q.lo || p.hi != q.hi || p.count != q.count || p.periodic != q.periodic ||
+        p.wrap != q.wrap)
       return false;
   }
   return true;

@@ -88,8 +88,10 @@ inline constexpr long long kMaxNGnetBases = 50'000'000;
 
 inline json to_json(const approx::NGnet& net) {
   json axes = json::array();
-  for (const approx::Axis& a : net.axes())
+  for (const approx::Axis& a : net.axes()) {
     axes.push_back({{"lo", a.lo}, {"hi", a.hi}, {"count", a.count}, {"periodic", a.periodic}});
+    if (a.wrap) axes.back()["wrap"] = true;  // only then: files of other axes stay as they were
+  }
   json weights = json::array();
   for (int o = 0; o < net.outputs(); ++o) {
     json row = json::array();
@@ -107,8 +109,11 @@ inline approx::NGnet ngnet_from_json(const json& j, const std::string& where) {
     const std::string w = where + ".axes[" + std::to_string(d) + "]";
     approx::Axis a{number(axes_json[d], "lo", w), number(axes_json[d], "hi", w),
                    integer(axes_json[d], "count", w), boolean(axes_json[d], "periodic", w)};
+    a.wrap = axes_json[d].is_object() && axes_json[d].contains("wrap") &&
+             boolean(axes_json[d], "wrap", w);  // absent: false
     if (a.count < 1) bad(w, "grid size must be >= 1");
     if (!(a.hi > a.lo)) bad(w, "needs lo < hi");
+    if (a.periodic && a.wrap) bad(w, "\"periodic\" and \"wrap\" exclude each other");
     axes.push_back(a);
   }
   if (axes.size() > static_cast<size_t>(approx::NGnet::kMaxDims)) bad(where, "too many axes");
