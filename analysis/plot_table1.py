@@ -6,8 +6,8 @@
 Reads DIR/table1.json (output of `build/bin/robustness_search --search table1 --result DIR/table1.json`) and
 writes PATH (default DIR/table1.png): for each γ ∈ {0.25, 0.5, 1.0, ∞} (categorical x axis) the
 maximum mass of every controller (points, slightly spread sideways; hollow red points at 0: the
-controller swung up none of the masses tried in [1, 10] kg; robustness_search calls this "not
-even the nominal pendulum", though m = 1 kg itself is not necessarily tried), the mean ± one
+controller fails at the nominal m = 1 kg, which the search tests first, or its learning
+diverged), the mean ± one
 standard deviation over all controllers (zeros included, as in table1.json) and the paper's
 value (star). Also writes PATH's stem + "_stats.json" (default DIR/table1_stats.json): the numbers
 that reproduce.py reports (per γ: mean, sd, per-controller values, failures, evaluations; the
@@ -48,7 +48,7 @@ def draw(data):
         ax.scatter(i + offsets[ok], m[ok], s=26, color="tab:blue", alpha=0.75, zorder=3,
                    label="one controller" if i == 0 else None)
         ax.scatter(i + offsets[~ok], m[~ok], s=30, facecolors="none", edgecolors="tab:red",
-                   zorder=3, label="max m = 0: no mass tried passes" if i == 0 else None)
+                   zorder=3, label="max m = 0: fails at m = 1 kg" if i == 0 else None)
         ax.errorbar(i + 0.15, rows[k]["mean"], yerr=rows[k]["std"], fmt="s", color="black",
                     ms=7, capsize=5, lw=1.5, zorder=4, label="ours: mean ± sd" if i == 0 else None)
         text = f"ours {rows[k]['mean']:.2f} ± {rows[k]['std']:.2f}"

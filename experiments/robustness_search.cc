@@ -2,7 +2,8 @@
 // subcommand each, and each takes only its own flags (--help of a subcommand lists them):
 //
 //   robustness_search max-param --controller FILE --param NAME [--theta0 RAD]
-//       [--set NAME=VALUE]... [--lower L] [--upper U] [--grid-step S] BUDGET
+//       [--set NAME=VALUE]... [--upper U] [--grid-step S] BUDGET
+//   robustness_search min-param (as max-param, with [--lower L] instead of [--upper U])
 //   robustness_search min-gamma [--scheme adc|vg-robust] [--method nlopt|sweep|both]
 //       [--required R] [--gamma-lo G] [--gamma-hi G] [--set NAME=VALUE]... LEARNING
 //   robustness_search table1 LEARNING
@@ -21,9 +22,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"NLopt robustness searches around the learners", "robustness_search"};
   app.require_subcommand(1);
-  const std::vector<rrl::programs::Search> searches = {rrl::programs::add_max_param(app),
-                                                       rrl::programs::add_min_gamma(app),
-                                                       rrl::programs::add_table1(app)};
+  const std::vector<rrl::programs::Search> searches = {
+      rrl::programs::add_max_param(app), rrl::programs::add_min_param(app),
+      rrl::programs::add_min_gamma(app), rrl::programs::add_table1(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);

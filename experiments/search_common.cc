@@ -2,6 +2,7 @@
 
 #include "search_common.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "rrl/cli/assignments.h"
@@ -57,14 +58,30 @@ void check_result(const std::string& result) {
   if (!result.empty()) io::check_result_file(result, {}, "--result");
 }
 
+nlohmann::json tried_json(const std::vector<std::pair<double, bool>>& tried) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [x, passed] : tried) out.push_back({x, passed});
+  return out;
+}
+
 nlohmann::json result_json(const search::BoundarySearchResult& r) {
-  nlohmann::json tried = nlohmann::json::array();
-  for (const auto& [x, passed] : r.tried) tried.push_back({x, passed});
   return {{"found", r.found},
           {"value", r.found ? nlohmann::json(r.value) : nlohmann::json(nullptr)},
           {"evaluations", r.evaluations},
-          {"tried", tried},
+          {"tried", tried_json(r.tried)},
           {"interrupted", r.interrupted}};
+}
+
+nlohmann::json nominal_json(const search::NominalSearchResult& r) {
+  nlohmann::json beyond = nlohmann::json::array();
+  for (const auto& [low, high] : r.passing_beyond) beyond.push_back({low, high});
+  const bool failed = !std::isnan(r.first_failure);
+  return {{"status", search::status_name(r.status)},
+          {"found", r.found},
+          {"value", r.found ? nlohmann::json(r.value) : nlohmann::json(nullptr)},
+          {"first_failure", failed ? nlohmann::json(r.first_failure) : nlohmann::json(nullptr)},
+          {"passing_beyond", beyond},
+          {"evaluations", r.evaluations}};
 }
 
 int finish_search(const std::string& result, nlohmann::json out, int indent,

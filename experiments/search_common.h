@@ -8,10 +8,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rrl/cli/learn_flags.h"
 #include "rrl/search/boundary.h"
+#include "rrl/search/from_nominal.h"
 #include "searches.h"
 
 namespace rrl::programs {
@@ -44,10 +46,20 @@ void check_result(const std::string& result);
 
 /// found, value, evaluations, tried and interrupted of a boundary search.
 nlohmann::json result_json(const search::BoundarySearchResult& r);
+/// Every (x, passed) of a search, as [[x, passed], ...].
+nlohmann::json tried_json(const std::vector<std::pair<double, bool>>& tried);
+/// The verdict of a search from the nominal value: status, found, value (null unless found),
+/// first_failure (null: none), passing_beyond ([[low, high], ...]) and evaluations.
+nlohmann::json nominal_json(const search::NominalSearchResult& r);
 
-/// Version 1 of the search results' formats (docs/FORMATS.md#search-results): each result
-/// opens with {"format": "rrl-<search>", "version": 1}.
+/// The versions of the search results' formats (docs/FORMATS.md#search-results): each result
+/// opens with {"format": "rrl-<search>", "version": N}. min-gamma is at 1; max-param and
+/// table1 are at 2 since their values became the boundary contiguous with the nominal value
+/// (with a status); min-param is new.
 inline constexpr int kSearchResultVersion = 1;
+inline constexpr int kMaxParamVersion = 2;
+inline constexpr int kMinParamVersion = 1;
+inline constexpr int kTable1Version = 2;
 
 /// Adds the provenance of `command_line` to `out` and writes it, dumped with `indent` (-1: on
 /// one line), to stdout and to `result` when given; exit 130 and a line on stderr when `out`

@@ -1,8 +1,12 @@
-// robustness_search max-param: the largest value of a plant parameter in [L, U] (default: the
-// controller's value to 10 times it) at which a saved controller still succeeds (t_up > the
-// task's success time in a greedy trial) from θ(0); with --grid-step also a grid scan of the
-// same controller for comparison. Pendulum and cart-pole controllers alike.
+// robustness_search max-param / min-param: how far a plant parameter can move from the saved
+// controller's value (the nominal, --set applied) before the controller first fails (t_up <=
+// the task's success time in a greedy trial from θ(0)): the largest value up to --upper
+// (default 10 times the nominal), or the smallest down to --lower (default a tenth of it). The
+// nominal is tested first; a controller that fails there is reported as such
+// ("status": "fails_at_nominal", no value). With --grid-step also a scan of the same ladder
+// for comparison. Pendulum and cart-pole controllers alike (include/rrl/search/from_nominal.h).
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,6 +14,7 @@
 
 #include "recipes.h"
 #include "rrl/cli/assignments.h"
+#include "rrl/cli/format.h"
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/settings.h"
@@ -22,25 +27,33 @@ namespace {
 
 using nlohmann::json;
 
-struct MaxParamOptions {
+struct ParamOptions {
+  search::Direction direction = search::Direction::kLargest;
   std::string controller, param;
   double theta0 = std::nan("");
   std::vector<std::string> set;
-  double lower = std::nan(""), upper = std::nan(""), grid_step = 0.0;
+  double bound = std::nan(""), grid_step = 0.0;  // bound: --upper (max) or --lower (min)
   BoundaryFlags boundary;
   bool quiet = false;  // accepted: the search prints no progress
 };
 
-// The search's options: --lower and --upper (checked as values of the parameter), the budget.
+bool largest(const ParamOptions& o) { return o.direction == search::Direction::kLargest; }
+
+// The search's options: the range from the nominal to the bound (checked as values of the
+// parameter), the budget.
 template <class Learner>
-search::BoundarySearchOptions search_range(Learner& controller, const MaxParamOptions& o) {
+search::BoundarySearchOptions search_range(Learner& controller, const ParamOptions& o) {
   const double nominal = plant::get_parameter(controller.environment(), o.param);
+  const char* flag = largest(o) ? "--upper" : "--lower";
+  const double bound =
+      !std::isnan(o.bound) ? o.bound : largest(o) ? 10 * nominal : nominal / 10;
+  if (largest(o) ? !(bound > nominal) : !(bound < nominal))
+    throw std::invalid_argument(cli::formatted("%s must be %s the nominal %s = %g", flag,
+                                               largest(o) ? ">" : "<", o.param.c_str(), nominal));
   search::BoundarySearchOptions s = boundary_options(o.boundary);
-  s.lower = std::isnan(o.lower) ? nominal : o.lower;
-  s.upper = std::isnan(o.upper) ? 10 * nominal : o.upper;
-  if (!(s.upper > s.lower)) throw std::invalid_argument("--upper must be > --lower");
-  plant::set_parameter(controller.environment(), o.param, s.lower);  // the range must be admissible
-  plant::set_parameter(controller.environment(), o.param, s.upper);
+  s.lower = std::min(nominal, bound);
+  s.upper = std::max(nominal, bound);
+  plant::set_parameter(controller.environment(), o.param, bound);  // the bound must be admissible
   plant::set_parameter(controller.environment(), o.param, nominal);
   if (o.grid_step > 0) {  // a grid too fine is bad input: say so before the search runs
     try {
@@ -53,42 +66,43 @@ search::BoundarySearchOptions search_range(Learner& controller, const MaxParamOp
 }
 
 template <class Recipe>
-int max_param(const json& file, const MaxParamOptions& o,
-              const std::vector<std::string>& command_line) {
+int param_search(const json& file, const ParamOptions& o,
+                 const std::vector<std::string>& command_line) {
   auto controller = io::controller_from_json<typename Recipe::Problem>(file, o.controller);
   cli::apply_sets(controller.environment(), o.set);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
   const search::BoundarySearchOptions s = search_range(controller, o);
   cli::install_stop_handlers();
-  const auto r = search::max_parameter(controller, o.param, theta0, s);
-  json out = {{"format", "rrl-max-param"},
-              {"version", kSearchResultVersion},
+  const auto r = search::parameter_search(controller, o.param, theta0, o.direction, s);
+  json out = {{"format", largest(o) ? "rrl-max-param" : "rrl-min-param"},
+              {"version", largest(o) ? kMaxParamVersion : kMinParamVersion},
               {"controller", o.controller},
               {"task", Recipe::Problem::kName},
               {"settings", io::to_json(controller.settings())},
               {"param", o.param},
-              {"value", r.found ? json(r.value) : json(nullptr)},
-              {"found", r.found},
-              {"evaluations", r.evaluations},
+              {"direction", largest(o) ? "max" : "min"},
               {"method", "nlopt-direct-l"},
               {"lower", s.lower},
               {"upper", s.upper},
               {"theta0", theta0},
-              {"parameters", io::parameters_to_json(controller.environment())},
-              {"interrupted", r.interrupted}};
+              {"parameters", io::parameters_to_json(controller.environment())}};
+  out.update(nominal_json(r));
+  out["nominal"] = r.nominal;
+  out["bound"] = r.bound;
+  out["tried"] = tried_json(r.tried);
+  out["interrupted"] = r.interrupted;
   add_budget(out, o.boundary);
   if (o.grid_step > 0 && !r.interrupted) {
-    const auto g = search::max_parameter_grid(controller, o.param, theta0, s.lower, s.upper,
-                                              o.grid_step, s.stop);
-    out["grid"] = {{"step", o.grid_step},
-                   {"value", g.found ? json(g.value) : json(nullptr)},
-                   {"evaluations", g.evaluations}};
+    const auto g = search::parameter_grid(controller, o.param, theta0, r.bound, o.grid_step,
+                                          s.stop);
+    out["grid"] = nominal_json(g);
+    out["grid"]["step"] = o.grid_step;
     out["interrupted"] = g.interrupted;
   }
   return finish_search("", out, -1, command_line);
 }
 
-void add_flags(CLI::App& c, MaxParamOptions& o) {
+void add_flags(CLI::App& c, ParamOptions& o) {
   c.add_option("--controller", o.controller,
                "controller file of a task this program knows: " + ControllerRecipes::names())
       ->required()
@@ -96,28 +110,45 @@ void add_flags(CLI::App& c, MaxParamOptions& o) {
   c.add_option("--param", o.param, "plant parameter to search")->required();
   c.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
       ->check(cli::number_in(-100.0, 100.0));
-  cli::add_set_flag(c, o.set, "plant parameter NAME=VALUE held during the search (repeatable)");
-  c.add_option("--lower", o.lower, "smallest value searched (default: the controller's)")
-      ->check(cli::finite_number());
-  c.add_option("--upper", o.upper, "largest value searched (default: 10 times the controller's)")
-      ->check(cli::finite_number());
+  cli::add_set_flag(c, o.set,
+                    "plant parameter NAME=VALUE held during the search (repeatable); setting "
+                    "--param moves the nominal value the search starts from");
+  if (largest(o))
+    c.add_option("--upper", o.bound, "largest value searched (default: 10 times the nominal)")
+        ->check(cli::finite_number());
+  else
+    c.add_option("--lower", o.bound, "smallest value searched (default: the nominal / 10)")
+        ->check(cli::finite_number());
   add_boundary_flags(c, o.boundary);
-  c.add_option("--grid-step", o.grid_step, "also scan a grid with this step")
+  c.add_option("--grid-step", o.grid_step, "also scan the values from the nominal in this step")
       ->check(cli::positive_number());
   c.add_flag("--quiet", o.quiet, "no progress lines (this search prints none)");
 }
 
-}  // namespace
-
-Search add_max_param(CLI::App& app) {
-  return make_search<MaxParamOptions>(
-      app, "max-param", "the largest value of a plant parameter a saved controller copes with",
-      add_flags,
-      [](const CLI::App&, const MaxParamOptions& o, const std::vector<std::string>& command_line) {
+Search add_param_search(CLI::App& app, search::Direction direction) {
+  const bool max = direction == search::Direction::kLargest;
+  return make_search<ParamOptions>(
+      app, max ? "max-param" : "min-param",
+      max ? "the largest value of a plant parameter up to which a saved controller copes, from "
+            "its nominal value"
+          : "the smallest value of a plant parameter down to which a saved controller copes, "
+            "from its nominal value",
+      [direction](CLI::App& c, ParamOptions& o) {
+        o.direction = direction;
+        add_flags(c, o);
+      },
+      [](const CLI::App&, const ParamOptions& o, const std::vector<std::string>& command_line) {
         return with_controller_file(o.controller, [&](auto recipe, const json& file) {
-          return max_param<typename decltype(recipe)::type>(file, o, command_line);
+          return param_search<typename decltype(recipe)::type>(file, o, command_line);
         });
       });
+}
+
+}  // namespace
+
+Search add_max_param(CLI::App& app) { return add_param_search(app, search::Direction::kLargest); }
+Search add_min_param(CLI::App& app) {
+  return add_param_search(app, search::Direction::kSmallest);
 }
 
 }  // namespace rrl::programs

@@ -1,6 +1,6 @@
 // robustness_search table1: Table 1. K value-gradient controllers for each γ ∈ {0.25, 0.5,
-// 1.0, ∞} (∞: the standard scheme), and the heaviest pendulum each swings up from 5π/6 with
-// μ = 0.01; a row is kept only whole.
+// 1.0, ∞} (∞: the standard scheme), and the heaviest pendulum up to which each swings up from
+// 5π/6 with μ = 0.01 without a gap, from the nominal 1 kg; a row is kept only whole.
 
 #include <algorithm>
 #include <cmath>
@@ -55,24 +55,30 @@ std::vector<learn::LearnerSettings> row_settings(const Table1Options& o) {
   return all;
 }
 
-// The heaviest m in [m, 10 m] each controller swings up (0: not even the nominal one, or its
-// learning diverged), and the tests each search used.
+// The heaviest m up to which each controller swings up without a gap, searched from the nominal
+// m up to 10 m; and what each search found. A controller that fails at the nominal mass, or
+// whose learning diverged, counts 0 kg (docs/DEVIATIONS.md#mass-search).
 template <class Learned>
-void max_masses(const Learned& learned, const problem::PendulumSwingUp& task,
-                const Table1Options& o, std::vector<double>* masses,
-                std::vector<int>* evaluations) {
+std::vector<json> max_masses(const Learned& learned, const problem::PendulumSwingUp& task,
+                             const Table1Options& o, std::vector<double>* masses) {
   masses->assign(learned.size(), 0.0);
-  evaluations->assign(learned.size(), 0);
+  std::vector<json> found(learned.size());
   learn::parallel_for(
       static_cast<int>(learned.size()), cli::thread_count(o.learn.threads), [&](int k) {
-        if (!learned[k].divergence.empty()) return;  // learned nothing usable: 0 kg, flagged
+        if (!learned[k].divergence.empty()) {  // learned nothing usable: 0 kg, flagged
+          found[k] = {{"status", "diverged"}, {"evaluations", 0}};
+          return;
+        }
         search::BoundarySearchOptions s = boundary_options(o.boundary);
         s.lower = task.plant.m;
         s.upper = 10 * task.plant.m;
         const auto r = search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
         (*masses)[k] = r.found ? r.value : 0.0;
-        (*evaluations)[k] = r.evaluations;
+        found[k] = nominal_json(r);
+        found[k].erase("found");
+        found[k].erase("value");  // max_m says it
       });
+  return found;
 }
 
 // One row: learn, search, the masses' mean and standard deviation; nothing when stopped.
@@ -84,16 +90,15 @@ std::optional<json> table1_row(const Table1Options& o, double gamma,
                                                 cli::learn_options(o.learn, progress));
   if (cli::stop_requested().load()) return std::nullopt;
   std::vector<double> masses;
-  std::vector<int> evaluations;
-  max_masses(learned, task, o, &masses, &evaluations);
+  const std::vector<json> found = max_masses(learned, task, o, &masses);
   if (cli::stop_requested().load()) return std::nullopt;  // a search was cut short
   double mean = 0.0, var = 0.0;
   for (double m : masses) mean += m / masses.size();
   for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
   json per = json::array();
   for (size_t k = 0; k < masses.size(); ++k) {
-    per.push_back(
-        {{"seed", learned[k].seed}, {"max_m", masses[k]}, {"evaluations", evaluations[k]}});
+    per.push_back({{"seed", learned[k].seed}, {"max_m", masses[k]}});
+    per.back().update(found[k]);
     if (!learned[k].divergence.empty()) per.back()["diverged"] = learned[k].divergence;
   }
   if (!o.learn.quiet)
@@ -119,7 +124,7 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
     rows.push_back(*r);
   }
   json out = {{"format", "rrl-table1"},
-              {"version", kSearchResultVersion},
+              {"version", kTable1Version},
               {"search", "table1"},
               {"trials", o.learn.trials},
               {"controllers", o.learn.controllers},

@@ -15,8 +15,11 @@ struct Search {
   std::function<int(const std::vector<std::string>& command_line)> run;
 };
 
-/// max-param: the largest plant parameter a saved controller copes with (search_max_param.cc).
+/// max-param: the largest plant parameter a saved controller copes with, from its nominal
+/// value (search_max_param.cc).
 Search add_max_param(CLI::App& app);
+/// min-param: the smallest likewise (search_max_param.cc).
+Search add_min_param(CLI::App& app);
 /// min-gamma: the smallest γ a scheme still learns with (search_min_gamma.cc).
 Search add_min_gamma(CLI::App& app);
 /// table1: Table 1, the heaviest pendulum for each γ (search_table1.cc).

@@ -5,6 +5,7 @@ add_library(rrl STATIC
   io/output.cc
   io/provenance.cc
   search/boundary.cc
+  search/from_nominal.cc
   version.cc
 )
 add_library(rrl::rrl ALIAS rrl)

@@ -43,6 +43,8 @@ add_test(NAME Evaluate.TestsAgreeWithSingleTrials
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin evaluate-tests)
 add_test(NAME CartpoleSwingup.DisturbanceMaximaReachTheLearner
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin w-max)
+add_test(NAME RobustnessSearch.ReportsAFailureAtTheNominalPlant
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_checks.sh ${CMAKE_BINARY_DIR}/bin search-nominal)
 
 # Bad input to every program: exit code 2, one "NAME: error: ..." line, no stdout, no files left.
 if(RRL_BUILD_EXPERIMENTS)

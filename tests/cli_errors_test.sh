@@ -388,12 +388,13 @@ test_robustness_search() {
   make_controller_files || return 0
   local small=(--max-evaluations 2 --global-evaluations 1)
   local mp=(max-param --controller "$REAL" --param m "${small[@]}")
+  local np=(min-param --controller "$REAL" --param m "${small[@]}")
   local mg=(min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json)
   local t1=(table1 --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}")
   expect_error "--bogus" $p "${mp[@]}" --bogus
-  expect_error "subcommand is required: max-param, min-gamma or table1" $p --controller "$REAL" --param m
+  expect_error "subcommand is required: max-param, min-param, min-gamma or table1" $p --controller "$REAL" --param m
   expect_error "unknown subcommand 'bogus': expected max-param" $p bogus --controller "$REAL" --param m
-  expect_error "--search: bogus not in .max-param,min-gamma,table1" $p --search bogus --controller "$REAL" --param m
+  expect_error "--search: bogus not in .max-param,min-param,min-gamma,table1" $p --search bogus --controller "$REAL" --param m
   expect_error "--search" $p --search
   # max-param
   expect_error "max-param: --param is required" $p max-param --controller "$REAL" "${small[@]}"
@@ -406,13 +407,26 @@ test_robustness_search() {
   expect_error "--grid-step.*points" $p "${mp[@]}" --grid-step 1e-9
   bad_numbers integer --max-evaluations $p max-param --controller "$REAL" --param m --global-evaluations 1
   bad_numbers integer --global-evaluations $p max-param --controller "$REAL" --param m --max-evaluations 2
-  expect_error "--lower" $p "${mp[@]}" --lower abc
-  expect_error "--lower" $p "${mp[@]}" --lower nan
+  expect_error "--upper" $p "${mp[@]}" --upper abc
   expect_error "--upper" $p "${mp[@]}" --upper nan
   expect_error "--upper|inf" $p "${mp[@]}" --upper inf
-  expect_error "--upper|--lower" $p "${mp[@]}" --lower 2 --upper 1
-  expect_error "--lower|m = 0|parameter m" $p "${mp[@]}" --lower 0
-  expect_error "--lower|m = -1|parameter m" $p "${mp[@]}" --lower -1
+  expect_error "--upper must be > the nominal m = 1" $p "${mp[@]}" --upper 1
+  expect_error "--upper must be > the nominal m = 2" $p "${mp[@]}" --upper 1.5 --set m=2
+  expect_error "max-param: .*not expected: 0.5 --lower" $p "${mp[@]}" --lower 0.5
+  # min-param: the same flags with --lower instead of --upper
+  expect_error "min-param: --param is required" $p min-param --controller "$REAL" "${small[@]}"
+  expect_error "bogus" $p min-param --controller "$REAL" --param bogus "${small[@]}"
+  bad_numbers number --xtol $p "${np[@]}"
+  bad_numbers number --grid-step $p "${np[@]}"
+  expect_error "--grid-step.*points" $p "${np[@]}" --grid-step 1e-9
+  expect_error "--lower" $p "${np[@]}" --lower abc
+  expect_error "--lower" $p "${np[@]}" --lower nan
+  expect_error "--lower must be < the nominal m = 1" $p "${np[@]}" --lower 2
+  expect_error "--lower|m = 0|parameter m" $p "${np[@]}" --lower 0
+  expect_error "--lower|m = -1|parameter m" $p "${np[@]}" --lower -1
+  expect_error "min-param: .*not expected: 5 --upper" $p "${np[@]}" --upper 5
+  bad_sets m l $p "${np[@]}"
+  bad_controller_files $p min-param --controller @FILE@ --param m "${small[@]}"
   expect_error "--theta0" $p "${mp[@]}" --theta0 abc
   expect_error "--theta0" $p "${mp[@]}" --theta0 nan
   expect_error "--theta0" $p "${mp[@]}" --theta0 inf

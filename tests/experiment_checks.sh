@@ -5,6 +5,8 @@
 #                                                      provenance's command line aside)
 #   experiment_checks.sh BIN_DIR evaluate-tests        evaluate --tests agrees with single trials
 #   experiment_checks.sh BIN_DIR w-max                 cartpole_swingup --w-max reaches the learner
+#   experiment_checks.sh BIN_DIR search-nominal        the parameter searches report a controller
+#                                                      that fails at the nominal plant as such
 set -euo pipefail
 bin=$1 check=$2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -124,6 +126,48 @@ assert [c["maximum"] for c in cw["disturbance_cost"]] == [1.0, 5.0], cw["disturb
 assert [c["maximum"] for c in cd["disturbance_cost"]] == [1.0, 10.0], cd["disturbance_cost"]
 assert cd["critic"] != cw["critic"], "a weaker disturber left the critic unchanged"
 print("w_max recorded and used:", sw["w_max"])
+PY
+    ;;
+  search-nominal)
+    # The parameter searches start at the nominal plant (issue 24): a controller that fails
+    # there is reported as failing, with no value, after one test. Two real cases: a
+    # controller learned for 2 trials (it never swings up), and a 150-trial one that swings up
+    # m = 1 kg but not the 20 kg that --set m=20 makes the nominal. evaluate says the same.
+    "$bin/pendulum_swingup" --scheme vg-standard --controllers 1 --trials 2 --threads 1 --out "$work/weak" --quiet > /dev/null
+    "$bin/pendulum_swingup" --scheme vg-standard --controllers 1 --trials 150 --seed 2 --threads 1 --out "$work/good" --quiet > /dev/null
+    weak=$work/weak/controller-0.json good=$work/good/controller-0.json
+    rs() { "$bin/robustness_search" "$@" --max-evaluations 30 --global-evaluations 10; }
+    rs max-param --controller "$weak" --param m > "$work/weak_max.json"
+    rs min-param --controller "$weak" --param m > "$work/weak_min.json"
+    rs max-param --controller "$good" --param m > "$work/good_max.json"
+    rs max-param --controller "$good" --param m --set m=20 > "$work/heavy_max.json"
+    rs min-param --controller "$good" --param mu --set m=20 > "$work/heavy_min_mu.json"
+    "$bin/evaluate" --controller "$weak" > "$work/weak_eval.json"
+    "$bin/evaluate" --controller "$good" --set m=20 > "$work/heavy_eval.json"
+    "$bin/robustness_search" table1 --controllers 1 --trials 2 --threads 1 --quiet --max-evaluations 4 --global-evaluations 2 > "$work/t1.json"
+    /usr/bin/python3 - "$work" <<'PY'
+import json, os, sys
+w = sys.argv[1]
+def load(name):
+    return json.load(open(os.path.join(w, name + ".json")))
+for name, nominal in (("weak_max", 1.0), ("weak_min", 1.0), ("heavy_max", 20.0),
+                      ("heavy_min_mu", 0.01)):
+    r = load(name)
+    assert r["status"] == "fails_at_nominal", (name, r["status"])
+    assert r["found"] is False and r["value"] is None, name
+    assert r["evaluations"] == 1 and r["tried"] == [[nominal, False]], (name, r["tried"])
+    assert r["nominal"] == nominal and r["first_failure"] is None, name
+assert load("weak_eval")["t_up"] <= 5.0 and load("heavy_eval")["t_up"] <= 5.0
+good = load("good_max")
+assert good["status"] == "bracketed" and good["found"] and good["value"] >= 1.0, good["status"]
+assert good["tried"][0] == [1.0, True], good["tried"][0]
+assert good["first_failure"] - good["value"] <= good["xtol"] + 1e-12
+for row in load("t1")["rows"]:  # 2 trials: no controller swings up 1 kg; each counts 0 kg
+    for c in row["controllers"]:
+        assert c["status"] in ("fails_at_nominal", "diverged") and c["max_m"] == 0.0, c
+    assert row["mean_max_m"] == 0.0
+print("fails at the nominal plant: reported as such;", "max m of the good controller",
+      good["value"], "kg")
 PY
     ;;
   *) echo "unknown check $check"; exit 2 ;;

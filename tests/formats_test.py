@@ -43,6 +43,7 @@ SCHEMAS = {
     "rrl-linear-summary": "linear-summary.schema.json",
     "rrl-evaluation": "evaluation.schema.json",
     "rrl-max-param": "max-param.schema.json",
+    "rrl-min-param": "min-param.schema.json",
     "rrl-min-gamma": "min-gamma.schema.json",
     "rrl-table1": "table1.schema.json",
 }
@@ -162,6 +163,9 @@ class Check:
         self.run("robustness_search", "max-param", "--controller", "pr/controller-1.json",
                  "--param", "m", "--max-evaluations", "3", "--global-evaluations", "2",
                  "--grid-step", "3", stdout="maxp.json")
+        self.run("robustness_search", "min-param", "--controller", "pr/controller-1.json",
+                 "--param", "m", "--max-evaluations", "3", "--global-evaluations", "2",
+                 "--grid-step", "0.3", stdout="minp.json")
         budget = ["--max-evaluations", "2", "--global-evaluations", "1"]
         # The old form --search NAME: the provenance keeps the command line as given.
         argv = self.run("robustness_search", "--search", "min-gamma", "--controllers", "1",
@@ -273,6 +277,12 @@ class Check:
                 "lin/.rrl-run.json", lambda d: d.__setitem__("state", "done")),
             "a table1 row without settings": broken(
                 "t1.json", lambda d: d["rows"][0].pop("settings")),
+            "a max-param result of an unknown status": broken(
+                "maxp.json", lambda d: d.__setitem__("status", "found")),
+            "a min-param result that says max": broken(
+                "minp.json", lambda d: d.__setitem__("direction", "max")),
+            "a table1 controller without its status": broken(
+                "t1.json", lambda d: d["rows"][0]["controllers"][0].pop("status")),
         }
         for what, d in cases.items():
             if d is None or not self.schemas.errors(d):

@@ -315,11 +315,10 @@ def _table1_cross_check(exp_dir, vg):
         return []
     return [f"Cross-check with Table 1 of this results folder (the same seeds and "
             f"{vg['trials']} trials): {g1['failed_nominal']} of its "
-            f"{g1['controllers']} γ = 1.0 value-gradient robust controllers swing "
-            "up none of the masses tried in [1, 10] kg from 5π/6 (max m = 0)"
-            + (f"; if they also fail m = 1 kg (not tested there), at most {ok} "
-               f"pass, fewer than the {vg['required']} required: this fits the "
-               "sweep failing at γ = 1.0." if ok < vg["required"] else "."), ""]
+            f"{g1['controllers']} γ = 1.0 value-gradient robust controllers fail at "
+            "the nominal m = 1 kg from 5π/6 (max m = 0)"
+            + (f"; so at most {ok} pass, fewer than the {vg['required']} required: this "
+               "fits the sweep failing at γ = 1.0." if ok < vg["required"] else "."), ""]
 
 
 def notes(ctx, exp_dir):

@@ -46,9 +46,21 @@ def gamma_key(g):
     raise ValueError(f"gamma {g!r}")
 
 
+def _status(c):
+    """A controller's search status: version 2 records it; in version 1 a max_m of 0 meant
+    that no mass tried passed (taken as failing at the nominal) or that the learning
+    diverged."""
+    if "status" in c:
+        return c["status"]
+    if "diverged" in c:
+        return "diverged"
+    return "fails_at_nominal" if c["max_m"] == 0 else "bracketed"
+
+
 def _row(r, i, path):
     per = [{"seed": c["seed"], "max_m": finite_number(c["max_m"], f"rows.{i} max_m", path),
-            "evaluations": int(c["evaluations"])} for c in r["controllers"]]
+            "evaluations": int(c["evaluations"]), "status": _status(c),
+            "islands": len(c.get("passing_beyond") or [])} for c in r["controllers"]]
     k = gamma_key(r["gamma"])
     return k, {"gamma": k, "scheme": r.get("scheme"),
                "mean": finite_number(r["mean_max_m"], f"rows.{i}.mean_max_m", path),
@@ -92,8 +104,12 @@ def _gamma_stats(row, label, paper):
         "label": label, "scheme": row["scheme"], "paper": paper,
         "mean": row["mean"], "std": row["std"], "controllers": len(m),
         "seeds": [c["seed"] for c in per], "max_m": m,
-        "failed_nominal": len(m) - len(up),
-        "at_upper_end": sum(1 for x in m if x >= tasks.TABLE1_SEARCH_UPPER - 1e-6),
+        "failed_nominal": sum(1 for c in per if c["status"] == "fails_at_nominal"),
+        "diverged": sum(1 for c in per if c["status"] == "diverged"),
+        "at_upper_end": sum(1 for c in per if c["status"] == "passes_to_bound"
+                            or c["max_m"] >= tasks.TABLE1_SEARCH_UPPER - 1e-6),
+        "unresolved": sum(1 for c in per if c["status"] == "unresolved"),
+        "with_islands": sum(1 for c in per if c["islands"]),
         "mean_of_successful": sum(up) / len(up) if up else None,
         "min": min(m), "max": max(m),
         "evaluations_mean": sum(c["evaluations"] for c in per) / len(per),
@@ -139,13 +155,17 @@ def rows(ctx, exp_dir):
         g = get(st, "gammas", k, where=where)
         values = ", ".join(f"{m:.2f}" if m > 0 else "**0**" for m in g["max_m"])
         per = f"{values} (seeds {seeds_range(g['seeds'])} in this order)"
-        if g["failed_nominal"]:
-            per += (f"; **0** = swings up no mass tried in [1, 10] kg: {g['failed_nominal']} of "
+        zeros = g["failed_nominal"] + g.get("diverged", 0)
+        if zeros:
+            per += (f"; **0** = fails at the nominal 1 kg or diverged: {zeros} of "
                     f"{g['controllers']}")
             if g["mean_of_successful"] is not None:
                 per += f"; mean of the others {g['mean_of_successful']:.2f} kg"
         if g.get("at_upper_end"):
             per += f"; {g['at_upper_end']} at the upper end of the search (10 kg: a lower bound)"
+        if g.get("with_islands"):
+            per += (f"; {g['with_islands']} swing up heavier masses again beyond their first "
+                    "failure (not counted)")
         ev = g["evaluations"]
         out.append([f"{LABELS[k]} ({g['scheme']})",
                     "—" if g["paper"] is None else f"{g['paper']:g} kg",
@@ -164,11 +184,13 @@ def _protocol(st):
              "robust policy; γ = ∞: standard policy) learn for "
              f"{trials} trials with m = 1 kg, μ = {fmt(st.get('mu'))}; then for each controller "
              "the largest m at which a greedy 20 s trial from θ(0) = 5π/6 (μ unchanged) has "
-             "t_up > 5 s, searched in [1, 10] kg by DIRECT-L + bisection to "
-             f"{fmt(st.get('xtol'))} kg (`include/rrl/search/boundary.h`). Means and sds are "
-             "over all controllers, zeros included. max m = 0: none of the masses tried passed; "
-             "robustness_search reports this as “not even the nominal pendulum”, but the "
-             "search samples [1, 10] kg and does not necessarily test m = 1 kg itself. **This is "
+             "t_up > 5 s up to which every mass tried from the nominal 1 kg passed (the first "
+             "failure bracketed to "
+             f"{fmt(st.get('xtol'))} kg; DIRECT-L and bisection on masses up to 10 kg, "
+             "`include/rrl/search/from_nominal.h`; masses that pass again beyond the first "
+             "failure are reported, not counted). Means and sds are over all controllers, "
+             "zeros included. max m = 0: the controller fails at the nominal 1 kg, which is "
+             "tested first, or its learning diverged. **This is "
              f"one run, seeds {seeds_range(gam['0.25']['seeds'])} for every γ** (the same seeds "
              "for all four γ); it was not repeated, so the spread between runs is unknown; the "
              f"standard error of a mean is about sd/√{n}.", ""]
@@ -223,8 +245,8 @@ def _differences(gam):
                      f"({sign}{abs(d):.2f} kg, {sign}{abs(100 * d / g['paper']):.0f} %; "
                      f"standard error of our mean {se:.2f} kg: "
                      + ("outside" if abs(d) > 2 * se else "within") + " 2 standard errors)"
-                     + (f"; {g['failed_nominal']} of {g['controllers']} controllers swing up no "
-                        "mass tried and count as 0"
+                     + (f"; {g['failed_nominal']} of {g['controllers']} controllers fail at the "
+                        "nominal mass and count as 0"
                         if g["failed_nominal"] else "") + ".")
     return diffs
 

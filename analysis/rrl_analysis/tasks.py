@@ -17,6 +17,6 @@ PENDULUM_TRIAL = 20.0               # trial_duration [s]
 PENDULUM_SUCCESS_TIME = 5.0         # success_time: a test succeeds when t_up > 5 s
 PENDULUM_UP_ANGLE = math.pi / 4     # up_angle: "up" is |θ wrapped| < π/4
 
-# experiments/robustness_search.cc, --search table1: the masses searched are [m, 10 m] with the
-# training m = 1 kg; a value at the top end is a lower bound only.
+# experiments/search_table1.cc, table1: the masses are searched from the training m = 1 kg up
+# to 10 m; a value at the top end (status passes_to_bound) is a lower bound only.
 TABLE1_SEARCH_UPPER = 10.0

@@ -160,6 +160,8 @@ double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamm
   rrl::learn::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
     const int k = report.finished()[i];
     const auto& learner = *learned[k].learner;
+    // The heaviest m up to which it swings up without a gap, from the nominal m up to 20 m;
+    // a controller that fails at the nominal m has no maximum (found = false): 0 kg.
     const rrl::search::BoundarySearchOptions range{task.plant.m, 20 * task.plant.m};
     const auto r = rrl::search::max_parameter(learner, "m", task.test_angle, range);
     max_m[k] = r.found ? r.value : 0.0;

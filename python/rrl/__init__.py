@@ -27,6 +27,7 @@ from ._rrl import (  # noqa: F401  (the public names of the package)
     linear_pendulum_game,
     load_controller,
     max_param,
+    min_param,
     min_gamma,
     solve_game_riccati,
     solve_game_riccati_sign,

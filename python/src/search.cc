@@ -1,7 +1,8 @@
-// The robustness searches (include/rrl/search/robustness.h): the largest plant parameter a
-// controller copes with, and the smallest gamma with which a scheme still learns the
+// The robustness searches (include/rrl/search/robustness.h): the largest and the smallest
+// plant parameter a controller copes with from its nominal value, and the smallest gamma with which a scheme still learns the
 // pendulum swing-up; both run in C++ with the GIL released.
 
+#include <algorithm>
 #include <cmath>
 
 #include "learner_binding.h"
@@ -35,32 +36,57 @@ search::BoundarySearchOptions budget(double xtol, int max_evaluations, int globa
   return o;
 }
 
-// robustness_search max-param: [lower, upper] defaults to [nominal, 10 nominal], both checked
-// as values of the parameter.
+py::dict nominal_dict(const search::NominalSearchResult& r) {
+  py::list tried, beyond;
+  for (const auto& [x, passed] : r.tried) tried.append(py::make_tuple(x, passed));
+  for (const auto& [low, high] : r.passing_beyond) beyond.append(py::make_tuple(low, high));
+  py::dict d;
+  d["status"] = search::status_name(r.status);
+  d["found"] = r.found;
+  d["value"] = r.found ? py::object(py::float_(r.value)) : py::object(py::none());
+  d["first_failure"] = std::isnan(r.first_failure) ? py::object(py::none())
+                                                   : py::object(py::float_(r.first_failure));
+  d["passing_beyond"] = beyond;
+  d["nominal"] = r.nominal;
+  d["bound"] = r.bound;
+  d["evaluations"] = r.evaluations;
+  d["tried"] = tried;
+  d["interrupted"] = r.interrupted;
+  return d;
+}
+
+// robustness_search max-param / min-param: from the controller's nominal value up to `bound`
+// (default 10 times it) or down to it (default a tenth), checked as a value of the parameter.
 template <class Recipe>
-py::dict max_param(const PyLearner<Recipe>& self, const std::string& param,
-                   const py::object& theta0_arg, const py::object& lower,
-                   const py::object& upper, double xtol, int max_evaluations,
-                   int global_evaluations) {
-  outside_trial(self, "max_param");
+py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
+                      const py::object& theta0_arg, search::Direction direction,
+                      const py::object& bound_arg, double xtol, int max_evaluations,
+                      int global_evaluations) {
+  const bool max = direction == search::Direction::kLargest;
+  outside_trial(self, max ? "max_param" : "min_param");
   auto controller = self.learner;
   const double nominal = plant::get_parameter(controller.environment(), param);
+  const double bound = !bound_arg.is_none() ? to_finite(bound_arg, max ? "upper" : "lower")
+                       : max               ? 10 * nominal
+                                           : nominal / 10;
+  if (max ? !(bound > nominal) : !(bound < nominal))
+    throw std::invalid_argument(std::string(max ? "upper must be > " : "lower must be < ") +
+                                "the nominal value of " + param);
   search::BoundarySearchOptions s = budget(xtol, max_evaluations, global_evaluations);
-  s.lower = lower.is_none() ? nominal : to_finite(lower, "lower");
-  s.upper = upper.is_none() ? 10 * nominal : to_finite(upper, "upper");
-  if (!(s.upper > s.lower)) throw std::invalid_argument("upper must be > lower");
-  plant::set_parameter(controller.environment(), param, s.lower);
-  plant::set_parameter(controller.environment(), param, s.upper);
+  s.lower = std::min(nominal, bound);
+  s.upper = std::max(nominal, bound);
+  plant::set_parameter(controller.environment(), param, bound);  // admissible?
   plant::set_parameter(controller.environment(), param, nominal);
   const double theta0 =
       theta0_arg.is_none() ? controller.task().test_angle : to_finite(theta0_arg, "theta0");
-  search::BoundarySearchResult r;
+  search::NominalSearchResult r;
   {
     py::gil_scoped_release release;
-    r = search::max_parameter(controller, param, theta0, s);
+    r = search::parameter_search(controller, param, theta0, direction, s);
   }
-  py::dict out = result_dict(r);
+  py::dict out = nominal_dict(r);
   out["param"] = param;
+  out["direction"] = max ? "max" : "min";
   out["lower"] = s.lower;
   out["upper"] = s.upper;
   out["theta0"] = theta0;
@@ -68,14 +94,35 @@ py::dict max_param(const PyLearner<Recipe>& self, const std::string& param,
 }
 
 template <class Recipe>
-void def_max_param(py::module_& m) {
-  m.def("max_param", &max_param<Recipe>, py::arg("controller"), py::arg("param"),
-        py::arg("theta0") = py::none(), py::arg("lower") = py::none(),
-        py::arg("upper") = py::none(), py::arg("xtol") = 0.01, py::arg("max_evaluations") = 60,
-        py::arg("global_evaluations") = 20,
-        "robustness_search max-param: the largest value of plant parameter `param` in "
-        "[lower, upper] (default: the controller's value to 10 times it) at which the "
-        "controller still swings up from theta0 (NLopt DIRECT-L, then bisection).");
+void def_param_searches(py::module_& m) {
+  m.def(
+      "max_param",
+      [](const PyLearner<Recipe>& c, const std::string& param, const py::object& theta0,
+         const py::object& upper, double xtol, int max_evaluations, int global_evaluations) {
+        return param_search(c, param, theta0, search::Direction::kLargest, upper, xtol,
+                            max_evaluations, global_evaluations);
+      },
+      py::arg("controller"), py::arg("param"), py::arg("theta0") = py::none(), py::kw_only(),
+      py::arg("upper") = py::none(), py::arg("xtol") = 0.01, py::arg("max_evaluations") = 60,
+      py::arg("global_evaluations") = 20,
+      "robustness_search max-param: the largest value of plant parameter `param` up to which "
+      "the controller swings up from theta0 without a gap, searched from its nominal value up "
+      "to `upper` (default 10 times it). The nominal value is tested first: status "
+      "'fails_at_nominal' (value None) when it fails there; passing points beyond the first "
+      "failure are in 'passing_beyond', not the answer.");
+  m.def(
+      "min_param",
+      [](const PyLearner<Recipe>& c, const std::string& param, const py::object& theta0,
+         const py::object& lower, double xtol, int max_evaluations, int global_evaluations) {
+        return param_search(c, param, theta0, search::Direction::kSmallest, lower, xtol,
+                            max_evaluations, global_evaluations);
+      },
+      py::arg("controller"), py::arg("param"), py::arg("theta0") = py::none(), py::kw_only(),
+      py::arg("lower") = py::none(), py::arg("xtol") = 0.01, py::arg("max_evaluations") = 60,
+      py::arg("global_evaluations") = 20,
+      "robustness_search min-param: the smallest value of plant parameter `param` down to "
+      "which the controller swings up from theta0 without a gap, from its nominal value down "
+      "to `lower` (default a tenth of it); otherwise as max_param.");
 }
 
 using PendulumRecipe = recipes::PendulumSwingUpRecipe;
@@ -131,8 +178,8 @@ py::dict min_gamma(const std::string& scheme, int trials, int controllers, int r
 }  // namespace
 
 void bind_search(py::module_& m) {
-  def_max_param<PendulumRecipe>(m);
-  def_max_param<recipes::CartPoleSwingUpRecipe>(m);
+  def_param_searches<PendulumRecipe>(m);
+  def_param_searches<recipes::CartPoleSwingUpRecipe>(m);
   m.def("min_gamma", &min_gamma, py::arg("scheme") = "vg-robust", py::kw_only(),
         py::arg("trials") = 1000, py::arg("controllers") = 10, py::arg("required") = 8,
         py::arg("seed") = 1, py::arg("threads") = 0, py::arg("gamma_lo") = 0.05,

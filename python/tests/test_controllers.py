@@ -62,16 +62,22 @@ def test_random_start_tests_match_evaluate_tests(robust_controller):
     assert got["success_rate"] == expected["success_rate"]
 
 
-def test_max_param_matches_the_program(robust_controller):
+def test_max_and_min_param_match_the_program(robust_controller):
     ctl = rrl.load_controller(robust_controller)
     budget = ["--max-evaluations", 12, "--global-evaluations", 6, "--xtol", 0.05]
-    expected = json.loads(run_program("robustness_search", "max-param", "--controller",
-                                      robust_controller, "--param", "m", "--theta0", 2.5,
-                                      *budget))
-    got = rrl.max_param(ctl, "m", theta0=2.5, max_evaluations=12, global_evaluations=6, xtol=0.05)
-    assert got["found"] == expected["found"] and got["value"] == expected["value"]
-    assert got["evaluations"] == expected["evaluations"]
-    assert got["evaluations"] <= 12 and got["lower"] == 1.0 and got["upper"] == 10.0
+    for name, call in (("max-param", rrl.max_param), ("min-param", rrl.min_param)):
+        expected = json.loads(run_program("robustness_search", name, "--controller",
+                                          robust_controller, "--param", "m", "--theta0", 2.5,
+                                          *budget))
+        got = call(ctl, "m", theta0=2.5, max_evaluations=12, global_evaluations=6, xtol=0.05)
+        for key in ("status", "found", "value", "first_failure", "evaluations", "nominal",
+                    "bound", "direction", "lower", "upper"):
+            assert got[key] == expected[key], (name, key)
+        assert [list(p) for p in got["passing_beyond"]] == expected["passing_beyond"]
+        assert got["evaluations"] <= 12 and got["nominal"] == 1.0
+    assert rrl.max_param(ctl, "m")["upper"] == 10.0 and rrl.min_param(ctl, "m")["lower"] == 0.1
+    with pytest.raises(ValueError, match="upper must be > the nominal"):
+        rrl.max_param(ctl, "m", upper=0.5)
 
 
 def test_a_loaded_controller_saves_the_same_file(robust_controller, tmp_path):

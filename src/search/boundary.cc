@@ -52,39 +52,10 @@ class Search {
     return t.passed ? x : o_.lower - 1.0 + std::min(std::max(t.closeness, 0.0), 0.999);
   }
 
-  // Phase 1: DIRECT-L. An exception from the test must not cross NLopt's C code: keep it, stop
-  // the search and rethrow it here.
+  // Phase 1: DIRECT-L over the range.
   void global_phase() {
-    std::exception_ptr error;
-    auto guarded = [&](double x) {
-      if (error) throw nlopt::forced_stop();
-      try {
-        return score(x);
-      } catch (...) {
-        error = std::current_exception();
-        throw nlopt::forced_stop();
-      }
-    };
-    nlopt::opt opt(nlopt::GN_DIRECT_L, 1);
-    opt.set_lower_bounds(std::vector<double>{o_.lower});
-    opt.set_upper_bounds(std::vector<double>{o_.upper});
-    opt.set_xtol_abs(o_.xtol);
-    opt.set_maxeval(std::min(o_.global_evaluations, o_.max_evaluations));
-    opt.set_max_objective([](unsigned, const double* x, double*, void* data) {
-      return (*static_cast<decltype(guarded)*>(data))(x[0]);
-    }, &guarded);
-    std::vector<double> x{0.5 * (o_.lower + o_.upper)};
-    double best = 0.0;
-    try {
-      opt.optimize(x, best);
-    } catch (const nlopt::roundoff_limited&) {
-      // DIRECT-L cannot refine further: the best point so far stands.
-    } catch (const nlopt::forced_stop&) {
-      // the test threw: rethrown below
-    } catch (const std::runtime_error& e) {
-      if (!error) throw std::runtime_error(std::string("search: NLopt failed: ") + e.what());
-    }
-    if (error) std::rethrow_exception(error);
+    direct_l_maximise([this](double x) { return score(x); }, o_.lower, o_.upper, o_.xtol,
+                      std::min(o_.global_evaluations, o_.max_evaluations));
   }
 
   // Phase 2: bisect between the largest passing point and the smallest failing point above it.
@@ -115,6 +86,41 @@ class Search {
 };
 
 }  // namespace
+
+void direct_l_maximise(const std::function<double(double)>& f, double lower, double upper,
+                       double xtol, int evaluations) {
+  // An exception from f must not cross NLopt's C code: keep it, stop DIRECT-L, rethrow it.
+  std::exception_ptr error;
+  auto guarded = [&](double x) {
+    if (error) throw nlopt::forced_stop();
+    try {
+      return f(x);
+    } catch (...) {
+      error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  };
+  nlopt::opt opt(nlopt::GN_DIRECT_L, 1);
+  opt.set_lower_bounds(std::vector<double>{lower});
+  opt.set_upper_bounds(std::vector<double>{upper});
+  opt.set_xtol_abs(xtol);
+  opt.set_maxeval(evaluations);
+  opt.set_max_objective([](unsigned, const double* x, double*, void* data) {
+    return (*static_cast<decltype(guarded)*>(data))(x[0]);
+  }, &guarded);
+  std::vector<double> x{0.5 * (lower + upper)};
+  double best = 0.0;
+  try {
+    opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    // DIRECT-L cannot refine further: the best point so far stands.
+  } catch (const nlopt::forced_stop&) {
+    // f threw: rethrown below
+  } catch (const std::runtime_error& e) {
+    if (!error) throw std::runtime_error(std::string("search: NLopt failed: ") + e.what());
+  }
+  if (error) std::rethrow_exception(error);
+}
 
 BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
                                      const BoundarySearchOptions& options) {

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The one-dimensional search behind both robustness searches: the largest x in [lower, upper]
-/// at which an expensive pass/fail test passes.
+/// The one-dimensional search behind min_gamma (robustness.h): the largest x in [lower, upper]
+/// at which an expensive pass/fail test passes, wherever in the range it lies. (The parameter
+/// searches, which must start from the nominal value, use from_nominal.h instead.)
 ///
 /// Phase 1, global: NLopt's DIRECT-L (deterministic, derivative-free; it trisects the interval,
 /// keeping both the best point and the largest unexplored parts in play, so it does not assume
@@ -13,6 +14,8 @@
 /// intervals), so the bracket between the largest passing point x_p and the smallest failing
 /// point above it is bisected until it is narrower than `xtol`. If phase 1 found no passing
 /// point, `lower` is tested, and the bracket is [lower, the smallest failing point above].
+/// A passing island beyond a failure wins over the passing region below it: the right answer
+/// for "the smallest γ that acquires the task", not for "how far from the nominal plant".
 /// Returned: the largest passing x evaluated. Exact for the points tried; a passing island that
 /// phase 1 did not sample (narrower than the intervals it left unexplored) can be missed.
 /// (tests/search_test.cc compares the result with a fine grid scan.)
@@ -61,5 +64,11 @@ struct BoundarySearchResult {
 /// throws Stopped, or the stop flag, ends the search with the points tried so far.
 BoundarySearchResult largest_passing(const std::function<TestOutcome(double)>& test,
                                      const BoundarySearchOptions& options);
+
+/// Phase 1 of the searches: NLopt's DIRECT-L maximising f over [lower, upper] for at most
+/// `evaluations` calls, to resolution xtol. An exception thrown by f stops it and reaches the
+/// caller (it does not cross NLopt's C code); NLopt's own failures become std::runtime_error.
+void direct_l_maximise(const std::function<double(double)>& f, double lower, double upper,
+                       double xtol, int evaluations);
 
 }  // namespace rrl::search

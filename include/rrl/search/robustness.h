@@ -1,13 +1,17 @@
 #pragma once
 /// \file
 /// The robustness searches around the learners (sections 4.2.1 and 4.2.3), for any task:
-///   - max_parameter: the largest value of a plant parameter at which a learned controller still
-///     succeeds (Table 1: the heaviest pendulum swung up from 5π/6);
+///   - max_parameter / min_parameter: the largest (smallest) value of a plant parameter up to
+///     which a learned controller succeeds without a gap, from the plant it was made for
+///     (Table 1: the heaviest pendulum swung up from 5π/6), by search_from_nominal
+///     (from_nominal.h); a controller that fails on that plant is reported as such;
 ///   - min_gamma: the smallest γ with which a scheme still acquires the task (4.2.1: the paper
-///     lowered γ from 1.0 in steps of 0.05 by hand, min_gamma_sweep);
-/// both through the DIRECT-L boundary search of boundary.h, plus the grid scans they are checked
-/// against. A task used here provides `start_at(angle)`, `success_time` and `test_angle`.
+///     lowered γ from 1.0 in steps of 0.05 by hand, min_gamma_sweep), by largest_passing
+///     (boundary.h);
+/// plus the grid scans they are checked against. A task used here provides `start_at(angle)`,
+/// `success_time` and `test_angle`.
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +25,7 @@
 #include "rrl/learn/controllers.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/search/boundary.h"
+#include "rrl/search/from_nominal.h"
 
 namespace rrl::search {
 
@@ -38,15 +43,52 @@ TestOutcome test_controller(const learn::NGnetLearner<Task>& controller, const s
   return {r.t_up > learner.task().success_time, r.t_up / learner.task().trial_duration};
 }
 
-/// The largest value of parameter `name` in [lower, upper] at which the controller succeeds
-/// from theta0 (boundary.h says exactly what is returned).
+/// Which way a parameter search goes from the nominal value.
+enum class Direction { kLargest, kSmallest };
+
+/// The search of max_parameter / min_parameter. The nominal value is the controller's
+/// environment's (what it runs on unchanged: with --set applied, in the programs); `options`
+/// must hold it in [lower, upper]. The largest value is searched from it up to `upper`, the
+/// smallest down to `lower`; the other end is not used. Throws std::invalid_argument for an
+/// unknown parameter or a range without the nominal value.
 template <class Task>
-BoundarySearchResult max_parameter(const learn::NGnetLearner<Task>& controller,
-                                   const std::string& name, double theta0,
-                                   const BoundarySearchOptions& options) {
-  plant::get_parameter(controller.environment(), name);  // unknown names fail here, with the list
-  return largest_passing([&](double v) { return test_controller(controller, name, v, theta0); },
-                         options);
+NominalSearchResult parameter_search(const learn::NGnetLearner<Task>& controller,
+                                     const std::string& name, double theta0, Direction direction,
+                                     const BoundarySearchOptions& options) {
+  const double nominal = plant::get_parameter(controller.environment(), name);  // name checked
+  if (!(options.lower <= nominal && nominal <= options.upper)) {
+    char text[200];
+    std::snprintf(text, sizeof text, "search: the range [%g, %g] must hold the nominal %s = %g",
+                  options.lower, options.upper, name.c_str(), nominal);
+    throw std::invalid_argument(text);
+  }
+  NominalSearchOptions n;
+  n.nominal = nominal;
+  n.bound = direction == Direction::kLargest ? options.upper : options.lower;
+  n.xtol = options.xtol;
+  n.global_evaluations = options.global_evaluations;
+  n.max_evaluations = options.max_evaluations;
+  n.stop = options.stop;
+  return search_from_nominal(
+      [&](double v) { return test_controller(controller, name, v, theta0); }, n);
+}
+
+/// The largest value of parameter `name` up to which the controller succeeds from theta0
+/// without a gap, from its nominal value up to options.upper (from_nominal.h says exactly
+/// what is returned; status kFailsAtNominal when the nominal plant already fails).
+template <class Task>
+NominalSearchResult max_parameter(const learn::NGnetLearner<Task>& controller,
+                                  const std::string& name, double theta0,
+                                  const BoundarySearchOptions& options) {
+  return parameter_search(controller, name, theta0, Direction::kLargest, options);
+}
+
+/// The smallest value likewise, from the nominal value down to options.lower.
+template <class Task>
+NominalSearchResult min_parameter(const learn::NGnetLearner<Task>& controller,
+                                  const std::string& name, double theta0,
+                                  const BoundarySearchOptions& options) {
+  return parameter_search(controller, name, theta0, Direction::kSmallest, options);
 }
 
 /// The most points a grid scan may have (each is a greedy trial).
@@ -69,30 +111,18 @@ inline int grid_points(double lower, double upper, double step) {
   return static_cast<int>(intervals) + 1;
 }
 
-/// The same by a scan of every `step` from lower to upper: the largest passing grid value
-/// (stopped early, interrupted = true, when *stop becomes true).
+/// The same judged on every `step` from the nominal value to `bound` (the bound included;
+/// above the nominal: the largest value, below it: the smallest), for checking the search;
+/// stopped early (interrupted = true) when *stop becomes true.
 template <class Task>
-BoundarySearchResult max_parameter_grid(const learn::NGnetLearner<Task>& controller,
-                                        const std::string& name, double theta0, double lower,
-                                        double upper, double step,
-                                        const std::atomic<bool>* stop = nullptr) {
-  BoundarySearchResult r;
-  const int points = grid_points(lower, upper, step);
-  for (int i = 0; i < points; ++i) {
-    if (stop && stop->load()) {
-      r.interrupted = true;
-      break;
-    }
-    const double v = lower + i * step;
-    const bool passed = test_controller(controller, name, v, theta0).passed;
-    ++r.evaluations;
-    r.tried.emplace_back(v, passed);
-    if (passed) {
-      r.found = true;
-      r.value = v;
-    }
-  }
-  return r;
+NominalSearchResult parameter_grid(const learn::NGnetLearner<Task>& controller,
+                                   const std::string& name, double theta0, double bound,
+                                   double step, const std::atomic<bool>* stop = nullptr) {
+  const double nominal = plant::get_parameter(controller.environment(), name);
+  grid_points(std::min(nominal, bound), std::max(nominal, bound), step);  // not too many
+  return scan_from_nominal(
+      [&](double v) { return test_controller(controller, name, v, theta0); }, nominal, bound,
+      step, stop);
 }
 
 /// What "the scheme acquires the task with γ" means (docs/DEVIATIONS.md#acquisition): of
