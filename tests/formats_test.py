@@ -163,6 +163,10 @@ class Check:
         self.run("robustness_search", "max-param", "--controller", "pr/controller-1.json",
                  "--param", "m", "--max-evaluations", "3", "--global-evaluations", "2",
                  "--grid-step", "3", stdout="maxp.json")
+        # from upright the 2-trial controller passes the nominal: the search goes on
+        self.run("robustness_search", "max-param", "--controller", "pr/controller-1.json",
+                 "--param", "m", "--theta0", "0", "--max-evaluations", "8",
+                 "--global-evaluations", "3", "--xtol", "0.5", stdout="maxp_up.json")
         self.run("robustness_search", "min-param", "--controller", "pr/controller-1.json",
                  "--param", "m", "--max-evaluations", "3", "--global-evaluations", "2",
                  "--grid-step", "0.3", stdout="minp.json")

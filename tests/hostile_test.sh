@@ -989,10 +989,11 @@ class_signals() {
     finish
   fi
 
-  begin "robustness_search max-param --lower 1 --upper 1e6: exit 0 (diverging probes are results)"
+  # from upright (--theta0 0) the 2-trial controller passes the nominal, so the probes go out
+  begin "robustness_search max-param --upper 1e6: exit 0 (diverging probes are results)"
   if controller_copy; then
-    run robustness_search --search max-param --controller "$C" --param m --lower 1 --upper 1e6 \
-      --max-evaluations 6 --global-evaluations 3
+    run robustness_search --search max-param --controller "$C" --param m --upper 1e6 \
+      --theta0 0 --xtol 1e5 --max-evaluations 6 --global-evaluations 3
     expect_rc 0
     jcheck "$c_out" 'isinstance(j, dict) and "found" in j'
     finish

@@ -135,7 +135,9 @@ TEST(NominalSearch, HonoursXtolOnMonotoneBoundaries) {
       EXPECT_GT(r.first_failure, boundary);
       EXPECT_LE(r.first_failure - r.value, xtol * (1 + 1e-9)) << xtol << " " << boundary;
       EXPECT_EQ(r.evaluations, calls);  // every test counted once
-      EXPECT_LT(r.evaluations, 45);     // a 0.001 ladder over [1, 10] has 9001 points
+      // a 0.001 ladder over [1, 10] has 9001 points; about 14 probes out, 20 of DIRECT-L, the
+      // bisection and 13 probes back take fewer than 56
+      EXPECT_LE(r.evaluations, 55);
       EXPECT_TRUE(r.passing_beyond.empty());
     }
 }

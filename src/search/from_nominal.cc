@@ -121,7 +121,7 @@ class FromNominal {
     if (global > 0 && range > 0)
       direct_l_maximise([&](double d) { return score(ladder_.index(d), range); }, 0.0, range,
                         o_.xtol, global);
-    // Phase 3: bisection of the bracket at the first failure.
+    // Phase 3: bisection of the bracket at the first failure, then probes back (next_point).
     while (result_.evaluations < o_.max_evaluations) {
       const std::int64_t next = next_point();
       if (next < 0) break;
@@ -151,12 +151,17 @@ class FromNominal {
     return passes(k) ? d - 2 * range - 1 : -d;
   }
 
-  // Phase 2's next point: the bound while no point failed, else the middle of the bracket;
-  // -1 when the search is done.
+  // Phase 3's next point: the bound while no point failed, else the middle of the bracket;
+  // once the bracket is closed, probes back towards the nominal, 2, 4, 8, ... steps below the
+  // answer (a failing gap just below a ragged boundary is the likeliest to have been missed;
+  // one found becomes the first failure). -1 when the search is done.
   std::int64_t next_point() const {
     const auto [pass, fail] = bracket(tried_);
-    if (fail < 0) return tried_.count(ladder_.last()) ? -1 : ladder_.last();
-    return fail - pass > 1 ? pass + (fail - pass) / 2 : -1;
+    if (fail < 0 && !tried_.count(ladder_.last())) return ladder_.last();
+    if (fail >= 0 && fail - pass > 1) return pass + (fail - pass) / 2;
+    for (std::int64_t step = 2; pass - step > 0; step *= 2)
+      if (!tried_.count(pass - step)) return pass - step;
+    return -1;
   }
 
   const std::function<TestOutcome(double)>& test_;

@@ -19,6 +19,9 @@
 ///  4. The bracket between the first failing point and the last passing point before it is
 ///     bisected on the ladder until they are neighbours (at most xtol apart). When no point
 ///     failed, B is tested: passing there is kPassesToBound.
+///  5. The answer is checked by probes back towards the nominal, 2, 4, 8, ... steps below it
+///     (near a ragged boundary a failing gap just below the answer is the likeliest miss); a
+///     failure among them becomes the first failure, and 4 and 5 repeat from there.
 /// So the answer depends on B only when B comes before the first failing probe.
 /// Passing points tried beyond the first failure (islands: passing again after a failure) are
 /// reported in `passing_beyond`, never as the answer. Exact for the points tried: a failing
