@@ -183,8 +183,8 @@ def _protocol(st):
     lines = [f"Protocol (4.2.3): per γ, {n} value-gradient controllers (γ = 0.25, 0.5, 1.0: "
              "robust policy; γ = ∞: standard policy) learn for "
              f"{trials} trials with m = 1 kg, μ = {fmt(st.get('mu'))}; then for each controller "
-             "the largest m at which a greedy 20 s trial from θ(0) = 5π/6 (μ unchanged) has "
-             "t_up > 5 s up to which every mass tried from the nominal 1 kg passed (the first "
+             "the largest m up to which every mass tried from the nominal 1 kg passes: a "
+             "greedy 20 s trial from θ(0) = 5π/6 (μ unchanged) with t_up > 5 s (the first "
              "failure bracketed to "
              f"{fmt(st.get('xtol'))} kg; DIRECT-L and bisection on masses up to 10 kg, "
              "`include/rrl/search/from_nominal.h`; masses that pass again beyond the first "
@@ -280,8 +280,8 @@ def notes(ctx, exp_dir):
     return (_protocol(st) + targets
             + ["**Where ours differs from the paper.** The paper prints only the four means "
                "(no spread, no seeds, not how the maximum mass was searched) and says nothing "
-               "about controllers that fail the nominal pendulum; a controller with no passing "
-               "mass counts as 0 kg in our mean.", ""]
+               "about controllers that fail the nominal pendulum; such a controller counts as "
+               "0 kg in our mean.", ""]
             + [f"- {d}" for d in _differences(st["gammas"])] + _misses(st, rising))
 
 
