@@ -120,6 +120,21 @@ TEST(NominalSearch, TheAnswerDoesNotDependOnABoundBeyondTheFirstFailure) {
   }
 }
 
+TEST(NominalSearch, ProbesBackFindAFailingGapJustBelowTheAnswer) {
+  // Shaped like Table 1's γ = 0.5 seed 7 (docs/PENDULUM.md): passes up to 5.095 kg, fails to
+  // 5.245, passes again to 5.275. On that controller, before the probes back from the answer,
+  // the search up to 10 kg answered 5.27 (it had tried nothing in 5.10-5.24).
+  const auto ragged = [](double m) {
+    return TestOutcome{m <= 5.095 || (m > 5.245 && m <= 5.275), 0.0};
+  };
+  for (double bound : {6.0, 10.0}) {
+    const auto r = search_from_nominal(ragged, from(1.0, bound));
+    EXPECT_EQ(r.status, NominalStatus::kBracketed) << bound;
+    EXPECT_NEAR(r.value, 5.09, 1e-9) << bound;
+    EXPECT_NEAR(r.first_failure, 5.10, 1e-9) << bound;
+  }
+}
+
 TEST(NominalSearch, HonoursXtolOnMonotoneBoundaries) {
   for (double xtol : {0.1, 0.01, 0.001})
     for (double boundary : {1.0371, 4.2049, 9.9301}) {
