@@ -17,6 +17,5 @@ endfunction()
 rrl_add_experiment(linear_hinf)
 rrl_add_experiment(pendulum_swingup)
 rrl_add_experiment(evaluate)
-rrl_add_experiment(robustness_search search_max_param.cc search_min_gamma.cc search_table1.cc
-                   search_common.cc)
+rrl_add_experiment(robustness_search search_min_gamma.cc search_table1.cc)
 rrl_add_experiment(cartpole_swingup)

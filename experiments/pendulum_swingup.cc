@@ -3,9 +3,8 @@
 // the value function, actor and disturber of controller 0 sampled on a grid (surface.csv).
 
 #include "rrl/cli/format.h"
-#include "rrl/cli/program.h"
+#include "rrl/cli/learn_program.h"
 #include "rrl/recipes/pendulum_swing_up.h"
-#include "swing_up_run.h"
 
 namespace {
 
@@ -34,12 +33,7 @@ void write_surface(
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Pendulum swing-up (section 4.2): learn controllers", "pendulum_swingup"};
-  rrl::programs::SwingUpOptions o;
-  rrl::programs::add_swing_up_options(app, o, {"adc", "ac", "vg-robust", "vg-standard"});
-  o.arguments = rrl::cli::arguments(argc, argv);
-  return rrl::cli::run(app, o.arguments, [&] {
-    return rrl::programs::run_swing_up<rrl::recipes::PendulumSwingUpRecipe>("pendulum_swingup", o,
-                                                                            write_surface);
-  });
+  return rrl::cli::learn_main<rrl::recipes::PendulumSwingUpRecipe>(
+      argc, argv, "pendulum_swingup", "Pendulum swing-up (section 4.2): learn controllers",
+      {"adc", "ac", "vg-robust", "vg-standard"}, write_surface);
 }

@@ -15,6 +15,8 @@
 // Each prints one JSON object on stdout (docs/FORMATS.md#search-results), with the command line
 // as given in its provenance.
 
+#include "rrl/cli/paper_recipes.h"
+#include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/subcommand_alias.h"
 #include "searches.h"
@@ -22,8 +24,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"NLopt robustness searches around the learners", "robustness_search"};
   app.require_subcommand(1);
-  const std::vector<rrl::programs::Search> searches = {
-      rrl::programs::add_max_param(app), rrl::programs::add_min_param(app),
+  using Recipes = rrl::cli::PaperSwingUpRecipes;
+  const std::vector<rrl::cli::Search> searches = {
+      rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
       rrl::programs::add_min_gamma(app), rrl::programs::add_table1(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());

@@ -19,11 +19,13 @@
 #include "rrl/io/settings.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 #include "rrl/search/robustness.h"
-#include "search_common.h"
+#include "rrl/cli/search_flags.h"
 #include "searches.h"
 
 namespace rrl::programs {
 namespace {
+
+using namespace cli;  // the search pieces (rrl/cli/search_flags.h)
 
 using nlohmann::json;
 using Recipe = recipes::PendulumSwingUpRecipe;

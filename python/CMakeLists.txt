@@ -15,8 +15,6 @@ pybind11_add_module(rrl_python MODULE
 set_target_properties(rrl_python PROPERTIES
   OUTPUT_NAME _rrl
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/rrl)
-# experiments/swing_up_options.h: the swing-up programs' task and settings, used as they are.
-target_include_directories(rrl_python PRIVATE ${PROJECT_SOURCE_DIR}/experiments)
 target_link_libraries(rrl_python PRIVATE rrl::cli)
 target_compile_options(rrl_python PRIVATE -Wall -Wextra)
 # The static libraries go into a shared module.

@@ -38,6 +38,7 @@ if(TARGET CLI11::CLI11)
     cli/program.cc
     cli/progress.cc
     cli/run_report.cc
+    cli/search_flags.cc
     cli/stop.cc
     cli/subcommand_alias.cc
     cli/validators.cc

@@ -1,7 +1,7 @@
 #pragma once
 // A learner of one swing-up recipe for Python, which is also what a controller file holds
 // (io::controller_from_json rebuilds it): made from the options the swing-up programs take
-// (experiments/swing_up_options.h builds the task and the settings, so a learner made here is
+// (rrl/cli/swing_up_options.h builds the task and the settings, so a learner made here is
 // the program's controller k = 0 of the same seed), learning trials in C++ with the GIL
 // released, the step-level interface for a Python simulator, and the learned functions.
 
@@ -15,7 +15,7 @@
 #include "plant_binding.h"
 #include "rrl/io/controller.h"
 #include "rrl/learn/controllers.h"
-#include "swing_up_options.h"
+#include "rrl/cli/swing_up_options.h"
 
 namespace rrl::python {
 
@@ -54,13 +54,13 @@ inline std::vector<std::string> assignments(const py::object& values, bool words
 }
 
 // The options of `pendulum_swingup` / `cartpole_swingup` with these values.
-inline programs::SwingUpOptions swing_up_options(const std::string& scheme,
+inline cli::SwingUpOptions swing_up_options(const std::string& scheme,
                                                  const py::object& gamma,
                                                  const py::object& w_max,
                                                  const py::object& settings,
                                                  const std::string& input_gain,
                                                  const py::object& plant) {
-  programs::SwingUpOptions o;
+  cli::SwingUpOptions o;
   o.scheme = scheme;
   if (!gamma.is_none()) {
     o.gamma = to_finite(gamma, "gamma");
@@ -78,7 +78,7 @@ inline programs::SwingUpOptions swing_up_options(const std::string& scheme,
 
 template <class Recipe>
 PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
-                               const programs::SwingUpOptions& o, std::uint64_t seed) {
+                               const cli::SwingUpOptions& o, std::uint64_t seed) {
   using Task = typename Recipe::Problem;
   bool known = false;
   std::string names;
@@ -90,8 +90,8 @@ PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
     throw std::invalid_argument(std::string(Task::kName) + ": unknown scheme '" + o.scheme +
                                 "' (known: " + names + ")");
   const learn::Scheme scheme = learn::parse_scheme(o.scheme);
-  const Task task = programs::swing_up_task<Recipe>(o, scheme);
-  const learn::LearnerSettings settings = programs::swing_up_settings<Recipe>(o, scheme, task);
+  const Task task = cli::swing_up_task<Recipe>(o, scheme);
+  const learn::LearnerSettings settings = cli::swing_up_settings<Recipe>(o, scheme, task);
   return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed), seed};
 }
 

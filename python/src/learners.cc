@@ -4,7 +4,8 @@
 #include <limits>
 
 #include "evaluation.h"
-#include "recipes.h"
+#include "rrl/cli/controller_file.h"
+#include "rrl/cli/paper_recipes.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
@@ -185,7 +186,7 @@ void bind_learner(py::module_& m, const char* name, const char* program,
 // (experiments/recipes.h), with their message for a task none knows.
 py::object load_controller(const py::object& path_like) {
   const std::string path = path_of(path_like);
-  return programs::with_controller_file(path, [&](auto recipe, const nlohmann::json& file) {
+  return cli::with_controller_file<cli::PaperSwingUpRecipes>(path, [&](auto recipe, const nlohmann::json& file) {
     return py::cast(load_learner<typename decltype(recipe)::type>(file, path));
   });
 }

@@ -4,11 +4,12 @@
 ///   - `using Problem = ...;` the problem (include/rrl/problem/),
 ///   - `static NGnetArchitecture architecture();` the networks' grids (the paper gives only the
 ///     numbers of bases; the ranges are rrl's, docs/DEVIATIONS.md#grids),
-///   - `static PrintedSettings printed_settings(Scheme);` the learning settings as the section
-///     prints them,
 ///   - `static LearnerSettings default_settings(Scheme);` what rrl learns with: the printed
 ///     settings with each deviation of docs/DEVIATIONS.md applied,
-///   - for a problem with a γ, `static double printed_gamma(Scheme);`.
+///   - optionally `static PrintedSettings printed_settings(Scheme);` the learning settings as the
+///     section prints them, and for a problem with a γ `static double printed_gamma(Scheme);`
+///     (a recipe of one's own plant has neither: its robust schemes need γ given).
+/// recipes/concept.h checks it.
 /// Recipes sit above the learners and below the searches and programs: mechanisms know no recipe.
 
 #include <string>

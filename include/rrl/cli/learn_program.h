@@ -1,8 +1,10 @@
 #pragma once
-// The run shared by pendulum_swingup and cartpole_swingup: learn K controllers of one scheme on
-// a recipe's swing-up task, then write every controller, the learning curves, the summary and
-// the task's own files (rrl/cli/run_report.h says what is kept when some diverge or a stop
-// cuts the run short).
+/// \file
+/// A swing-up learning program for any recipe (recipes/concept.h), as pendulum_swingup and
+/// cartpole_swingup are built and as the `learn` of a user's task program (cli/task_program.h)
+/// is: learn K controllers of one scheme on the recipe's task, then write every controller, the
+/// learning curves, the summary and the task's own files (rrl/cli/run_report.h says what is kept
+/// when some diverge or a stop cuts the run short).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,9 +19,10 @@
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
-#include "swing_up_options.h"
+#include "rrl/cli/program.h"
+#include "rrl/cli/swing_up_options.h"
 
-namespace rrl::programs {
+namespace rrl::cli {
 
 /// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
 /// learner and its learning curve until the end, and one controller at a time is serialised.
@@ -70,8 +73,12 @@ nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions
   summary["input_gain"] =
       learn::is_value_gradient(scheme) ? (o.input_gain.empty() ? "model" : o.input_gain) : "none";
   summary["angle_grid"] = o.angle_grid;
-  const recipes::PrintedSettings printed = Recipe::printed_settings(scheme);
-  summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
+  if constexpr (recipes::has_printed_settings<Recipe>) {
+    const recipes::PrintedSettings printed = Recipe::printed_settings(scheme);
+    summary["printed_settings"] = io::printed_to_json(printed.values, printed.not_printed);
+  } else {
+    summary["printed_settings"] = nullptr;  // a recipe of one's own plant prints nothing
+  }
   return summary;
 }
 
@@ -105,6 +112,7 @@ void write_swing_up(io::RunFolder& folder, std::vector<learn::LearnedController<
 /// learns, writes; the exit code (rrl/cli/program.h).
 template <class Recipe, class Extra>
 int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
+  static_assert(recipes::check_recipe<Recipe>());
   const learn::Scheme scheme = learn::parse_scheme(o.scheme);
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
   const auto task = swing_up_task<Recipe>(o, scheme);
@@ -130,4 +138,25 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   return report.finish(program, o.scheme, o.learn.trials, o.out);
 }
 
-}  // namespace rrl::programs
+/// The task's own files of a learning run: none (what learn_main writes without `extra`).
+struct NoExtraFiles {
+  template <class Controllers>
+  void operator()(const Controllers&, io::RunFolder&) const {}
+};
+
+/// The whole learning program of `Recipe`, as a main: `program` names it in messages and files,
+/// `schemes` are those it offers (the recipe's problem decides which make sense),
+/// `extra(kept, folder)` writes the task's own files. The exit codes of rrl/cli/program.h.
+template <class Recipe, class Extra = NoExtraFiles>
+int learn_main(int argc, char** argv, const std::string& program, const std::string& description,
+               const std::vector<std::string>& schemes, const Extra& extra = {}) {
+  CLI::App app{description, program};
+  SwingUpOptions o;
+  add_swing_up_options(app, o, schemes,
+                       recipes::has_printed_gamma<Recipe> ? "the paper's"
+                                                          : "none: give it for a robust scheme");
+  o.arguments = arguments(argc, argv);
+  return run(app, o.arguments, [&] { return run_swing_up<Recipe>(program, o, extra); });
+}
+
+}  // namespace rrl::cli

@@ -1,10 +1,13 @@
-// robustness_search max-param / min-param: how far a plant parameter can move from the saved
-// controller's value (the nominal, --set applied) before the controller first fails (t_up <=
-// the task's success time in a greedy trial from θ(0)): the largest value up to --upper
-// (default 10 times the nominal), or the smallest down to --lower (default a tenth of it). The
-// nominal is tested first; a controller that fails there is reported as such
-// ("status": "fails_at_nominal", no value). With --grid-step also a scan of the same ladder
-// for comparison. Pendulum and cart-pole controllers alike (include/rrl/search/from_nominal.h).
+#pragma once
+/// \file
+/// The max-param and min-param subcommands (robustness_search's, and a user's task program's:
+/// cli/task_program.h) for the controller files of any list of recipes: how far a plant
+/// parameter can move from the saved controller's value (the nominal, --set applied) before the
+/// controller first fails (t_up <= the task's success time in a greedy trial from θ(0)): the
+/// largest value up to --upper (default 10 times the nominal), or the smallest down to --lower
+/// (default a tenth of it). The nominal is tested first; a controller that fails there is
+/// reported as such ("status": "fails_at_nominal", no value). With --grid-step also a scan of
+/// the same ladder for comparison (include/rrl/search/from_nominal.h).
 
 #include <algorithm>
 #include <cmath>
@@ -12,18 +15,17 @@
 #include <string>
 #include <vector>
 
-#include "recipes.h"
 #include "rrl/cli/assignments.h"
+#include "rrl/cli/controller_file.h"
 #include "rrl/cli/format.h"
+#include "rrl/cli/search_flags.h"
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/settings.h"
 #include "rrl/search/robustness.h"
-#include "search_common.h"
-#include "searches.h"
 
-namespace rrl::programs {
-namespace {
+namespace rrl::cli {
+namespace internal {
 
 using nlohmann::json;
 
@@ -37,7 +39,7 @@ struct ParamOptions {
   bool quiet = false;  // accepted: the search prints no progress
 };
 
-bool largest(const ParamOptions& o) { return o.direction == search::Direction::kLargest; }
+inline bool largest(const ParamOptions& o) { return o.direction == search::Direction::kLargest; }
 
 // The search's options: the range from the nominal to the bound (checked as values of the
 // parameter), the budget.
@@ -48,7 +50,7 @@ search::BoundarySearchOptions search_range(Learner& controller, const ParamOptio
   const double bound =
       !std::isnan(o.bound) ? o.bound : largest(o) ? 10 * nominal : nominal / 10;
   if (largest(o) ? !(bound > nominal) : !(bound < nominal))
-    throw std::invalid_argument(cli::formatted("%s must be %s the nominal %s = %g", flag,
+    throw std::invalid_argument(formatted("%s must be %s the nominal %s = %g", flag,
                                                largest(o) ? ">" : "<", o.param.c_str(), nominal));
   search::BoundarySearchOptions s = boundary_options(o.boundary);
   s.lower = std::min(nominal, bound);
@@ -69,10 +71,10 @@ template <class Recipe>
 int param_search(const json& file, const ParamOptions& o,
                  const std::vector<std::string>& command_line) {
   auto controller = io::controller_from_json<typename Recipe::Problem>(file, o.controller);
-  cli::apply_sets(controller.environment(), o.set);
+  apply_sets(controller.environment(), o.set);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
   const search::BoundarySearchOptions s = search_range(controller, o);
-  cli::install_stop_handlers();
+  install_stop_handlers();
   const auto r = search::parameter_search(controller, o.param, theta0, o.direction, s);
   json out = {{"format", largest(o) ? "rrl-max-param" : "rrl-min-param"},
               {"version", largest(o) ? kMaxParamVersion : kMinParamVersion},
@@ -102,9 +104,10 @@ int param_search(const json& file, const ParamOptions& o,
   return finish_search("", out, -1, command_line);
 }
 
-void add_flags(CLI::App& c, ParamOptions& o) {
+template <class Recipes>
+void add_param_flags(CLI::App& c, ParamOptions& o) {
   c.add_option("--controller", o.controller,
-               "controller file of a task this program knows: " + ControllerRecipes::names())
+               "controller file of a task this program knows: " + Recipes::names())
       ->required()
       ->check(cli::non_empty());
   c.add_option("--param", o.param, "plant parameter to search")->required();
@@ -125,6 +128,7 @@ void add_flags(CLI::App& c, ParamOptions& o) {
   c.add_flag("--quiet", o.quiet, "no progress lines (this search prints none)");
 }
 
+template <class Recipes>
 Search add_param_search(CLI::App& app, search::Direction direction) {
   const bool max = direction == search::Direction::kLargest;
   return make_search<ParamOptions>(
@@ -135,20 +139,26 @@ Search add_param_search(CLI::App& app, search::Direction direction) {
             "from its nominal value",
       [direction](CLI::App& c, ParamOptions& o) {
         o.direction = direction;
-        add_flags(c, o);
+        add_param_flags<Recipes>(c, o);
       },
       [](const CLI::App&, const ParamOptions& o, const std::vector<std::string>& command_line) {
-        return with_controller_file(o.controller, [&](auto recipe, const json& file) {
+        return with_controller_file<Recipes>(o.controller, [&](auto recipe, const json& file) {
           return param_search<typename decltype(recipe)::type>(file, o, command_line);
         });
       });
 }
 
-}  // namespace
+}  // namespace internal
 
-Search add_max_param(CLI::App& app) { return add_param_search(app, search::Direction::kLargest); }
+/// max-param for the controller files of `Recipes` (a cli::RecipeList).
+template <class Recipes>
+Search add_max_param(CLI::App& app) {
+  return internal::add_param_search<Recipes>(app, search::Direction::kLargest);
+}
+/// min-param likewise.
+template <class Recipes>
 Search add_min_param(CLI::App& app) {
-  return add_param_search(app, search::Direction::kSmallest);
+  return internal::add_param_search<Recipes>(app, search::Direction::kSmallest);
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli

@@ -1,10 +1,13 @@
 #pragma once
-// What robustness_search's searches share: the budget and resolution of an NLopt boundary
+/// \file
+/// What the search programs share (robustness_search's subcommands, a user's task program:
+/// cli/task_program.h): the budget and resolution of an NLopt boundary
 // search (flags and options), the flags of the searches that learn, --result, a search result
 // as JSON, the end of a search (stdout, the result file, exit 130 when interrupted), and the
 // making of a search's subcommand.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,9 +17,16 @@
 #include "rrl/cli/learn_flags.h"
 #include "rrl/search/boundary.h"
 #include "rrl/search/from_nominal.h"
-#include "searches.h"
 
-namespace rrl::programs {
+namespace rrl::cli {
+
+/// A search as a subcommand with only its own flags: add_* functions add it to a program and
+/// return what to run once the command line chose it.
+struct Search {
+  CLI::App* command;  ///< the subcommand, parsed() when chosen
+  /// The search with the parsed flags, given the command line to record; the exit code.
+  std::function<int(const std::vector<std::string>& command_line)> run;
+};
 
 /// --xtol, --max-evaluations, --global-evaluations.
 struct BoundaryFlags {
@@ -80,4 +90,4 @@ Search make_search(CLI::App& app, const std::string& name, const std::string& de
           }};
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli

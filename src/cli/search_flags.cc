@@ -1,6 +1,6 @@
-// What the searches share (search_common.h).
+// What the search programs share (rrl/cli/search_flags.h).
 
-#include "search_common.h"
+#include "rrl/cli/search_flags.h"
 
 #include <cmath>
 #include <cstdio>
@@ -13,7 +13,7 @@
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 
-namespace rrl::programs {
+namespace rrl::cli {
 
 void add_boundary_flags(CLI::App& command, BoundaryFlags& flags) {
   command.add_option("--xtol", flags.xtol, "resolution of the search")
@@ -98,4 +98,4 @@ int finish_search(const std::string& result, nlohmann::json out, int indent,
   return 0;
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli

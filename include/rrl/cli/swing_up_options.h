@@ -1,7 +1,8 @@
 #pragma once
-// The options of the swing-up learning programs (pendulum_swingup, cartpole_swingup) and their
-// rules: which task and which learner settings a command line asks for, refusing every flag
-// the scheme or the task does not use (docs/RELIABILITY.md#every-flag-is-used-or-refused).
+/// \file
+/// The options of a swing-up learning program (pendulum_swingup, cartpole_swingup, the `learn`
+/// of a user's task program: cli/task_program.h) and their rules: which task and which learner settings a command line asks for, refusing every flag
+/// the scheme or the task does not use (docs/RELIABILITY.md#every-flag-is-used-or-refused).
 
 #include <limits>
 #include <stdexcept>
@@ -13,12 +14,13 @@
 #include "rrl/cli/validators.h"
 #include "rrl/learn/angle_grid.h"
 #include "rrl/learn/settings.h"
+#include "rrl/recipes/concept.h"
 
-namespace rrl::programs {
+namespace rrl::cli {
 
 struct SwingUpOptions {
   std::string scheme = "vg-robust";
-  double gamma = 0.0;      // 0: the paper's γ for the scheme
+  double gamma = 0.0;      // 0: the recipe's γ for the scheme
   cli::LearnFlags learn;   // --trials 1000 --controllers 10 --seed 1, all cores
   std::string input_gain;  // empty: not given (model)
   std::string angle_grid = "periodic";  // the networks' angle axes (learn/angle_grid.h)
@@ -31,13 +33,15 @@ struct SwingUpOptions {
 };
 
 /// The flags of a swing-up program; `schemes` are those its task is learned with.
+/// `gamma_default` says in --help what a robust scheme's γ is without --gamma.
 inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
-                                 const std::vector<std::string>& schemes) {
+                                 const std::vector<std::string>& schemes,
+                                 const std::string& gamma_default = "the paper's") {
   std::string names;
   for (const std::string& s : schemes) names += (names.empty() ? "" : ", ") + s;
   app.add_option("--scheme", o.scheme, names)->check(CLI::IsMember(schemes));
   app.add_option("--gamma", o.gamma,
-                 "robustness parameter γ of the robust schemes (default: the paper's)")
+                 "robustness parameter γ of the robust schemes (default: " + gamma_default + ")")
       ->check(cli::positive_number());
   cli::add_learn_flags(app, o.learn);
   app.add_option("--input-gain", o.input_gain,
@@ -66,12 +70,19 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
                "replace the earlier run in --out (its files only; other files stay)");
 }
 
-/// The γ a swing-up run learns with: --gamma or the paper's for a robust scheme, ∞ for a
-/// standard one (only for a task with a γ).
+/// The γ a swing-up run learns with: ∞ for a standard scheme; for a robust one --gamma, or the
+/// paper's when the recipe prints one; without either, std::invalid_argument (γ is chosen with
+/// the scheme, never left at the task's default). Only for a task with a γ.
 template <class Recipe>
 double swing_up_gamma(const SwingUpOptions& o, learn::Scheme scheme) {
   if (!learn::is_robust(scheme)) return std::numeric_limits<double>::infinity();
-  return o.gamma > 0 ? o.gamma : Recipe::printed_gamma(scheme);
+  if (o.gamma > 0) return o.gamma;
+  if constexpr (recipes::has_printed_gamma<Recipe>) {
+    return Recipe::printed_gamma(scheme);
+  } else {
+    throw std::invalid_argument("--gamma is required for the robust scheme " + o.scheme + ": " +
+                                Recipe::Problem::kName + "'s recipe has no default γ");
+  }
 }
 
 /// Sets the task's robustness from --gamma (a task with a γ) or --w-max (one with bounded
@@ -133,4 +144,4 @@ learn::LearnerSettings swing_up_settings(const SwingUpOptions& o, learn::Scheme 
   return settings;
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli

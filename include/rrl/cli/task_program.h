@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// The whole command line for a task of one's own, in one line of main:
+///
+///     int main(int argc, char** argv) {
+///       return rrl::cli::task_main<MyRecipe>(argc, argv, "my_task", "what it is");
+///     }
+///
+/// gives a program with the subcommands of the shipped programs, for MyRecipe's problem:
+///   learn       learn K controllers of one scheme (pendulum_swingup's flags: --scheme, --gamma,
+///               --trials, --controllers, --seed, --threads, --set, --setting, --input-gain,
+///               --out, ...; cli/learn_program.h)
+///   evaluate    run a saved controller greedily, or --tests N random starts
+///               (evaluate's flags; cli/evaluate_program.h)
+///   max-param   the largest plant parameter a controller copes with, from the nominal
+///   min-param   the smallest (robustness_search's; cli/parameter_search.h)
+/// The recipe is checked (recipes/concept.h): without printed_gamma, a robust scheme needs
+/// --gamma. Exit codes and errors as every rrl program (cli/program.h).
+
+#include <string>
+#include <vector>
+
+#include "rrl/cli/dispatch.h"
+#include "rrl/cli/evaluate_program.h"
+#include "rrl/cli/learn_program.h"
+#include "rrl/cli/parameter_search.h"
+#include "rrl/cli/program.h"
+#include "rrl/recipes/concept.h"
+
+namespace rrl::cli {
+
+/// The schemes a task program offers by default: all four of section 4.2.
+inline std::vector<std::string> all_schemes() { return {"adc", "ac", "vg-robust", "vg-standard"}; }
+
+/// The program of the file comment, as a main; `schemes` are those `learn` offers.
+template <class Recipe>
+int task_main(int argc, char** argv, const std::string& program, const std::string& description,
+              const std::vector<std::string>& schemes = all_schemes()) {
+  static_assert(recipes::check_recipe<Recipe>());
+  using Recipes = RecipeList<Recipe>;
+  CLI::App app{description, program};
+  app.require_subcommand(1);
+  SwingUpOptions learn;
+  CLI::App* learn_command = app.add_subcommand("learn", "learn controllers of one scheme");
+  add_swing_up_options(*learn_command, learn, schemes,
+                       recipes::has_printed_gamma<Recipe> ? "the recipe's"
+                                                          : "none: give it for a robust scheme");
+  EvaluateOptions evaluate;
+  CLI::App* evaluate_command = app.add_subcommand(
+      "evaluate", "run a saved controller greedily and report t_up (or --tests N starts)");
+  add_evaluate_options<Recipes>(*evaluate_command, evaluate);
+  const std::vector<Search> searches = {add_max_param<Recipes>(app),
+                                        add_min_param<Recipes>(app)};
+  const std::vector<std::string> command_line = arguments(argc, argv);
+  return run(app, command_line, [&] {
+    if (learn_command->parsed()) {
+      learn.arguments = command_line;
+      return run_swing_up<Recipe>(program, learn, NoExtraFiles{});
+    }
+    if (evaluate_command->parsed()) {
+      evaluate.arguments = command_line;
+      return run_evaluate<Recipes>(evaluate);
+    }
+    for (const Search& s : searches)
+      if (s.command->parsed()) return s.run(command_line);
+    return kBadInput;  // unreachable: a subcommand is required
+  });
+}
+
+}  // namespace rrl::cli
