@@ -42,7 +42,7 @@ import sys
 import numpy as np
 
 from rrl_analysis import REPO, cartpole_runs, paper
-from rrl_analysis.files import write_text
+from rrl_analysis.files import read_columns, write_text
 from rrl_analysis.runner import Failure, Log, command_text, run_batch, run_command, shown
 
 PROGRAM = "angle_grid_study.py"
@@ -272,6 +272,9 @@ def cartpole_rows(out, grid):
         s = load(os.path.join(top, scheme, "summary.json"))
         rows.append((f"learning: mean t_up of the last 100 trials [s], {scheme}",
                      f"{s['mean_t_up_last_100']:.2f} ({len(s['diverged'])} diverged)"))
+        ended = [c["failures"] / len(c["t_up"]) for c in s["per_controller"]]
+        rows.append((f"learning: trials ended by failure, {scheme} (per controller)",
+                     f"{100 * min(ended):.0f} to {100 * max(ended):.0f} %"))
     st = f8["schemes"]
     for k, m in enumerate(f8["masses"]):
         rows.append((f"Fig. 8: success at m_p = {m:.2f} kg, robust / standard",
@@ -282,6 +285,13 @@ def cartpole_rows(out, grid):
     rows.append(("Fig. 9 from θ(0) = π: pairs robust succeeds, standard fails",
                  f"**{c['robust_only']} of {c['pairs']}** (robust {c['vg-robust_success']}, "
                  f"standard {c['vg-standard_success']} succeed)"))
+    for scheme in SCHEMES:
+        trials = [p[scheme] for p in f9["pairs"]]
+        swing = [float(np.max(np.abs(read_columns(r["trace"], ["theta"])["theta"] - math.pi)))
+                 for r in trials]
+        rows.append((f"Fig. 9 from θ(0) = π, {scheme}: trials ended by failure; largest "
+                     "\\|θ - π\\| [rad] (mean (min to max))",
+                     f"{sum(bool(r['failed']) for r in trials)} of {len(trials)}; {rng(swing)}"))
     rows += near_rows(top, NEAR_BOTTOM, "Fig. 9 cart-pole")
     rs = c["random_starts"]
     rows.append((f"Fig. 9 cart-pole from {rs['tests']} random starts, robust / standard",
