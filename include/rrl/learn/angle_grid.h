@@ -10,7 +10,8 @@
 /// the unwrapped θ in the state. Beyond the ends a normalised Gaussian network keeps about the
 /// edge bases' values, and θ = π and θ = -π are two different points of the network. Fed so,
 /// the network sees nothing of θ beyond ±π; "wrapped" feeds the same grid the angle wrapped
-/// into [-π, π) instead, so that every turn looks alike and only the bottom is a seam.
+/// into [-π, π) instead, so that every turn looks alike and only the bottom is a seam. Neither
+/// does better than periodic on both tasks (docs/CARTPOLE.md, "The angle representation").
 
 #include <array>
 #include <stdexcept>
