@@ -183,7 +183,7 @@ void bind_learner(py::module_& m, const char* name, const char* program,
 }
 
 // A controller file of either task into its learner class, through the programs' own dispatch
-// (experiments/recipes.h), with their message for a task none knows.
+// (rrl/cli/paper_recipes.h), with their message for a task none knows.
 py::object load_controller(const py::object& path_like) {
   const std::string path = path_of(path_like);
   return cli::with_controller_file<cli::PaperSwingUpRecipes>(path, [&](auto recipe, const nlohmann::json& file) {
