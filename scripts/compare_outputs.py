@@ -60,6 +60,10 @@ DERIVED_TOLERANCE = 1e-8
 # Learned data: keys added inside it fail the comparison (elsewhere they are only listed).
 LEARNED_FILES = ["controller-*.json"]                    # a learned controller, whole
 LEARNED_KEYS = {"critic", "actor", "disturber", "model", "weights"}  # learned approximators
+# Settings a file may gain with the value files without them mean (SettingInfo::if_absent in
+# include/rrl/learn/settings.h): such an addition to learned data only spells out what was
+# implied, so it is listed as an added key, not counted as a learned difference.
+SETTINGS_IF_ABSENT = {"settings.initial_value": 0.0, "settings.eta_rule": "fixed"}
 #
 # Text reports of analysis/reproduce.py: compared after the path replacement, with the
 # "[  12.3 s] " prefix of run.log lines removed and timing lines dropped; a difference is shown
@@ -174,7 +178,8 @@ def compare_json(old, new, where, learned, diff, old_paths, new_paths, keyed_tol
                 name = re.sub(r"\[\d+\]", "[]", at(key))
                 if name not in diff.added:
                     diff.added.append(name)
-                    if learned or key in LEARNED_KEYS:
+                    implied = SETTINGS_IF_ABSENT.get(name, object()) == new[key]
+                    if (learned or key in LEARNED_KEYS) and not implied:
                         diff.learned_added.append(name)
     elif isinstance(old, list) and isinstance(new, list):
         if len(old) != len(new):
