@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The study behind kDefaultNormalizedEta (include/rrl/learn/settings.h): under eta_rule =
+feature_energy, how well each normalised rate eta (η = eta / E|φ|²) learns on three grids: the
+DC-motor example's 21×21×7 (examples/dc_motor), the pendulum recipe's 21×21 and the cart-pole
+recipe's 7×7×21×21 (docs/TUTORIAL.md#the-critics-learning-rate prints the table).
+
+    analysis/eta_rule_study.py --bin BUILD/bin --dc-motor DC_MOTOR_BINARY --out WORK
+        [--etas 1,1.5,2,3,4,6] [--seeds 5] [--cartpole-seeds 3] [--trials 1000] [--threads 2]
+
+For each eta and task it learns controllers with seeds 1..N and reports the mean t_up of the
+last 100 learning trials and how many controllers swing up greedily: from rest at the test
+angle 5π/6 (pendulum, DC motor: t_up > 5 s), or, for the cart-pole, the mean success rate of
+`evaluate --tests 20 --seed 1`. Every run is deterministic for its seeds; results are printed
+as a Markdown table and written to WORK/eta_rule_study.json. Bad arguments exit 2.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+
+def run(command):
+    """Runs a command, returns its stdout; a failure ends the study with the command's stderr."""
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"eta_rule_study: {' '.join(command)} failed ({done.returncode}): "
+                 f"{done.stderr.strip()}")
+    return done.stdout
+
+
+def swing_up_program(program, scheme, eta, a, out, evaluate_args):
+    """A recipe's program (pendulum_swingup, cartpole_swingup) at this eta: the mean t_up of the
+    last 100 trials over the controllers, and the greedy evaluation's mean of `evaluate_args`."""
+    run([os.path.join(a.bin, program), "--scheme", scheme, "--setting", "eta_rule=feature_energy",
+         "--setting", f"eta={eta}", "--trials", str(a.trials), "--controllers",
+         str(a.cartpole_seeds if program == "cartpole_swingup" else a.seeds), "--seed", "1",
+         "--threads", str(a.threads), "--quiet", "--out", out, "--replace"])
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    scores = []
+    for c in summary["per_controller"]:
+        if c.get("diverged"):
+            scores.append(0.0)
+            continue
+        controller = os.path.join(out, f"controller-{c['index']}.json")
+        result = json.loads(run([os.path.join(a.bin, "evaluate"), "--controller", controller]
+                                + evaluate_args).strip().splitlines()[-1])
+        scores.append(result["success_rate"] if "success_rate" in result
+                      else float(result["success"]))
+    return summary["mean_t_up_last_100"], sum(scores), len(scores)
+
+
+def dc_motor(scheme, eta, a):
+    """The DC-motor example at this eta: its summary line's mean t_up and greedy successes."""
+    out = run([a.dc_motor, "--scheme", scheme, "--setting", "eta_rule=feature_energy",
+               "--setting", f"eta={eta}", "--trials", str(a.trials), "--controllers",
+               str(a.seeds), "--seed", "1", "--threads", str(a.threads), "--quiet"])
+    line = json.loads(out.strip().splitlines()[-1])
+    return line["mean_t_up_last_100"], line["greedy_successes"], line["controllers"]
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--bin", required=True, help="rrl's build/bin")
+    p.add_argument("--dc-motor", required=True, help="the built examples/dc_motor program")
+    p.add_argument("--out", required=True, help="folder for the runs (created)")
+    p.add_argument("--etas", default="1,1.5,2,3,4,6")
+    p.add_argument("--seeds", type=int, default=5)
+    p.add_argument("--cartpole-seeds", type=int, default=3)
+    p.add_argument("--trials", type=int, default=1000)
+    p.add_argument("--threads", type=int, default=2)
+    a = p.parse_args()
+    try:
+        etas = [float(e) for e in a.etas.split(",")]
+    except ValueError:
+        p.error(f"--etas must be comma-separated numbers, not '{a.etas}'")
+    if a.seeds < 1 or a.cartpole_seeds < 1 or a.trials < 100 or a.threads < 1:
+        p.error("--seeds, --cartpole-seeds and --threads must be >= 1, --trials >= 100")
+    os.makedirs(a.out, exist_ok=True)
+    tasks = [("dc_motor vg-robust", lambda e: dc_motor("vg-robust", e, a)),
+             ("dc_motor vg-standard", lambda e: dc_motor("vg-standard", e, a)),
+             ("pendulum vg-robust", lambda e: swing_up_program(
+                 "pendulum_swingup", "vg-robust", e, a, os.path.join(a.out, f"pendulum-{e}"), [])),
+             ("cart-pole vg-robust", lambda e: swing_up_program(
+                 "cartpole_swingup", "vg-robust", e, a, os.path.join(a.out, f"cartpole-{e}"),
+                 ["--tests", "20", "--seed", "1"]))]
+    results = {name: {} for name, _ in tasks}
+    print("| eta | " + " | ".join(name for name, _ in tasks) + " |")
+    print("|---|" + "---|" * len(tasks))
+    for eta in etas:
+        cells = []
+        for name, learn in tasks:
+            t_up, successes, n = learn(eta)
+            results[name][str(eta)] = {"mean_t_up_last_100": t_up, "greedy": successes, "of": n}
+            cells.append(f"{t_up:.1f} s, {successes:g}/{n}")
+        print(f"| {eta:g} | " + " | ".join(cells) + " |", flush=True)
+    with open(os.path.join(a.out, "eta_rule_study.json"), "w") as f:
+        json.dump({"args": vars(a), "results": results}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
