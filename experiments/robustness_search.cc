@@ -2,7 +2,8 @@
 // subcommand each, and each takes only its own flags (--help of a subcommand lists them):
 //
 //   robustness_search max-param --controller FILE --param NAME [--theta0 RAD]
-//       [--set NAME=VALUE]... [--lower L] [--upper U] [--grid-step S] BUDGET
+//       [--set NAME=VALUE]... [--upper U] [--grid-step S] BUDGET
+//   robustness_search min-param (as max-param, with [--lower L] instead of [--upper U])
 //   robustness_search min-gamma [--scheme adc|vg-robust] [--method nlopt|sweep|both]
 //       [--required R] [--gamma-lo G] [--gamma-hi G] [--set NAME=VALUE]... LEARNING
 //   robustness_search table1 LEARNING
@@ -14,6 +15,8 @@
 // Each prints one JSON object on stdout (docs/FORMATS.md#search-results), with the command line
 // as given in its provenance.
 
+#include "rrl/cli/paper_recipes.h"
+#include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/subcommand_alias.h"
 #include "searches.h"
@@ -21,9 +24,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"NLopt robustness searches around the learners", "robustness_search"};
   app.require_subcommand(1);
-  const std::vector<rrl::programs::Search> searches = {rrl::programs::add_max_param(app),
-                                                       rrl::programs::add_min_gamma(app),
-                                                       rrl::programs::add_table1(app)};
+  using Recipes = rrl::cli::PaperSwingUpRecipes;
+  const std::vector<rrl::cli::Search> searches = {
+      rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
+      rrl::programs::add_min_gamma(app), rrl::programs::add_table1(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);

@@ -5,6 +5,7 @@ add_library(rrl STATIC
   io/output.cc
   io/provenance.cc
   search/boundary.cc
+  search/from_nominal.cc
   version.cc
 )
 add_library(rrl::rrl ALIAS rrl)
@@ -37,6 +38,7 @@ if(TARGET CLI11::CLI11)
     cli/program.cc
     cli/progress.cc
     cli/run_report.cc
+    cli/search_flags.cc
     cli/stop.cc
     cli/subcommand_alias.cc
     cli/validators.cc

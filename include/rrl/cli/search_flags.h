@@ -1,20 +1,32 @@
 #pragma once
-// What robustness_search's searches share: the budget and resolution of an NLopt boundary
+/// \file
+/// What the search programs share (robustness_search's subcommands, a user's task program:
+/// cli/task_program.h): the budget and resolution of an NLopt boundary
 // search (flags and options), the flags of the searches that learn, --result, a search result
 // as JSON, the end of a search (stdout, the result file, exit 130 when interrupted), and the
 // making of a search's subcommand.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rrl/cli/learn_flags.h"
 #include "rrl/search/boundary.h"
-#include "searches.h"
+#include "rrl/search/from_nominal.h"
 
-namespace rrl::programs {
+namespace rrl::cli {
+
+/// A search as a subcommand with only its own flags: add_* functions add it to a program and
+/// return what to run once the command line chose it.
+struct Search {
+  CLI::App* command;  ///< the subcommand, parsed() when chosen
+  /// The search with the parsed flags, given the command line to record; the exit code.
+  std::function<int(const std::vector<std::string>& command_line)> run;
+};
 
 /// --xtol, --max-evaluations, --global-evaluations.
 struct BoundaryFlags {
@@ -44,10 +56,20 @@ void check_result(const std::string& result);
 
 /// found, value, evaluations, tried and interrupted of a boundary search.
 nlohmann::json result_json(const search::BoundarySearchResult& r);
+/// Every (x, passed) of a search, as [[x, passed], ...].
+nlohmann::json tried_json(const std::vector<std::pair<double, bool>>& tried);
+/// The verdict of a search from the nominal value: status, found, value (null unless found),
+/// first_failure (null: none), passing_beyond ([[low, high], ...]) and evaluations.
+nlohmann::json nominal_json(const search::NominalSearchResult& r);
 
-/// Version 1 of the search results' formats (docs/FORMATS.md#search-results): each result
-/// opens with {"format": "rrl-<search>", "version": 1}.
+/// The versions of the search results' formats (docs/FORMATS.md#search-results): each result
+/// opens with {"format": "rrl-<search>", "version": N}. min-gamma is at 1; max-param and
+/// table1 are at 2 since their values became the boundary contiguous with the nominal value
+/// (with a status); min-param is new.
 inline constexpr int kSearchResultVersion = 1;
+inline constexpr int kMaxParamVersion = 2;
+inline constexpr int kMinParamVersion = 1;
+inline constexpr int kTable1Version = 2;
 
 /// Adds the provenance of `command_line` to `out` and writes it, dumped with `indent` (-1: on
 /// one line), to stdout and to `result` when given; exit 130 and a line on stderr when `out`
@@ -68,4 +90,4 @@ Search make_search(CLI::App& app, const std::string& name, const std::string& de
           }};
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli
