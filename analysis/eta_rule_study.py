@@ -30,13 +30,16 @@ def run(command):
     return done.stdout
 
 
-def swing_up_program(program, scheme, eta, a, out, evaluate_args):
-    """A recipe's program (pendulum_swingup, cartpole_swingup) at this eta: the mean t_up of the
-    last 100 trials over the controllers, and the greedy evaluation's mean of `evaluate_args`."""
-    run([os.path.join(a.bin, program), "--scheme", scheme, "--setting", "eta_rule=feature_energy",
-         "--setting", f"eta={eta}", "--trials", str(a.trials), "--controllers",
-         str(a.cartpole_seeds if program == "cartpole_swingup" else a.seeds), "--seed", "1",
-         "--threads", str(a.threads), "--quiet", "--out", out, "--replace"])
+def learn_and_evaluate(learn, evaluate, scheme, eta, controllers, a, out, evaluate_args):
+    """Learns `controllers` controllers of a program (the command `learn`, e.g. pendulum_swingup
+    or dc_motor learn) at this eta into `out`, and runs each through `evaluate` (evaluate, or
+    dc_motor evaluate) with `evaluate_args`. Returns the mean t_up of the last 100 trials over
+    the controllers, the sum of their greedy scores (success 1/0, or --tests' success rate) and
+    the number of controllers; a controller whose learning diverged scores 0."""
+    run(learn + ["--scheme", scheme, "--setting", "eta_rule=feature_energy", "--setting",
+                 f"eta={eta}", "--trials", str(a.trials), "--controllers", str(controllers),
+                 "--seed", "1", "--threads", str(a.threads), "--quiet", "--out", out,
+                 "--replace"])
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     scores = []
@@ -45,20 +48,11 @@ def swing_up_program(program, scheme, eta, a, out, evaluate_args):
             scores.append(0.0)
             continue
         controller = os.path.join(out, f"controller-{c['index']}.json")
-        result = json.loads(run([os.path.join(a.bin, "evaluate"), "--controller", controller]
-                                + evaluate_args).strip().splitlines()[-1])
+        result = json.loads(run(evaluate + ["--controller", controller] + evaluate_args)
+                            .strip().splitlines()[-1])
         scores.append(result["success_rate"] if "success_rate" in result
                       else float(result["success"]))
     return summary["mean_t_up_last_100"], sum(scores), len(scores)
-
-
-def dc_motor(scheme, eta, a):
-    """The DC-motor example at this eta: its summary line's mean t_up and greedy successes."""
-    out = run([a.dc_motor, "--scheme", scheme, "--setting", "eta_rule=feature_energy",
-               "--setting", f"eta={eta}", "--trials", str(a.trials), "--controllers",
-               str(a.seeds), "--seed", "1", "--threads", str(a.threads), "--quiet"])
-    line = json.loads(out.strip().splitlines()[-1])
-    return line["mean_t_up_last_100"], line["greedy_successes"], line["controllers"]
 
 
 def main():
@@ -79,13 +73,18 @@ def main():
     if a.seeds < 1 or a.cartpole_seeds < 1 or a.trials < 100 or a.threads < 1:
         p.error("--seeds, --cartpole-seeds and --threads must be >= 1, --trials >= 100")
     os.makedirs(a.out, exist_ok=True)
-    tasks = [("dc_motor vg-robust", lambda e: dc_motor("vg-robust", e, a)),
-             ("dc_motor vg-standard", lambda e: dc_motor("vg-standard", e, a)),
-             ("pendulum vg-robust", lambda e: swing_up_program(
-                 "pendulum_swingup", "vg-robust", e, a, os.path.join(a.out, f"pendulum-{e}"), [])),
-             ("cart-pole vg-robust", lambda e: swing_up_program(
-                 "cartpole_swingup", "vg-robust", e, a, os.path.join(a.out, f"cartpole-{e}"),
-                 ["--tests", "20", "--seed", "1"]))]
+    program = lambda name: [os.path.join(a.bin, name)]
+    cases = [("dc_motor vg-robust", [a.dc_motor, "learn"], [a.dc_motor, "evaluate"], "vg-robust",
+              a.seeds, []),
+             ("dc_motor vg-standard", [a.dc_motor, "learn"], [a.dc_motor, "evaluate"],
+              "vg-standard", a.seeds, []),
+             ("pendulum vg-robust", program("pendulum_swingup"), program("evaluate"), "vg-robust",
+              a.seeds, []),
+             ("cart-pole vg-robust", program("cartpole_swingup"), program("evaluate"),
+              "vg-robust", a.cartpole_seeds, ["--tests", "20", "--seed", "1"])]
+    tasks = [(name, lambda e, c=(name, learn, evaluate, scheme, n, args): learn_and_evaluate(
+        c[1], c[2], c[3], e, c[4], a, os.path.join(a.out, f"{c[0].replace(' ', '-')}-{e:g}"),
+        c[5])) for name, learn, evaluate, scheme, n, args in cases]
     results = {name: {} for name, _ in tasks}
     print("| eta | " + " | ".join(name for name, _ in tasks) + " |")
     print("|---|" + "---|" * len(tasks))

@@ -94,14 +94,14 @@ endif()
 # examples/dc_motor (docs/TUTORIAL.md#the-dc-motor-example): the 3-state plant's Jacobians,
 # physical properties and default rate rule (dc_motor_test.cc, which includes its header); and
 # the example built against an installed copy, learning one standard controller (seed 1, 1000
-# trials, LearnerSettings{}'s rate rule) that must swing up greedily from 5π/6 (exit 4 if not).
+# trials, LearnerSettings{}'s rate rule) that must swing up greedily from 5π/6
+# (tests/dc_motor_example.sh; about 40 s on 2 idle cores, most of it building the example).
 rrl_add_test(dc_motor_test)
 target_include_directories(dc_motor_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/dc_motor)
 if(NOT RRL_SANITIZE)
   add_test(NAME DcMotorExample.LearnsSwingUpWithDefaultRate
-           COMMAND bash ${PROJECT_SOURCE_DIR}/examples/dc_motor/run.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_BINARY_DIR}/dc_motor_example --scheme vg-standard --controllers 1
-                   --trials 1000 --threads 2 --quiet --expect-success 1)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dc_motor_example.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/dc_motor_example)
   set_tests_properties(DcMotorExample.LearnsSwingUpWithDefaultRate PROPERTIES TIMEOUT 600)
 endif()
 rrl_add_test(search_test)
