@@ -30,6 +30,12 @@ def run(command):
     return done.stdout
 
 
+def bad_input(message):
+    """Bad arguments: one line on stderr, exit 2 (as rrl's programs)."""
+    print(f"eta_rule_study: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def learn_and_evaluate(learn, evaluate, scheme, eta, controllers, a, out, evaluate_args):
     """Learns `controllers` controllers of a program (the command `learn`, e.g. pendulum_swingup
     or dc_motor learn) at this eta into `out`, and runs each through `evaluate` (evaluate, or
@@ -69,9 +75,9 @@ def main():
     try:
         etas = [float(e) for e in a.etas.split(",")]
     except ValueError:
-        p.error(f"--etas must be comma-separated numbers, not '{a.etas}'")
+        bad_input(f"--etas must be comma-separated numbers, not '{a.etas}'")
     if a.seeds < 1 or a.cartpole_seeds < 1 or a.trials < 100 or a.threads < 1:
-        p.error("--seeds, --cartpole-seeds and --threads must be >= 1, --trials >= 100")
+        bad_input("--seeds, --cartpole-seeds and --threads must be >= 1, --trials >= 100")
     os.makedirs(a.out, exist_ok=True)
     program = lambda name: [os.path.join(a.bin, name)]
     cases = [("dc_motor vg-robust", [a.dc_motor, "learn"], [a.dc_motor, "evaluate"], "vg-robust",

@@ -91,7 +91,7 @@ if(NOT RRL_SANITIZE)
                    ${CMAKE_BINARY_DIR}/own_plant_example --expect-robust-wins)
   set_tests_properties(OwnPlantExample.BuildsAndRunsAgainstInstalledPackage PROPERTIES TIMEOUT 600)
 endif()
-# examples/dc_motor (docs/TUTORIAL.md#the-dc-motor-example): the 3-state plant's Jacobians,
+# examples/dc_motor (docs/TUTORIAL.md#11-the-dc-motor-example): the 3-state plant's Jacobians,
 # physical properties and default rate rule (dc_motor_test.cc, which includes its header); and
 # the example built against an installed copy, learning one standard controller (seed 1, 1000
 # trials, LearnerSettings{}'s rate rule) that must swing up greedily from 5π/6

@@ -12,6 +12,6 @@ bash "$here/../examples/dc_motor/run.sh" "$build" "$work" learn --scheme vg-stan
   --controllers 1 --trials 1000 --seed 1 --threads 2 --quiet --out "$work/learn"
 "$work/build/dc_motor" evaluate --controller "$work/learn/controller-0.json" > "$work/evaluate.json"
 if ! grep -q '"success":true' "$work/evaluate.json"; then
-  echo "dc_motor_example: the controller did not swing up from 5π/6: $(cat "$work/evaluate.json")" >&2
+  echo "dc_motor_example: no greedy swing-up from 5π/6: $(cat "$work/evaluate.json")" >&2
   exit 4
 fi

@@ -1,19 +1,20 @@
-// examples/dc_motor/dc_motor.h, the 3-state plant of docs/TUTORIAL.md#the-dc-motor-example: its
+// examples/dc_motor/dc_motor.h, the 3-state plant of docs/TUTORIAL.md#11-the-dc-motor-example: its
 // Jacobians through Jets, the physical properties its parameters were chosen for, its --set
 // names, and that its recipe's critic rate is the library's default rule on its grid.
+
+#include "dc_motor.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dc_motor.h"
 #include "rrl/approx/feature_energy.h"
 #include "rrl/plant/plant.h"
 
 namespace {
 
 using Vec1 = Eigen::Matrix<double, 1, 1>;
-constexpr double kExact = 1e-12;   // identities that hold up to rounding
+constexpr double kExact = 1e-12;    // identities that hold up to rounding
 constexpr double kRelative = 1e-9;  // a rate computed two ways
 
 TEST(DcMotor, JacobiansThroughJetsMatchCentralDifferences) {
@@ -59,11 +60,12 @@ TEST(DcMotor, ParametersAreSetByName) {
 // The recipe leaves η to LearnerSettings' rule: η = kDefaultNormalizedEta / E|φ|² of its grid.
 TEST(DcMotor, RecipeLearnsWithTheDefaultRateRule) {
   const auto architecture = dc::DcMotorRecipe::architecture();
-  const auto settings = dc::DcMotorRecipe::default_settings(rrl::learn::Scheme::kValueGradientRobust);
+  const auto settings =
+      dc::DcMotorRecipe::default_settings(rrl::learn::Scheme::kValueGradientRobust);
   EXPECT_EQ(settings.eta_rule, rrl::learn::EtaRule::kFeatureEnergy);
   EXPECT_EQ(settings.eta, rrl::learn::kDefaultNormalizedEta);
-  const auto learner = rrl::learn::make_ngnet_learner(dc::DcMotorSwingUp{}, architecture,
-                                                      settings, 1);
+  const auto learner =
+      rrl::learn::make_ngnet_learner(dc::DcMotorSwingUp{}, architecture, settings, 1);
   const double energy =
       rrl::approx::mean_feature_energy(architecture.value_grid, architecture.window_radius);
   EXPECT_NEAR(learner.critic_rate() * energy, rrl::learn::kDefaultNormalizedEta,

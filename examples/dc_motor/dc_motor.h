@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A pendulum driven through a DC motor with inductance: a 3-state plant rrl does not ship, its
-/// swing-up problem and its recipe (docs/TUTORIAL.md#the-dc-motor-example). The recipe sets no
+/// swing-up problem and its recipe (docs/TUTORIAL.md#11-the-dc-motor-example). The recipe sets no
 /// learning rate of its own: the critic's η follows LearnerSettings' default rule (eta_rule =
 /// feature_energy, docs/TUTORIAL.md#the-critics-learning-rate).
 
@@ -68,7 +68,7 @@ struct DcMotorSwingUp {
   using State = Eigen::Vector3d;
   static constexpr const char* kName = "dc_motor_swing_up";
   Plant plant;
-  std::array<rrl::reward::SaturatingCost, 1> control_cost{{{0.1, 10.0}}};  // c, u_max [V]
+  std::array<rrl::reward::SaturatingCost, 1> control_cost{{{0.1, 10.0}}};     // c, u_max [V]
   std::array<rrl::reward::QuadraticCost, 1> disturbance_cost{{{0.5 * 0.5}}};  // γ²
   double trial_duration = 20.0, over_rotation = 5 * kPi, up_angle = kPi / 4;
   double terminal_reward = -2.0, terminal_duration = 0.5;
@@ -125,11 +125,11 @@ struct DcMotorRecipe {
 inline rrl::plant::JacobianCheck check_plant(const DcMotorPendulum& plant) {
   using V1 = Eigen::Matrix<double, 1, 1>;
   using X = Eigen::Vector3d;
-  return rrl::plant::check_jacobians<DcMotorPendulum>(
-      plant, {{X(0, 0, 0), V1(0), V1(0)},
-              {X(2 * kPi / 3, -1.5, 3), V1(6), V1(0.2)},
-              {X(kPi, 4, -8), V1(-9), V1(-1)},
-              {X(-1, 2, 0.5), V1(0.5), V1(0)}});
+  return rrl::plant::check_jacobians<DcMotorPendulum>(plant,
+                                                      {{X(0, 0, 0), V1(0), V1(0)},
+                                                       {X(2 * kPi / 3, -1.5, 3), V1(6), V1(0.2)},
+                                                       {X(kPi, 4, -8), V1(-9), V1(-1)},
+                                                       {X(-1, 2, 0.5), V1(0.5), V1(0)}});
 }
 
 }  // namespace dc
