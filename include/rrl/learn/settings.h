@@ -163,8 +163,9 @@ struct SettingInfo {
   const char* if_absent = nullptr;
 };
 
-/// The default `eta` under EtaRule::kFeatureEnergy (docs/TUTORIAL.md#the-critics-learning-rate
-/// has the runs it was chosen from).
+/// The default `eta` under EtaRule::kFeatureEnergy: the middle of the band 2-4 that learned on the
+/// DC-motor, pendulum and cart-pole grids (analysis/eta_rule_study.py; docs/TUTORIAL.md
+/// #the-critics-learning-rate has the table).
 inline constexpr double kDefaultNormalizedEta = 3.0;
 
 /// Settings of a learner. The member defaults are the pendulum's of 4.2.1 with rrl's noise
