@@ -21,8 +21,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # InstallConsumer.* is excluded: it installs the (sanitized) library and builds a separate cmake
 # project against it without the sanitizer flags, which tests packaging, not memory safety, and
-# is already run by scripts/test.sh on the normal build. (OwnPlantExample.*, the other installed-
-# package test, is not even registered when RRL_SANITIZE is on: tests/CMakeLists.txt.) The Python
+# is already run by scripts/test.sh on the normal build. (OwnPlantExample.* and DcMotorExample.*,
+# the other installed-package tests, are not even registered when RRL_SANITIZE is on:
+# tests/CMakeLists.txt.) The Python
 # package is not built here: a sanitized module needs the sanitizer runtime preloaded into python;
 # scripts/test.sh runs its pytest suite on the normal build.
 ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -E '^InstallConsumer\.'
