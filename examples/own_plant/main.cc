@@ -100,7 +100,9 @@ struct LinkageSwingUp {
 };
 
 /// How it is learned: 21×21 NGnet bases over (θ, θ̇) and a 4×4×2 model over (θ, θ̇, u), the
-/// pendulum's of 4.2, and the settings of 4.2.1 (LearnerSettings' defaults).
+/// pendulum's of 4.2, and the settings of 4.2.1: LearnerSettings' defaults with the pendulum's
+/// printed η = 10 held fixed, as on the pendulum's own grid (examples/dc_motor/ learns with the
+/// default rate rule instead, docs/TUTORIAL.md#the-critics-learning-rate).
 struct LinkageSwingUpRecipe {
   using Problem = LinkageSwingUp;
   static rrl::learn::NGnetArchitecture architecture() {
@@ -112,6 +114,8 @@ struct LinkageSwingUpRecipe {
   static rrl::learn::LearnerSettings default_settings(rrl::learn::Scheme scheme) {
     rrl::learn::LearnerSettings s;
     s.scheme = scheme;
+    s.eta_rule = rrl::learn::EtaRule::kFixed;
+    s.eta = 10.0;
     return s;
   }
 };
