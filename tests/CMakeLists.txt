@@ -96,7 +96,7 @@ endif()
 # the example built against an installed copy, learning one standard controller (seed 1, 1000
 # trials, LearnerSettings{}'s rate rule) that must swing up greedily from 5π/6
 # (tests/dc_motor_example.sh; about 40 s on 2 idle cores, most of it building the example).
-rrl_add_test(dc_motor_test)
+rrl_add_test(dc_motor_test rrl::cli)
 target_include_directories(dc_motor_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/dc_motor)
 if(NOT RRL_SANITIZE)
   add_test(NAME DcMotorExample.LearnsSwingUpWithDefaultRate

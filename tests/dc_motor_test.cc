@@ -9,6 +9,8 @@
 #include <cmath>
 
 #include "rrl/approx/feature_energy.h"
+#include "rrl/cli/swing_up_options.h"
+#include "rrl/recipes/concept.h"
 #include "rrl/plant/plant.h"
 
 namespace {
@@ -73,3 +75,34 @@ TEST(DcMotor, RecipeLearnsWithTheDefaultRateRule) {
 }
 
 }  // namespace
+
+// A recipe of one's own without printed_gamma: the programs' pieces refuse a robust scheme
+// without --gamma (γ is chosen with the scheme, never left at the task's default), take
+// --gamma when given, and give a standard scheme γ = ∞.
+struct NoGammaRecipe {
+  using Problem = dc::DcMotorSwingUp;
+  static rrl::learn::NGnetArchitecture architecture() { return dc::DcMotorRecipe::architecture(); }
+  static rrl::learn::LearnerSettings default_settings(rrl::learn::Scheme scheme) {
+    return dc::DcMotorRecipe::default_settings(scheme);
+  }
+};
+
+TEST(DcMotor, ARobustSchemeWithoutAGammaIsRefused) {
+  static_assert(rrl::recipes::check_recipe<NoGammaRecipe>());
+  static_assert(!rrl::recipes::has_printed_gamma<NoGammaRecipe>);
+  static_assert(rrl::recipes::has_printed_gamma<dc::DcMotorRecipe>);
+  rrl::cli::SwingUpOptions o;
+  o.scheme = "vg-robust";
+  try {
+    rrl::cli::swing_up_gamma<NoGammaRecipe>(o, rrl::learn::Scheme::kValueGradientRobust);
+    ADD_FAILURE() << "a robust scheme without --gamma was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--gamma is required"), std::string::npos) << e.what();
+  }
+  o.gamma = 0.3;
+  EXPECT_EQ(rrl::cli::swing_up_gamma<NoGammaRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
+            0.3);
+  o.gamma = 0.0;
+  EXPECT_TRUE(std::isinf(
+      rrl::cli::swing_up_gamma<NoGammaRecipe>(o, rrl::learn::Scheme::kValueGradientStandard)));
+}
