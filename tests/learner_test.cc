@@ -360,5 +360,29 @@ TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
   }
 }
 
+
+TEST(CriticRate, FeatureEnergyRuleScalesByTheCriticsEnergyAndNeedsBoundedFeatures) {
+  // eta_rule = feature_energy: η = eta / E|φ|² of the learner's own critic (learn/critic.h);
+  // fixed: η = eta. A quadratic-form critic (4.1) has unbounded features: the rule is refused.
+  problem::PendulumSwingUp pendulum;
+  const auto architecture = recipes::PendulumSwingUpRecipe::architecture();
+  learn::LearnerSettings s =
+      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientStandard);
+  EXPECT_EQ(learn::make_ngnet_learner(pendulum, architecture, s, 1).critic_rate(), 10.0);
+  s.eta_rule = learn::EtaRule::kFeatureEnergy;
+  s.eta = 3.0;
+  const double energy =
+      approx::mean_feature_energy(architecture.value_grid, learn::kDefaultWindowRadius);
+  EXPECT_EQ(learn::make_ngnet_learner(pendulum, architecture, s, 1).critic_rate(), 3.0 / energy);
+  problem::LinearBalance task;
+  recipes::LinearCaseOptions options;
+  recipes::LinearLearner linear = recipes::make_linear_adc(task, options, 7);
+  learn::LearnerSettings ls = linear.settings();
+  ls.eta_rule = learn::EtaRule::kFeatureEnergy;
+  EXPECT_THROW(recipes::LinearLearner(task, ls, linear.critic(), *linear.actor(),
+                                      *linear.disturber(), std::nullopt, 7),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rrl
