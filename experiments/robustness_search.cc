@@ -15,6 +15,7 @@
 // Each prints one JSON object on stdout (docs/FORMATS.md#search-results), with the command line
 // as given in its provenance.
 
+#include "rrl/cli/min_gamma_search.h"
 #include "rrl/cli/paper_recipes.h"
 #include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   using Recipes = rrl::cli::PaperSwingUpRecipes;
   const std::vector<rrl::cli::Search> searches = {
       rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
-      rrl::programs::add_min_gamma(app), rrl::programs::add_table1(app)};
+      rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app), rrl::programs::add_table1(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);

@@ -14,6 +14,8 @@
 ///               (evaluate's flags; cli/evaluate_program.h)
 ///   max-param   the largest plant parameter a controller copes with, from the nominal
 ///   min-param   the smallest (robustness_search's; cli/parameter_search.h)
+///   min-gamma   the smallest γ a robust scheme still learns with, for a problem with a γ
+///               (robustness_search's; cli/min_gamma_search.h)
 /// The recipe is checked (recipes/concept.h): without printed_gamma, a robust scheme needs
 /// --gamma. Exit codes and errors as every rrl program (cli/program.h).
 
@@ -23,6 +25,7 @@
 #include "rrl/cli/dispatch.h"
 #include "rrl/cli/evaluate_program.h"
 #include "rrl/cli/learn_program.h"
+#include "rrl/cli/min_gamma_search.h"
 #include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
 #include "rrl/recipes/concept.h"
@@ -49,8 +52,8 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
   CLI::App* evaluate_command = app.add_subcommand(
       "evaluate", "run a saved controller greedily and report t_up (or --tests N starts)");
   add_evaluate_options<Recipes>(*evaluate_command, evaluate);
-  const std::vector<Search> searches = {add_max_param<Recipes>(app),
-                                        add_min_param<Recipes>(app)};
+  std::vector<Search> searches = {add_max_param<Recipes>(app), add_min_param<Recipes>(app)};
+  if constexpr (Recipe::Problem::kHasGamma) searches.push_back(add_min_gamma<Recipe>(app));
   const std::vector<std::string> command_line = arguments(argc, argv);
   return run(app, command_line, [&] {
     if (learn_command->parsed()) {

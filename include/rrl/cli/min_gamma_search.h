@@ -1,7 +1,10 @@
-// robustness_search min-gamma: the smallest γ with which a robust scheme still acquires the
-// pendulum swing-up: at least R of K learners (default 8 of 10) swing up from 5π/6 after N
-// trials. NLopt searches [--gamma-lo, --gamma-hi]; the sweep tests 1.0, 0.95, ... down to
-// --gamma-lo.
+#pragma once
+/// \file
+/// The min-gamma subcommand for any recipe whose problem has a γ (robustness_search's for the
+/// pendulum, a user's task program's: cli/task_program.h): the smallest γ with which a robust
+/// scheme still acquires the swing-up: at least R of K learners (default 8 of 10) swing up from
+/// the task's test angle after N trials. NLopt searches [--gamma-lo, --gamma-hi]; the sweep
+/// tests 1.0, 0.95, ... down to --gamma-lo.
 
 #include <algorithm>
 #include <cmath>
@@ -17,18 +20,14 @@
 #include "rrl/cli/validators.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/settings.h"
-#include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/recipes/concept.h"
 #include "rrl/search/robustness.h"
 #include "rrl/cli/search_flags.h"
-#include "searches.h"
 
-namespace rrl::programs {
-namespace {
-
-using namespace cli;  // the search pieces (rrl/cli/search_flags.h)
+namespace rrl::cli {
+namespace internal {
 
 using nlohmann::json;
-using Recipe = recipes::PendulumSwingUpRecipe;
 
 struct MinGammaOptions : LearningSearchFlags {
   std::string scheme = "vg-robust", method = "nlopt";
@@ -38,7 +37,7 @@ struct MinGammaOptions : LearningSearchFlags {
 };
 
 // The sweep tests 1.0, 0.95, ... down to --gamma-lo: NLopt's budget and range are not used.
-void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) {
+inline void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) {
   if (o.method != "sweep") return;
   for (const char* flag : {"--gamma-hi", "--xtol", "--max-evaluations", "--global-evaluations"})
     if (command.count(flag) > 0)
@@ -46,8 +45,9 @@ void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) {
 }
 
 // The acquisition test of every γ tried, with the learners' memory checked for the threads.
+template <class Recipe>
 search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
-                                         const problem::PendulumSwingUp& task) {
+                                         const typename Recipe::Problem& task) {
   search::AcquisitionTest a;
   a.scheme = learn::parse_scheme(o.scheme);
   a.architecture = Recipe::architecture();
@@ -69,7 +69,8 @@ search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
 }
 
 // The NLopt search (--method nlopt or both).
-json nlopt_json(const problem::PendulumSwingUp& task, const search::AcquisitionTest& a,
+template <class Task>
+json nlopt_json(const Task& task, const search::AcquisitionTest& a,
                 const MinGammaOptions& o, int* runs) {
   *runs = 0;
   const auto r = search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
@@ -82,7 +83,8 @@ json nlopt_json(const problem::PendulumSwingUp& task, const search::AcquisitionT
 }
 
 // The sweep 1.0, 0.95, ... (--method sweep or both).
-json sweep_json(const problem::PendulumSwingUp& task, const search::AcquisitionTest& a,
+template <class Task>
+json sweep_json(const Task& task, const search::AcquisitionTest& a,
                 const MinGammaOptions& o, int* runs) {
   *runs = 0;
   const auto r = search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, runs);
@@ -96,13 +98,14 @@ json sweep_json(const problem::PendulumSwingUp& task, const search::AcquisitionT
   return j;
 }
 
+template <class Recipe>
 int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_line) {
   if (o.required < 1 || o.required > o.learn.controllers)
     throw std::invalid_argument("--required must be between 1 and --controllers");
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
-  problem::PendulumSwingUp task;
+  typename Recipe::Problem task;
   cli::apply_sets(task.plant, o.set);
-  search::AcquisitionTest a = acquisition_test(o, task);
+  search::AcquisitionTest a = acquisition_test<Recipe>(o, task);
   // One progress line per acquisition test (its learners' trials), on stderr.
   std::unique_ptr<cli::Progress> progress;
   int runs = 0;  // learner runs of the search running now
@@ -139,7 +142,7 @@ int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_
   return finish_search(o.result, out, 1, command_line);
 }
 
-void add_flags(CLI::App& c, MinGammaOptions& o) {
+inline void add_min_gamma_flags(CLI::App& c, MinGammaOptions& o) {
   c.add_option("--scheme", o.scheme, "adc or vg-robust")
       ->check(CLI::IsMember({"adc", "vg-robust"}))
       ->capture_default_str();
@@ -159,18 +162,21 @@ void add_flags(CLI::App& c, MinGammaOptions& o) {
   add_learning_search_flags(c, o, "learner");
 }
 
-}  // namespace
+}  // namespace internal
 
+/// min-gamma for `Recipe` (its problem has a γ: kHasGamma).
+template <class Recipe>
 Search add_min_gamma(CLI::App& app) {
-  return make_search<MinGammaOptions>(
+  static_assert(recipes::check_recipe<Recipe>() && Recipe::Problem::kHasGamma);
+  return make_search<internal::MinGammaOptions>(
       app, "min-gamma", "the smallest γ with which a robust scheme still learns the swing-up",
-      add_flags,
-      [](const CLI::App& command, const MinGammaOptions& o,
+      internal::add_min_gamma_flags,
+      [](const CLI::App& command, const internal::MinGammaOptions& o,
          const std::vector<std::string>& command_line) {
-        refuse_for_sweep(command, o);
+        internal::refuse_for_sweep(command, o);
         check_result(o.result);
-        return min_gamma(o, command_line);
+        return internal::min_gamma<Recipe>(o, command_line);
       });
 }
 
-}  // namespace rrl::programs
+}  // namespace rrl::cli
