@@ -65,18 +65,11 @@ py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
   const bool max = direction == search::Direction::kLargest;
   outside_trial(self, max ? "max_param" : "min_param");
   auto controller = self.learner;
-  const double nominal = plant::get_parameter(controller.environment(), param);
-  const double bound = !bound_arg.is_none() ? to_finite(bound_arg, max ? "upper" : "lower")
-                       : max               ? 10 * nominal
-                                           : nominal / 10;
-  if (max ? !(bound > nominal) : !(bound < nominal))
-    throw std::invalid_argument(std::string(max ? "upper must be > " : "lower must be < ") +
-                                "the nominal value of " + param);
+  const double bound = bound_arg.is_none() ? std::nan("")
+                                            : to_finite(bound_arg, max ? "upper" : "lower");
   search::BoundarySearchOptions s = budget(xtol, max_evaluations, global_evaluations);
-  s.lower = std::min(nominal, bound);
-  s.upper = std::max(nominal, bound);
-  plant::set_parameter(controller.environment(), param, bound);  // admissible?
-  plant::set_parameter(controller.environment(), param, nominal);
+  search::set_range_from_nominal(controller.environment(), param, direction, bound,
+                                 max ? "upper" : "lower", &s);
   const double theta0 =
       theta0_arg.is_none() ? controller.task().test_angle : to_finite(theta0_arg, "theta0");
   search::NominalSearchResult r;

@@ -45,18 +45,9 @@ inline bool largest(const ParamOptions& o) { return o.direction == search::Direc
 // parameter), the budget.
 template <class Learner>
 search::BoundarySearchOptions search_range(Learner& controller, const ParamOptions& o) {
-  const double nominal = plant::get_parameter(controller.environment(), o.param);
-  const char* flag = largest(o) ? "--upper" : "--lower";
-  const double bound =
-      !std::isnan(o.bound) ? o.bound : largest(o) ? 10 * nominal : nominal / 10;
-  if (largest(o) ? !(bound > nominal) : !(bound < nominal))
-    throw std::invalid_argument(formatted("%s must be %s the nominal %s = %g", flag,
-                                               largest(o) ? ">" : "<", o.param.c_str(), nominal));
   search::BoundarySearchOptions s = boundary_options(o.boundary);
-  s.lower = std::min(nominal, bound);
-  s.upper = std::max(nominal, bound);
-  plant::set_parameter(controller.environment(), o.param, bound);  // the bound must be admissible
-  plant::set_parameter(controller.environment(), o.param, nominal);
+  search::set_range_from_nominal(controller.environment(), o.param, o.direction, o.bound,
+                                 largest(o) ? "--upper" : "--lower", &s);
   if (o.grid_step > 0) {  // a grid too fine is bad input: say so before the search runs
     try {
       search::grid_points(s.lower, s.upper, o.grid_step);

@@ -91,6 +91,29 @@ NominalSearchResult min_parameter(const learn::NGnetLearner<Task>& controller,
   return parameter_search(controller, name, theta0, Direction::kSmallest, options);
 }
 
+/// The range of a search of parameter `name` from its nominal value on `environment` to
+/// `bound` (NaN: 10 times the nominal for the largest value, a tenth for the smallest) into
+/// options->lower and ->upper, checked as the programs and Python check it: the bound must lie
+/// on the search's side of the nominal (std::invalid_argument("<what> must be > the nominal
+/// NAME = V")) and be an admissible value of the parameter (set_parameter's error).
+template <class Plant>
+void set_range_from_nominal(Plant environment, const std::string& name, Direction direction,
+                            double bound, const std::string& what,
+                            BoundarySearchOptions* options) {
+  const bool largest = direction == Direction::kLargest;
+  const double nominal = plant::get_parameter(environment, name);
+  if (std::isnan(bound)) bound = largest ? 10 * nominal : nominal / 10;
+  if (largest ? !(bound > nominal) : !(bound < nominal)) {
+    char text[64];
+    std::snprintf(text, sizeof text, " = %g", nominal);
+    throw std::invalid_argument(what + (largest ? " must be > " : " must be < ") +
+                                "the nominal " + name + text);
+  }
+  plant::set_parameter(environment, name, bound);  // the bound must be admissible
+  options->lower = std::min(nominal, bound);
+  options->upper = std::max(nominal, bound);
+}
+
 /// The most points a grid scan may have (each is a greedy trial).
 inline constexpr int kMaxGridPoints = 100'000;
 
