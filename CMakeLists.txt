@@ -43,6 +43,22 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(NLopt 2.6 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (docs/CLUSTER.md): studies over the ranks of an MPI job. AUTO builds with it when found;
+# without it everything runs in one process, as the programs always could.
+set(RRL_MPI AUTO CACHE STRING "Build with MPI: AUTO (when found), ON or OFF")
+set_property(CACHE RRL_MPI PROPERTY STRINGS AUTO ON OFF)
+set(rrl_with_mpi OFF)
+if(NOT RRL_MPI STREQUAL "OFF")
+  if(RRL_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND)
+    set(rrl_with_mpi ON)
+  endif()
+endif()
+message(STATUS "rrl: MPI ${rrl_with_mpi}")
 # CLI11 for rrl_cli (src/cli/), which the programs and examples/own_plant (built by the tests
 # against the installed package) use.
 if(RRL_BUILD_EXPERIMENTS OR RRL_BUILD_TESTS)

@@ -1,30 +1,35 @@
 #!/usr/bin/python3
 """Draw Fig. 8 of Morimoto & Doya (2005): cart-pole swing-up success rate against pole mass.
 
-    plot_fig8.py ROBUST_DIR STANDARD_DIR [--evaluate PATH] [--masses M,M,...] [--tests N]
-                 [--seed S] [--png PATH]
+    plot_fig8.py ROBUST_DIR STANDARD_DIR [--evaluate-grid PATH] [--masses M,M,...] [--tests N]
+                 [--seed S] [--grid DIR] [--png PATH]
 
 ROBUST_DIR and STANDARD_DIR are cartpole_swingup output folders of the schemes vg-robust and
-vg-standard. For every controller of both folders and every pole mass m_p (default 0.10 to
-0.35 kg in steps of 0.05, the paper's) a run
+vg-standard. One run of
 
-    build/bin/evaluate --controller FILE --tests N --seed S --stop-at-success --set mp=M
+    build/bin/evaluate_grid --controller FILE... --grid mp=M,M,... --tests N --seed S
+                            --stop-at-success --out DIR --replace
 
-(greedy, no noise, no disturber; N trials of 20 s from θ(0) ~ U(-π, π), the rest zero, each
-ended once it has succeeded; success: t_up > 5 s with t_up the time with |θ| < 12°) has written
-its result to <stem>_runs/<scheme>-<k>-mp<M>.json (<stem>: the PNG's path without .png).
-reproduce.py runs them; analysis/run_evaluations.py fig8 (same arguments) runs them for folders
-of your own. This script only reads them. Every controller and mass sees the same N initial
-angles (the same seed S), so the schemes are compared on the same starts. The figure shows the
-mean success rate over the controllers of each scheme against m_p, with the spread over the
-controllers (bars: the range, boxes: the standard deviation), the paper's values at 0.35 kg, and
-the training mass (summary.json's "parameters").
+(FILE...: every controller of ROBUST_DIR, then of STANDARD_DIR; masses by default 0.10 to
+0.35 kg in steps of 0.05, the paper's) has evaluated every controller at every pole mass m_p:
+greedy, no noise, no disturber; N trials of 20 s from θ(0) ~ U(-π, π), the rest zero, each
+ended once it has succeeded (success: t_up > 5 s with t_up the time with |θ| < 12°); each cell
+is what `evaluate --controller FILE --tests N --seed S --stop-at-success --set mp=M` gives. It
+has written DIR/grid.json (DIR: --grid, default <stem>_grid next to the PNG, <stem>: the PNG's
+path without .png). reproduce.py runs it; analysis/run_evaluations.py fig8 (same arguments)
+runs it for folders of your own. This script only reads grid.json, and refuses one that is not
+of these arguments (other controller files or order, masses, tests, seed, no
+--stop-at-success, a --set or --duration) or is older than a controller. Every controller and
+mass sees the same N initial angles (the same seed S), so the schemes are compared on the same
+starts. The figure shows the mean success rate over the controllers of each scheme against
+m_p, with the spread over the controllers (bars: the range, boxes: the standard deviation), the
+paper's values at 0.35 kg, and the training mass (summary.json's "parameters").
 
 Writes, next to the PNG (default: fig8.png in the folder above ROBUST_DIR):
   fig8_rates.csv    one row per scheme, controller and mass: seed, successes, tests, rate
-  fig8_rates.json   the same with the means, standard deviations, the commands and the checks
-                    of the issue's targets (robust >= standard at every mass, robust >= 70 % at
-                    0.35 kg)
+  fig8_rates.json   the same with the means, standard deviations, the evaluate_grid command
+                    (per scheme, "commands") and the checks of the issue's targets (robust >=
+                    standard at every mass, robust >= 70 % at 0.35 kg)
 
 Exit status: 0 success, 2 missing, malformed or stale input (one-line message), 1 other
 failures.
@@ -86,34 +91,39 @@ def draw(record, facts):
 
 def arguments(parser):
     """The arguments, shared with run_evaluations.py fig8."""
-    cli.add_pair_arguments(parser, "cartpole_swingup")
+    cli.add_pair_arguments(parser, "cartpole_swingup", evaluator="evaluate_grid")
     parser.add_argument("--masses", default=",".join(f"{m:g}" for m in paper.FIG8_MASSES),
                         help="pole masses [kg], comma-separated (default: 0.1 to 0.35 by 0.05)")
     parser.add_argument("--tests", type=int, default=100, help="test trials per controller and "
                         "mass (default 100)")
     parser.add_argument("--seed", type=int, default=1, help="seed of the test starts (default 1)")
+    parser.add_argument("--grid", metavar="DIR", help="evaluate_grid's output folder (default: "
+                        "<stem>_grid next to the PNG, e.g. fig8_grid)")
     cli.add_png_argument(parser, "fig8.png in the folder above ROBUST_DIR")
 
 
-def runs(args):
-    """(the folders' summaries and controllers, the evaluate runs read, the PNG)."""
+def grid_command(args, threads=None):
+    """(the folders' summaries and controllers, the masses, the evaluate_grid command, its
+    output folder, the PNG)."""
     if args.tests < 1 or args.seed < 0:
         raise InputError("--tests must be >= 1, --seed >= 0")
     masses = cartpole_runs.parse_masses(args.masses)
     pair = swingup.read_pair(args.robust, args.standard, cartpole_runs.TASK)
     png = cli.output_png(args.png, cli.above(args.robust, "fig8.png"))
-    return pair, cartpole_runs.fig8_runs(args.evaluate, pair, cli.stem(png), masses,
-                                         args.tests, args.seed), png
+    grid = args.grid or cli.stem(png) + "_grid"
+    argv = cartpole_runs.fig8_command(args.evaluate_grid, pair, grid, masses, args.tests,
+                                      args.seed, threads)
+    return pair, masses, argv, grid, png
 
 
 @cli.script(__file__, __doc__, arguments)
 def main(args):
-    pair, runs_, png = runs(args)
-    masses = cartpole_runs.parse_masses(args.masses)
-    stats, rows, checks = cartpole_runs.fig8_results(pair, runs_, masses)
+    pair, masses, argv, grid, png = grid_command(args)
+    g = cartpole_runs.read_fig8_grid(grid, pair, masses, args.tests, args.seed)
+    stats, rows, checks = cartpole_runs.fig8_results(pair, g, masses, " ".join(argv))
     summary = pair["vg-robust"][0]
     record = {"masses": masses, "tests": args.tests, "seed": args.seed,
-              "trials": summary["trials"], "evaluate": args.evaluate,
+              "trials": summary["trials"], "evaluate": args.evaluate_grid,
               "paper_at_0.35": paper.FIG8_AT_035, "checks": checks,
               "folders": {"vg-robust": os.path.abspath(args.robust),
                           "vg-standard": os.path.abspath(args.standard)},

@@ -5,10 +5,11 @@
 
 Run from anywhere after the build (programs in build/bin/, or in the folder $RRL_BIN names).
 For every experiment of EXPERIMENTS it runs the experiment's steps (the learning programs, the
-evaluate runs the figures read, the plot scripts) and finally writes OUT/report.md comparing the
-paper's numbers with ours. Progress ("[k/N]", elapsed time) goes to the terminal and to
-OUT/run.log. The first failing command stops the run with a one-line error naming the command
-and its exit code (exit status 1). Every file is written atomically.
+evaluations the figures read: evaluate runs, Fig. 8's one evaluate_grid command; the plot
+scripts) and finally writes OUT/report.md comparing the paper's numbers with ours. Progress
+("[k/N]", elapsed time) goes to the terminal and to OUT/run.log. The first failing command
+stops the run with a one-line error naming the command and its exit code (exit status 1).
+Every file is written atomically.
 
 The experiments are the modules of rrl_analysis/ (fig3, pendulum, table1, gamma_search,
 cartpole), each holding its Experiment: adding one is writing such a module and appending its

@@ -237,7 +237,9 @@ int run(const Options& o, const std::vector<std::string>& arguments) {
                                     arguments,
                                     {"adc.csv", "value_gradient.csv", "summary.json"},
                                     o.replace,
-                                    learned_settings});
+                                    learned_settings,
+                                    false,
+                                    nullptr});
   rrl::cli::install_stop_handlers();
   Snapshot adc_avg, adc_final, vg_avg, vg_final;
   const std::string adc_csv = learn(adc, task, o.trials, false, &adc_avg, &adc_final);

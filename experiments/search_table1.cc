@@ -18,8 +18,10 @@
 #include "rrl/io/memory.h"
 #include "rrl/io/settings.h"
 #include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/run/batch.h"
 #include "rrl/search/robustness.h"
 #include "rrl/cli/search_flags.h"
+#include "rrl/cli/unit_journal.h"
 #include "searches.h"
 
 namespace rrl::programs {
@@ -57,52 +59,49 @@ std::vector<learn::LearnerSettings> row_settings(const Table1Options& o) {
   return all;
 }
 
-// The heaviest m up to which each controller swings up without a gap, searched from the nominal
-// m up to 10 m; and what each search found. A controller that fails at the nominal mass, or
-// whose learning diverged, counts 0 kg (docs/DEVIATIONS.md#mass-search).
-template <class Learned>
-std::vector<json> max_masses(const Learned& learned, const problem::PendulumSwingUp& task,
-                             const Table1Options& o, std::vector<double>* masses) {
-  masses->assign(learned.size(), 0.0);
-  std::vector<json> found(learned.size());
-  learn::parallel_for(
-      static_cast<int>(learned.size()), cli::thread_count(o.learn.threads), [&](int k) {
-        if (!learned[k].divergence.empty()) {  // learned nothing usable: 0 kg, flagged
-          found[k] = {{"status", "diverged"}, {"evaluations", 0}};
-          return;
-        }
-        search::BoundarySearchOptions s = boundary_options(o.boundary);
-        s.lower = task.plant.m;
-        s.upper = 10 * task.plant.m;
-        const auto r = search::max_parameter(*learned[k].learner, "m", task.test_angle, s);
-        (*masses)[k] = r.found ? r.value : 0.0;
-        found[k] = nominal_json(r);
-        found[k].erase("found");
-        found[k].erase("value");  // max_m says it
-      });
-  return found;
-}
-
-// One row: learn, search, the masses' mean and standard deviation; nothing when stopped.
-std::optional<json> table1_row(const Table1Options& o, double gamma,
-                               const learn::LearnerSettings& settings, cli::Progress& progress) {
+// Unit (γ, seed) of row `row`: learn the controller, then the heaviest m up to which it swings
+// up without a gap, searched from the nominal m up to 10 m. A controller that fails at the
+// nominal mass, or whose learning diverged, counts 0 kg (docs/DEVIATIONS.md#mass-search).
+// Nothing when a stop cut the learning or the search short.
+run::Result table1_unit(const Table1Options& o, double gamma,
+                        const learn::LearnerSettings& settings, std::uint64_t seed,
+                        cli::Progress& progress) {
   problem::PendulumSwingUp task;  // m = 1.0 kg, μ = 0.01 (Table 1 protocol, NOTES.md)
   task.set_gamma(gamma);
-  const auto learned = learn::learn_controllers(task, Recipe::architecture(), settings,
-                                                cli::learn_options(o.learn, progress));
-  if (cli::stop_requested().load()) return std::nullopt;
+  const auto learned = learn::learn_controller(
+      task, Recipe::architecture(), settings, seed, o.learn.trials, [&](int) { progress.tick(); },
+      &cli::stop_requested());
+  json c = {{"seed", seed}, {"max_m", 0.0}};
+  if (!learned.divergence.empty()) {  // learned nothing usable: 0 kg, flagged
+    c.update({{"status", "diverged"}, {"evaluations", 0}, {"diverged", learned.divergence}});
+    return c.dump();
+  }
+  if (!learned.complete) return std::nullopt;
+  search::BoundarySearchOptions s = boundary_options(o.boundary);
+  s.lower = task.plant.m;
+  s.upper = 10 * task.plant.m;
+  const auto r = search::max_parameter(*learned.learner, "m", task.test_angle, s);
+  if (r.interrupted) return std::nullopt;
+  c["max_m"] = r.found ? r.value : 0.0;
+  json found = nominal_json(r);
+  found.erase("found");
+  found.erase("value");  // max_m says it
+  c.update(found);
+  return c.dump();
+}
+
+// Row `row` from its units' results (all there): the masses' mean and standard deviation.
+json table1_row(const Table1Options& o, double gamma, const learn::LearnerSettings& settings,
+                const std::vector<run::Result>& results, size_t first) {
+  json per = json::array();
   std::vector<double> masses;
-  const std::vector<json> found = max_masses(learned, task, o, &masses);
-  if (cli::stop_requested().load()) return std::nullopt;  // a search was cut short
+  for (int k = 0; k < o.learn.controllers; ++k) {
+    per.push_back(json::parse(*results[first + k]));
+    masses.push_back(per.back()["max_m"].get<double>());
+  }
   double mean = 0.0, var = 0.0;
   for (double m : masses) mean += m / masses.size();
   for (double m : masses) var += (m - mean) * (m - mean) / std::max<size_t>(1, masses.size() - 1);
-  json per = json::array();
-  for (size_t k = 0; k < masses.size(); ++k) {
-    per.push_back({{"seed", learned[k].seed}, {"max_m", masses[k]}});
-    per.back().update(found[k]);
-    if (!learned[k].divergence.empty()) per.back()["diverged"] = learned[k].divergence;
-  }
   if (!o.learn.quiet)
     std::fprintf(stderr, "table1: γ = %g done: mean max m %.2f kg\n", gamma, mean);
   return json{{"gamma", io::inf_or_number(gamma)},
@@ -113,18 +112,27 @@ std::optional<json> table1_row(const Table1Options& o, double gamma,
               {"controllers", per}};
 }
 
+// Every row's units: (γ, seed) for each γ and the K seeds, row by row.
+run::Batch table1_batch(const Table1Options& o,
+                        const std::vector<learn::LearnerSettings>& settings,
+                        cli::Progress& progress) {
+  run::Batch batch;
+  for (double gamma : kGammas)
+    for (int k = 0; k < o.learn.controllers; ++k)
+      batch.ids.push_back(run::unit_id({"gamma", run::number_part(gamma), "seed",
+                                        std::to_string(o.learn.seed + k)}));
+  batch.compute = [&o, &settings, &progress](int i, const std::atomic<bool>&) {
+    const int row = i / o.learn.controllers, k = i % o.learn.controllers;
+    return table1_unit(o, kGammas[row], settings[row], o.learn.seed + k, progress);
+  };
+  return batch;
+}
+
 int table1(const Table1Options& o, const std::vector<std::string>& command_line) {
   cli::check_seed_range(o.learn.seed, o.learn.controllers);
   const std::vector<learn::LearnerSettings> settings = row_settings(o);
   cli::Progress progress("table1: learning", 4L * o.learn.trials * o.learn.controllers,
                          o.learn.quiet);
-  cli::install_stop_handlers();
-  json rows = json::array();
-  for (size_t row = 0; row < kGammas.size() && !cli::stop_requested().load(); ++row) {
-    const auto r = table1_row(o, kGammas[row], settings[row], progress);
-    if (!r) break;  // this row is not complete: left out
-    rows.push_back(*r);
-  }
   json out = {{"format", "rrl-table1"},
               {"version", kTable1Version},
               {"search", "table1"},
@@ -134,9 +142,33 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
               {"theta0", problem::PendulumSwingUp().test_angle},
               {"mu", 0.01},
               {"paper", {{"0.25", 5.9}, {"0.5", 3.9}, {"1.0", 3.2}, {"inf", 3.1}}},
-              {"rows", rows}};
+              {"rows", json::array()}};
   add_budget(out, o.boundary);
-  if (cli::stop_requested().load()) out["interrupted"] = true;  // only then: as before
+  json study = out;
+  study["settings"] = json::array();
+  for (const auto& s : settings) study["settings"].push_back(io::to_json(s));
+  SearchJournal journal(o, "robustness_search table1", command_line, study);
+  cli::install_stop_handlers();
+  run::BatchOptions options;
+  options.threads = cli::thread_count(o.learn.threads);
+  options.journal = journal.get();
+  options.stop = &cli::stop_requested();
+  options.shard = shard_of(o.shard);
+  options.on_remote_result = [&](int) {
+    for (int t = 0; t < o.learn.trials; ++t) progress.tick();
+  };
+  const run::BatchResult r = run::run_batch(table1_batch(o, settings, progress), options);
+  if (r.partial && !r.stopped) return journal.finish_shard("table1", options.shard, r);
+  // The rows in γ order up to the first one a stop left incomplete (a row is kept only whole).
+  for (size_t row = 0; row < kGammas.size() && !r.results.empty(); ++row) {
+    const size_t first = row * o.learn.controllers;
+    bool whole = true;
+    for (int k = 0; k < o.learn.controllers; ++k) whole = whole && r.results[first + k];
+    if (!whole) break;
+    out["rows"].push_back(table1_row(o, kGammas[row], settings[row], r.results, first));
+  }
+  if (r.stopped) out["interrupted"] = true;  // only then: as before
+  journal.finish(r.stopped);
   return finish_search(o.result, out, 1, command_line);
 }
 
@@ -145,7 +177,10 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
 Search add_table1(CLI::App& app) {
   return make_search<Table1Options>(
       app, "table1", "Table 1: the heaviest pendulum swung up for γ = 0.25, 0.5, 1.0 and ∞",
-      [](CLI::App& c, Table1Options& o) { add_learning_search_flags(c, o, "controller"); },
+      [](CLI::App& c, Table1Options& o) {
+        add_learning_search_flags(c, o, "controller");
+        add_search_shard_flag(c, o);
+      },
       [](const CLI::App&, const Table1Options& o, const std::vector<std::string>& command_line) {
         check_result(o.result);
         return table1(o, command_line);

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake git libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           python3-numpy python3-matplotlib python3-scipy python3-jsonschema python3-pytest
-          pybind11-dev python3-pybind11 python3-dev)
+          pybind11-dev python3-pybind11 python3-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

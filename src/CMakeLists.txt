@@ -4,6 +4,8 @@ add_library(rrl STATIC
   io/memory.cc
   io/output.cc
   io/provenance.cc
+  run/batch.cc
+  run/cluster.cc
   search/boundary.cc
   search/from_nominal.cc
   version.cc
@@ -24,6 +26,11 @@ target_include_directories(rrl PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rrl PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
+if(rrl_with_mpi)
+  target_sources(rrl PRIVATE run/mpi_batch.cc)
+  target_link_libraries(rrl PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(rrl PRIVATE RRL_WITH_MPI)
+endif()
 target_compile_features(rrl PUBLIC cxx_std_17)
 target_compile_options(rrl PRIVATE -Wall -Wextra)
 
@@ -34,6 +41,7 @@ if(TARGET CLI11::CLI11)
   add_library(rrl_cli STATIC
     cli/assignments.cc
     cli/format.cc
+    cli/grid_axes.cc
     cli/learn_flags.cc
     cli/program.cc
     cli/progress.cc

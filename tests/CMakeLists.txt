@@ -105,6 +105,7 @@ if(NOT RRL_SANITIZE)
   set_tests_properties(DcMotorExample.LearnsSwingUpWithDefaultRate PROPERTIES TIMEOUT 600)
 endif()
 rrl_add_test(search_test)
+rrl_add_test(batch_test)
 rrl_add_test(io_test)
 rrl_add_test(output_test)
 
@@ -189,3 +190,23 @@ rrl_concept_error_test(PeriodicOfWrongSizeIsNamed periodic_size
   "static assertion failed: rrl plant concept [^\n]*periodic\\(\\);` is missing or not of kStates")
 rrl_concept_error_test(StateOfWrongSizeIsNamed state_type
   "static assertion failed: rrl problem concept [^\n]*initial_state[^\n]*returns another type")
+
+# Studies over MPI ranks (docs/CLUSTER.md): batches, and the programs under mpirun with 1, 2 and
+# 3 ranks against one process, kill and resume. Only where rrl was built with MPI and mpirun is
+# found; CI runs as root, which OpenMPI refuses unless told.
+add_executable(cluster_batch_check cluster_batch_check.cc)
+target_link_libraries(cluster_batch_check PRIVATE rrl::rrl)
+set_target_properties(cluster_batch_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+find_program(RRL_MPIRUN NAMES mpirun mpiexec)
+if(rrl_with_mpi AND RRL_MPIRUN AND RRL_BUILD_EXPERIMENTS)
+  foreach(part batches learning table1 gamma grid max-param resume stop shards)
+    add_test(NAME Cluster.${part}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_test.sh ${CMAKE_BINARY_DIR}
+                     ${RRL_MPIRUN} ${part})
+    set_tests_properties(Cluster.${part} PROPERTIES TIMEOUT 600 RESOURCE_LOCK cores
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  endforeach()
+else()
+  add_test(NAME Cluster.Skipped COMMAND ${CMAKE_COMMAND} -E echo
+           "skipped: rrl was built without MPI, or mpirun was not found")
+endif()

@@ -36,6 +36,9 @@ except ImportError:
     sys.exit(1)
 
 # The schema of each "format" (schemas/*.schema.json).
+# Documents without provenance by design: a unit file is the same bytes whichever run, shard or
+# process made it (docs/FORMATS.md#unit-files); its folder's record has the provenance.
+UNPROVENANCED = {"rrl-unit"}
 SCHEMAS = {
     "rrl-controller": "controller.schema.json",
     "rrl-run": "run-record.schema.json",
@@ -46,6 +49,8 @@ SCHEMAS = {
     "rrl-min-param": "min-param.schema.json",
     "rrl-min-gamma": "min-gamma.schema.json",
     "rrl-table1": "table1.schema.json",
+    "rrl-evaluation-grid": "evaluation-grid.schema.json",
+    "rrl-unit": "unit.schema.json",
 }
 PROVENANCE_KEYS = ["rrl_version", "commit", "compiler", "standard_library", "build_type"]
 # "NAME rrl VERSION (commit C, COMPILER, LIBRARY, BUILD_TYPE)", rrl::version_line.
@@ -179,6 +184,11 @@ class Check:
         argv = self.run("robustness_search", "table1", "--controllers", "1", "--trials", "1",
                         "--quiet", *budget, "--result", "t1.json", stdout="t1.stdout")
         self.result_file("t1.json", "t1.stdout", argv)
+        self.folder("t1.json.units", argv)  # the search's journal: unit files and their record
+        self.folder("grid", self.run("evaluate_grid", "--controller", "pr/controller-0.json",
+                                     "pr/controller-1.json", "--grid", "m=1,2", "--grid",
+                                     "mu=0:0.1:2", "--duration", "1", "--quiet", "--out",
+                                     "grid"))
 
     def result_file(self, name, stdout, argv):
         """A --result file: the same document as the program's stdout."""
@@ -211,6 +221,8 @@ class Check:
 
     def provenance_problems(self, document, argv):
         """What is wrong with `document`'s provenance for the command line `argv`."""
+        if document.get("format") in UNPROVENANCED:
+            return []
         p = document.get("provenance")
         if not isinstance(p, dict):
             return ["no provenance"]
@@ -323,7 +335,7 @@ def main(argv):
     with tempfile.TemporaryDirectory(prefix="rrl-formats.") as work:
         check = Check(argv[0], Schemas(argv[1]), work)
         for program in ["pendulum_swingup", "cartpole_swingup", "linear_hinf", "evaluate",
-                        "robustness_search"]:
+                        "robustness_search", "evaluate_grid"]:
             check.version(program)
         check.learn_and_search()
         if not check.problems:

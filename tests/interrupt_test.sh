@@ -3,7 +3,8 @@
 #   sigint, sigterm  The signal arrives once at least one controller has finished. The program
 #                    must stop with exit code 130, say on stderr that it was interrupted and how
 #                    many controllers it kept, print nothing on stdout, and leave exactly the kept
-#                    controllers, learning_curves.csv, summary.json ("interrupted": true) and the
+#                    controllers, their unit files (the journal --resume goes on from),
+#                    learning_curves.csv, summary.json ("interrupted": true) and the
 #                    run's record .rrl-run.json (state "interrupted", naming those files), all
 #                    complete, nothing else (no temporary files). The kept controllers reload with
 #                    evaluate and are byte-identical to the same controllers learned without
@@ -121,6 +122,7 @@ for c in s["per_controller"]:
     if len(c["t_up"]) != trials or c["seed"] != seed + c["index"]:
         problems.append(f"controller {c['index']}: {len(c['t_up'])} trials, seed {c['seed']}")
 expected = {"summary.json", "learning_curves.csv"} | {f"controller-{k}.json" for k in idx}
+expected |= {f"unit-seed-{seed + k}.json" for k in idx}  # the journal (docs/CLUSTER.md#resume)
 record = json.load(open(os.path.join(out, ".rrl-run.json")))
 if record.get("state") != "interrupted" or set(record.get("files", [])) != expected:
     problems.append(f".rrl-run.json says {record.get('state')} with files {record.get('files')}")

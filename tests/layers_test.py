@@ -9,6 +9,7 @@ own folder and of the layers below it, never one above. The order (README, "Layo
     problem                   plant + reward + trial protocol, knowing no learner
     learn                     critic, policies, model, trial runner, learners
     io                        files, JSON forms of settings, networks and controllers
+    run                       work units over threads and MPI processes, their journal
     recipes                   the paper's sections: grids, printed settings, our defaults
     search                    robustness searches around the learners
     cli                       the programs' command-line pieces
@@ -30,7 +31,7 @@ import tempfile
 
 LAYERS = [["plant", "hinf", "autodiff.h", "detect.h", "random.h", "version.h", "version.cc"],
           ["approx"],
-          ["reward"], ["problem"], ["learn"], ["io"],
+          ["reward"], ["problem"], ["learn"], ["io"], ["run"],
           ["recipes"], ["search"], ["cli"]]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"rrl/([^/"]+)')

@@ -84,7 +84,9 @@ TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
                        {"prog", "--out", out},
                        {"c-*.json", "summary.json"},
                        false,
-                       {{"eta", 10.0}}};
+                       {{"eta", 10.0}},
+                       false,
+                       nullptr};
   {
     RunFolder folder(out, o);
     folder.write("c-0.json", "{}\n");
@@ -112,13 +114,13 @@ TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
 }
 
 TEST_F(Scratch, RunFolderIsLockedForTheRunsLife) {
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr, false, nullptr};
   RunFolder first(at("run"), o);
   EXPECT_TRUE(has(refusal([&] { RunFolder second(at("run"), o); }), "in use"));
 }
 
 TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false, nullptr};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false, nullptr, false, nullptr};
   { RunFolder nothing_written(at("fresh/run"), o); }  // e.g. refused after the claim
   EXPECT_FALSE(fs::exists(at("fresh")));              // the folders it made are gone
   {
@@ -129,9 +131,38 @@ TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
   EXPECT_EQ(json::parse(read_file(at("run/.rrl-run.json")))["state"], "failed");
 }
 
+TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
+  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "unit-*.json"}, false, nullptr, false,
+                       {{"trials", 5}}};
+  {
+    RunFolder killed(at("run"), o);
+    killed.keep("unit-a.json", "{}\n");
+    killed.write("x.csv", "1\n");  // then the run fails: no finish()
+  }
+  EXPECT_TRUE(fs::exists(at("run/unit-a.json")));  // a finished unit stays
+  EXPECT_FALSE(fs::exists(at("run/x.csv")));       // the rest of the run is gone
+  put("run/unit-b.json", "{}\n");  // as a kill between a unit and its record leaves one
+  o.resume = true;
+  {
+    RunFolder resumed(at("run"), o);
+    EXPECT_EQ(resumed.kept_units(), (std::vector<std::string>{"unit-a.json", "unit-b.json"}));
+    resumed.finish("complete");
+  }
+  const json record = json::parse(read_file(at("run/.rrl-run.json")));
+  EXPECT_EQ(record["units"], json::array({"unit-a.json", "unit-b.json"}));
+  EXPECT_EQ(record["study"], json({{"trials", 5}}));
+  o.study = {{"trials", 6}};
+  EXPECT_TRUE(has(refusal([&] { RunFolder other(at("run"), o); }), "another study"));
+  o.program = "other";
+  EXPECT_TRUE(has(refusal([&] { RunFolder other(at("run"), o); }), "another program"));
+  o.resume = false;
+  EXPECT_TRUE(has(refusal([&] { RunFolder plain(at("run"), o); }), "earlier run"));
+  EXPECT_TRUE(fs::exists(at("run/unit-a.json")));  // refused: nothing removed
+}
+
 TEST_F(Scratch, RunFolderRefusesAFileAndAnUnwritablePlace) {
   put("file", "keep");
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr};
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, false, nullptr, false, nullptr};
   EXPECT_TRUE(has(refusal([&] { RunFolder f(at("file"), o); }), "not a folder"));
   EXPECT_TRUE(has(refusal([&] { RunFolder f("/proc/rrl-output-test", o); }), "/proc"));
   EXPECT_EQ(read_file(at("file")), "keep");

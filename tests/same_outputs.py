@@ -6,7 +6,8 @@
 A and B are two files or two folders (compared file by file, .rrl-run.json left out: it records
 the command line and the run's state). A JSON file may differ only in its top-level
 "provenance" (docs/FORMATS.md#provenance: the command line, which names the output folder and
-the flags such as --threads); every other file must be byte-identical. Exit 0 when the same, 1
+the flags such as --threads), and so may each line of a file of one JSON result per line
+(max-param over several controllers); every other file must be byte-identical. Exit 0 when the same, 1
 naming the first difference.
 """
 import json
@@ -24,11 +25,18 @@ def files(root):
 
 
 def without_provenance(path):
+    """The JSON document at `path` (or, for a file of one result per line, the list of them)
+    without the top-level "provenance"."""
     with open(path, encoding="utf-8") as f:
-        document = json.load(f)
-    if isinstance(document, dict):
-        document.pop("provenance", None)
-    return document
+        text = f.read()
+    try:
+        documents = [json.loads(text)]
+    except json.JSONDecodeError:
+        documents = [json.loads(line) for line in text.splitlines()]
+    for document in documents:
+        if isinstance(document, dict):
+            document.pop("provenance", None)
+    return documents
 
 
 def same_file(a, b):

@@ -1,11 +1,12 @@
 """Figs. 8-9: the cart-pole swing-up (section 4.3): the registry entry (the learners, the
-evaluate runs of Figs. 8 and 9, the plots) and the report's rows and notes."""
+evaluate_grid command of Fig. 8, the evaluate runs of Fig. 9, the plots) and the report's rows
+and notes."""
 
 import os
 
 from . import cartpole_runs, evaluations, paper, swingup
 from .files import get, load_object
-from .registry import Experiment, Learners, scripts
+from .registry import Experiment, Learners, Step, scripts
 from .report import md_table, settings_rows, then
 from .runner import shown
 
@@ -15,6 +16,7 @@ LEARNERS = Learners("cartpole_swingup", SCHEMES, {"trials": 1000, "controllers":
                     {"trials": 100, "controllers": 2, "seed": 1})
 TESTS = {"full": 100, "quick": 10}  # test trials per controller and pole mass (Fig. 8)
 FIG8_SEED = 1                        # seed of the test starts (plot_fig8.py's default)
+FIG8_GRID = "fig8_grid"              # evaluate_grid's output, next to fig8.png (plot_fig8.py's)
 FIG9_TESTS, FIG9_SEED = 50, 1        # random starts on the Fig. 9 cart-pole (plot_fig9.py's)
 
 
@@ -28,11 +30,12 @@ def fig8_tests(ctx):
 
 
 def evaluate_fig8(ctx, exp_dir, tests=None):
+    """Fig. 8: one evaluate_grid command over all controllers and masses into EXP_DIR/fig8_grid
+    (an earlier grid replaced); its output in evaluate_grid.log."""
     _, pair = _pair(exp_dir)
-    runs = cartpole_runs.fig8_runs(ctx.program("evaluate"), pair,
-                                   shown(os.path.join(exp_dir, "fig8")), list(paper.FIG8_MASSES),
-                                   tests or fig8_tests(ctx), FIG8_SEED)
-    return evaluations.step(runs, "evaluate-fig8")
+    return Step([cartpole_runs.fig8_command(
+        ctx.program("evaluate_grid"), pair, shown(os.path.join(exp_dir, FIG8_GRID)),
+        list(paper.FIG8_MASSES), tests or fig8_tests(ctx), FIG8_SEED)])
 
 
 def evaluate_fig9(ctx, exp_dir):
@@ -46,24 +49,28 @@ def evaluate_fig9(ctx, exp_dir):
 def plot(ctx, exp_dir, tests=None):
     d = [shown(os.path.join(exp_dir, s)) for s in SCHEMES]
     tests = tests or fig8_tests(ctx)
-    ev = ["--evaluate", ctx.program("evaluate")]
     tests_arg = [] if tests == TESTS["full"] else ["--tests", str(tests)]
-    return scripts(["plot_fig8.py"] + d + ev + tests_arg
-                   + ["--png", shown(os.path.join(exp_dir, "fig8.png"))],
-                   ["plot_fig9.py"] + d + ev + ["--png", shown(os.path.join(exp_dir, "fig9.png"))])
+    return scripts(["plot_fig8.py"] + d + ["--evaluate-grid", ctx.program("evaluate_grid")]
+                   + tests_arg + ["--png", shown(os.path.join(exp_dir, "fig8.png"))],
+                   ["plot_fig9.py"] + d + ["--evaluate", ctx.program("evaluate")]
+                   + ["--png", shown(os.path.join(exp_dir, "fig9.png"))])
 
 
 # --- the report ----------------------------------------------------------------------------
 
 
 def regenerate(ctx, exp_dir, figure):
-    """The runs, the figure's evaluate runs and its plot, as they made this folder."""
+    """The runs, the figure's evaluations (Fig. 8's evaluate_grid command, Fig. 9's evaluate
+    runs) and its plot, as they made this folder."""
     parts = [LEARNERS.made(ctx, exp_dir, scheme) for scheme in SCHEMES]
     tests = get(load_object(os.path.join(exp_dir, "fig8_rates.json")), "tests",
                 where="fig8_rates.json")
-    runs = evaluate_fig8(ctx, exp_dir, tests) if figure == "fig8" else evaluate_fig9(ctx, exp_dir)
-    parts.append(f"the {len(runs.commands)} runs of `{ctx.program('evaluate')}` for "
-                 f"Fig. {figure[3:]} (listed at the end of this section)")
+    if figure == "fig8":
+        parts += evaluate_fig8(ctx, exp_dir, tests).commands
+    else:
+        runs = evaluate_fig9(ctx, exp_dir)
+        parts.append(f"the {len(runs.commands)} runs of `{ctx.program('evaluate')}` for "
+                     "Fig. 9 (listed at the end of this section)")
     parts += [a for a in plot(ctx, exp_dir, tests).commands
               if os.path.basename(a[1]) == f"plot_{figure}.py"]
     return then(parts)

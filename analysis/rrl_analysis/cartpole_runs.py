@@ -1,16 +1,19 @@
-"""The evaluate runs of Figs. 8 and 9 (their command lines, made for reproduce.py's steps and
-for plot_fig8.py / plot_fig9.py alike) and their results: what fig8_rates.* and fig9_pairs.*
-record."""
+"""The runs of Figs. 8 and 9 and their results, what fig8_rates.* and fig9_pairs.* record:
+Fig. 8's one evaluate_grid command and the reading of its grid.json, Fig. 9's evaluate runs
+(their command lines made for reproduce.py's steps and for plot_fig8.py / plot_fig9.py
+alike)."""
 
 import os
 
 import numpy as np
 
 from . import evaluations, paper, swingup
-from .files import InputError, read_columns
+from .files import InputError, get, is_number, load_object, read_columns
 
 TARGET_ROBUST_AT_035 = 0.70   # issue 6: robust ≥ 70 % at 0.35 kg
 TASK = "cart_pole_swing_up"
+GRID_FORMAT, GRID_VERSION = "rrl-evaluation-grid", 1   # evaluate_grid's grid.json
+FIG8_AXIS = "mp"                                       # Fig. 8's one axis: the pole mass
 
 
 def remedy(figure):
@@ -23,43 +26,125 @@ def _tests_options(tests, seed):
             {"tests": tests, "seed": seed, "stop_at_success": True})
 
 
-def fig8_runs(evaluate, pair, stem, masses, tests, seed):
-    """Per scheme, controller and pole mass: `tests` greedy trials from θ(0) ~ U(-π, π) (the
-    same starts everywhere: --seed), each ended once it has succeeded; files <stem>_runs/."""
-    options, expect = _tests_options(tests, seed)
-    runs = []
-    for scheme, (_, files) in pair.items():
-        for k, (c, controller) in enumerate(files):
-            for m in masses:
-                result = os.path.join(stem + "_runs", f"{scheme}-{k}-mp{m!r}.json")
-                runs.append(evaluations.make_run(evaluate, controller, options, {"mp": m},
-                                                 result, (scheme, k, m), c, expect=expect))
-    return runs
+# --- Fig. 8 -----------------------------------------------------------------------------------
 
 
-def _fig8_scheme(s, files, results, masses):
-    rates = np.array([r["success_rate"] for r in results]).reshape(len(files), len(masses))
+def fig8_controllers(pair):
+    """The controller files of Fig. 8, in the grid's order: those of vg-robust, then of
+    vg-standard, each in index order."""
+    return [path for _, files in pair.values() for _, path in files]
+
+
+def fig8_command(evaluate_grid, pair, grid, masses, tests, seed, threads=None):
+    """The one evaluate_grid command of Fig. 8: every controller of both folders at every pole
+    mass, `tests` greedy trials from θ(0) ~ U(-π, π) (the same starts everywhere: --seed), each
+    ended once it has succeeded; its output in the folder `grid` (an earlier one replaced). A
+    cell is what `evaluate --controller FILE --tests N --seed S --stop-at-success --set mp=M`
+    gives (the masses written as that --set writes them: repr, the same doubles)."""
+    options, _ = _tests_options(tests, seed)
+    return ([evaluate_grid, "--controller"] + fig8_controllers(pair)
+            + ["--grid", f"{FIG8_AXIS}=" + ",".join(repr(m) for m in masses)] + options
+            + ["--out", grid, "--replace"]
+            + (["--threads", str(threads)] if threads is not None else []))
+
+
+def _ran_in(grid, command_line):
+    """The folder evaluate_grid ran from, as its --out (relative to it) and the grid's place
+    tell; None when --out was absolute or does not end the grid's path."""
+    if "--out" not in command_line[:-1]:
+        return None
+    out = os.path.normpath(command_line[command_line.index("--out") + 1])
+    here = os.path.abspath(grid)
+    if os.path.isabs(out) or not here.endswith(os.sep + out):
+        return None
+    return here[:-len(out) - 1] or os.sep
+
+
+def _grid_mismatch(g, grid, pair, masses, tests, seed):
+    """Why the grid.json `g` (in the folder `grid`) is not Fig. 8's grid of these arguments
+    (None: it is)."""
+    if g.get("format") != GRID_FORMAT or g.get("version") != GRID_VERSION:
+        return f"format {g.get('format')!r} version {g.get('version')!r}, not {GRID_FORMAT} 1"
+    if g.get("task") != TASK:
+        return f"task {g.get('task')!r}, not {TASK}"
+    command_line = get(g, "provenance", "command_line", where=os.path.join(grid, "grid.json"))
+    if not isinstance(command_line, list):
+        return "no command line in its provenance"
+    held = [a for a in command_line if a in ("--set", "--duration")]
+    if held:
+        return f"made with {held[0]}, which Fig. 8 does not use"
+    base = _ran_in(grid, command_line) or os.getcwd()
+    asked = [(scheme, c, path) for scheme, (_, files) in pair.items() for c, path in files]
+    got = g.get("controllers") or []
+    if len(got) != len(asked):
+        return f"{len(got)} controllers, the folders have {len(asked)}"
+    for k, (c, (scheme, entry, path)) in enumerate(zip(got, asked)):
+        file = os.path.join(base, str(c.get("file")))
+        if os.path.realpath(file) != os.path.realpath(path):
+            return f"controller {k} is {c.get('file')}, not {path}"
+        if c.get("scheme") != scheme or c.get("seed") != entry["seed"]:
+            return (f"controller {k} ({path}) has scheme {c.get('scheme')} seed "
+                    f"{c.get('seed')}, the folder's has {scheme} seed {entry['seed']}")
+    axes = [{"name": FIG8_AXIS, "values": list(masses)}]
+    if g.get("axes") != axes:
+        return f"axes {g.get('axes')!r}, Fig. 8 asks for {axes!r}"
+    starts = {"tests": tests, "seed": seed, "stop_at_success": True}
+    if g.get("starts") != starts:
+        return f"starts {g.get('starts')!r}, Fig. 8 asks for {starts!r}"
+    cells = g.get("cells") or []
+    if len(cells) != len(asked) * len(masses):
+        return f"{len(cells)} cells, not {len(asked)} controllers × {len(masses)} masses"
+    for i, cell in enumerate(cells):
+        k, m = divmod(i, len(masses))
+        if cell.get("controller") != k or cell.get("values") != [masses[m]]:
+            return f"cell {i} is of controller {cell.get('controller')} at {cell.get('values')}"
+        if cell.get("tests") != tests or not all(is_number(cell.get(key)) for key in
+                                                 ("successes", "success_rate")):
+            return f"cell {i} has no successes and success_rate of {tests} tests"
+    made = os.path.getmtime(os.path.join(grid, "grid.json"))
+    newer = [path for _, _, path in asked if os.path.getmtime(path) > made]
+    return f"older than {newer[0]}" if newer else None
+
+
+def read_fig8_grid(grid, pair, masses, tests, seed):
+    """The grid.json that evaluate_grid wrote into the folder `grid`, checked to be Fig. 8's
+    for these folders (`pair`, swingup.read_pair: the controller files in order, their schemes
+    and seeds), masses, tests and seed (with --stop-at-success, no --set or --duration) and to
+    be newer than the controllers; InputError naming the remedy when it is missing, malformed
+    or stale."""
+    path = os.path.join(grid, "grid.json")
+    if not os.path.isfile(path):
+        raise InputError(f"missing {path} (the grid of Fig. 8): {remedy('fig8')}")
+    g = load_object(path)
+    why = _grid_mismatch(g, grid, pair, masses, tests, seed)
+    if why:
+        raise InputError(f"{path} is not the grid of plot_fig8.py's arguments ({why}): "
+                         f"{remedy('fig8')}")
+    return g
+
+
+def _fig8_scheme(s, files, cells, masses, command):
+    rates = np.array([c["success_rate"] for c in cells]).reshape(len(files), len(masses))
     return {"controllers": len(files), "seeds": swingup.seeds_text(s),
             "controller_seeds": [int(c["seed"]) for c, _ in files],
             "rates": rates.tolist(), "mean": rates.mean(axis=0).tolist(),
             "sd": rates.std(axis=0).tolist(), "diverged": len(s.get("diverged", [])),
             "settings": s.get("settings"), "input_gain": s.get("input_gain"),
-            "commands": [r["command"] for r in results]}
+            "commands": [command]}
 
 
-def fig8_results(pair, runs, masses):
-    """(per-scheme statistics, CSV rows, checks) of the runs of fig8_runs."""
-    results = []
-    for run in runs:
-        r = evaluations.read(run, remedy("fig8"))
-        r["command"] = run.command()
-        results.append(r)
-    stats = {scheme: _fig8_scheme(s, files, [r for run, r in zip(runs, results)
-                                             if run.key[0] == scheme], masses)
-             for scheme, (s, files) in pair.items()}
-    rows = [[run.key[0], int(run.controller["seed"]), os.path.basename(run.argv[2]),
-             run.key[2], r["successes"], r["tests"], r["success_rate"]]
-            for run, r in zip(runs, results)]
+def fig8_results(pair, g, masses, command):
+    """(per-scheme statistics, CSV rows, checks) of the grid of read_fig8_grid; `command`: the
+    fig8_command that makes it, as recorded with the results."""
+    stats, rows, k0 = {}, [], 0
+    for scheme, (s, files) in pair.items():
+        cells = g["cells"][k0 * len(masses):(k0 + len(files)) * len(masses)]
+        stats[scheme] = _fig8_scheme(s, files, cells, masses, command)
+        for i, cell in enumerate(cells):
+            c, path = files[i // len(masses)]
+            rows.append([scheme, int(c["seed"]), os.path.basename(path), masses[i % len(masses)],
+                         cell["successes"], cell["tests"], cell["success_rate"]])
+        k0 += len(files)
     robust, standard = np.array(stats["vg-robust"]["mean"]), np.array(stats["vg-standard"]["mean"])
     checks = {"robust_at_least_standard_everywhere": bool(np.all(robust >= standard))}
     if 0.35 in masses:

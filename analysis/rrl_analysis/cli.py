@@ -42,14 +42,15 @@ def stem(png):
     return os.path.splitext(png)[0]
 
 
-def add_pair_arguments(parser, program):
-    """ROBUST_DIR, STANDARD_DIR (output folders of `program`) and --evaluate."""
+def add_pair_arguments(parser, program, evaluator="evaluate"):
+    """ROBUST_DIR, STANDARD_DIR (output folders of `program`) and --evaluate (or, for another
+    `evaluator`, e.g. evaluate_grid: --evaluate-grid)."""
     parser.add_argument("robust", metavar="ROBUST_DIR", help=f"{program} folder, vg-robust")
     parser.add_argument("standard", metavar="STANDARD_DIR", help=f"{program} folder, vg-standard")
-    parser.add_argument("--evaluate", metavar="PATH",
-                        default=os.path.join(REPO, "build", "bin", "evaluate"),
-                        help="the evaluate program that made the runs read here (default: "
-                             "build/bin/evaluate of this repository); it is named in the "
+    parser.add_argument("--" + evaluator.replace("_", "-"), metavar="PATH",
+                        default=os.path.join(REPO, "build", "bin", evaluator),
+                        help=f"the {evaluator} program that made the runs read here (default: "
+                             f"build/bin/{evaluator} of this repository); it is named in the "
                              "commands recorded with the results")
 
 

@@ -1,5 +1,5 @@
-"""The evaluate runs that Figs. 7-9 read: their command lines, the step that runs them and the
-reading of their results.
+"""The evaluate runs that Figs. 7 and 9 read: their command lines, the step that runs them and
+the reading of their results (Fig. 8's one evaluate_grid command: cartpole_runs.py).
 
 A run is `evaluate --controller FILE ... > RESULT`: its standard output, one JSON object, goes
 to a result file (and, with --trace, its trajectory to a CSV). The experiment modules make the

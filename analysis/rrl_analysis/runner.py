@@ -147,13 +147,14 @@ def _stream(proc, log, t0):
     return "".join(stdout_parts), "".join(stderr_lines)
 
 
-def run_command(argv, log_path, log):
-    """Run one command from the repository root; its output goes to log_path."""
-    _check_runnable(argv)
+def run_command(argv, log_path, log, cwd=REPO):
+    """Run one command from `cwd` (default: the repository root); its output goes to
+    log_path."""
+    _check_runnable(argv, cwd)
     log(f"  $ {command_text(argv)}")
     t0 = time.monotonic()
     try:
-        proc = subprocess.Popen(argv, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        proc = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 text=True, errors="replace")
     except OSError as e:
         raise Failure(f"command '{command_text(argv)}' cannot run: {e}")

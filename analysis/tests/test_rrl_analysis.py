@@ -11,7 +11,8 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from rrl_analysis import REPO, evaluations, files, report, runner  # noqa: E402
+from rrl_analysis import (REPO, cartpole_runs, evaluations, files, paper, report,  # noqa: E402
+                          runner, swingup)
 
 
 class Settings(unittest.TestCase):
@@ -80,6 +81,125 @@ class Files(unittest.TestCase):
             json.dump({"t_up": [1.0], "tests": 7, "parameters": {"mp": 0.35}}, f)
         with self.assertRaisesRegex(files.InputError, "tests 7, the command asks for 5"):
             evaluations.read(run, "make it")
+
+
+class Fig8Grid(unittest.TestCase):
+    """plot_fig8.py's reading of evaluate_grid's grid.json (made here as the program writes it:
+    the controllers as given on its command line, relative to the folder it ran from)."""
+
+    MASSES = list(paper.FIG8_MASSES)
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+        self.folders = []
+        for scheme, n in (("vg-robust", 2), ("vg-standard", 1)):
+            folder = os.path.join(self.dir.name, scheme)
+            os.mkdir(folder)
+            per = [{"index": k, "seed": k + 1, "t_up": [0.0, 1.0], "failures": 0}
+                   for k in range(n)]
+            summary = {"task": cartpole_runs.TASK, "scheme": scheme, "trials": 2,
+                       "controllers": n, "seed": 1, "per_controller": per,
+                       "parameters": {"mp": 0.1}}
+            with open(os.path.join(folder, "summary.json"), "w") as f:
+                json.dump(summary, f)
+            for k in range(n):
+                with open(os.path.join(folder, f"controller-{k}.json"), "w") as f:
+                    f.write("{}")
+            self.folders.append(folder)
+        self.pair = swingup.read_pair(*self.folders, cartpole_runs.TASK)
+        self.grid = os.path.join(self.dir.name, "fig8_grid")
+
+    def write_grid(self, masses=None, tests=10, seed=1, order=(0, 1, 2), extra=()):
+        """grid.json of `evaluate_grid` run from the temporary folder with --out fig8_grid: the
+        controllers `order` of the three, successes k + i (controller k, mass i) of `tests`."""
+        masses = self.MASSES if masses is None else masses
+        entries = [(scheme, c, os.path.relpath(path, self.dir.name))
+                   for scheme, (_, files) in self.pair.items() for c, path in files]
+        entries = [entries[k] for k in order]
+        command = cartpole_runs.fig8_command("bin/evaluate_grid", {}, "fig8_grid", masses,
+                                             tests, seed)
+        command[2:2] = [file for _, _, file in entries] + list(extra)
+        cells = [{"controller": k, "values": [m], "successes": k + i, "tests": tests,
+                  "success_rate": (k + i) / tests, "failures": 0, "diverged": 0,
+                  "mean_t_up": 1.0, "theta0": [0.0] * tests, "t_up": [1.0] * tests}
+                 for k in range(len(entries)) for i, m in enumerate(masses)]
+        grid = {"format": "rrl-evaluation-grid", "version": 1, "task": cartpole_runs.TASK,
+                "controllers": [{"index": k, "file": file, "seed": c["seed"], "scheme": scheme,
+                                 "parameters": {"mp": 0.1}}
+                                for k, (scheme, c, file) in enumerate(entries)],
+                "axes": [{"name": "mp", "values": masses}],
+                "starts": {"tests": tests, "seed": seed, "stop_at_success": True},
+                "duration": 20.0, "success_time": 5.0,
+                "provenance": {"command_line": command}, "cells": cells}
+        os.makedirs(self.grid, exist_ok=True)
+        files.write_json(os.path.join(self.grid, "grid.json"), grid)
+
+    def read(self, tests=10, seed=1, masses=None):
+        masses = self.MASSES if masses is None else masses
+        return cartpole_runs.read_fig8_grid(self.grid, self.pair, masses, tests, seed)
+
+    def test_the_command_sets_the_masses_as_evaluate_does(self):
+        argv = cartpole_runs.fig8_command("evaluate_grid", self.pair, "g", self.MASSES, 10, 1, 2)
+        controllers = [path for _, (_, f) in self.pair.items() for _, path in f]
+        self.assertEqual(argv, ["evaluate_grid", "--controller"] + controllers
+                         + ["--grid", "mp=0.1,0.15,0.2,0.25,0.3,0.35", "--tests", "10",
+                            "--seed", "1", "--stop-at-success", "--out", "g", "--replace",
+                            "--threads", "2"])
+        for m, text in zip(self.MASSES, argv[argv.index("--grid") + 1][3:].split(",")):
+            run = evaluations.make_run("evaluate", "c.json", [], {"mp": m}, "r.json", (), {})
+            self.assertEqual(run.argv[-1], f"mp={text}")
+
+    def test_a_matching_grid_gives_the_rates(self):
+        self.write_grid()
+        g = self.read()  # read from this process's folder, not the one the grid ran from
+        stats, rows, checks = cartpole_runs.fig8_results(self.pair, g, self.MASSES, "the command")
+        self.assertEqual(stats["vg-robust"]["rates"][1], [(1 + i) / 10 for i in range(6)])
+        self.assertEqual(stats["vg-standard"]["rates"], [[(2 + i) / 10 for i in range(6)]])
+        self.assertEqual(stats["vg-robust"]["commands"], ["the command"])
+        self.assertEqual(rows[7], ["vg-robust", 2, "controller-1.json", 0.15, 2, 10, 0.2])
+        self.assertEqual(rows[12], ["vg-standard", 1, "controller-0.json", 0.1, 2, 10, 0.2])
+        self.assertFalse(checks["robust_at_least_standard_everywhere"])
+
+    def test_plot_fig8_draws_the_grid(self):
+        import plot_fig8
+        self.write_grid(tests=10)
+        png = os.path.join(self.dir.name, "fig8.png")
+        self.assertEqual(plot_fig8.main(self.folders + ["--tests", "10", "--png", png]), 0)
+        with open(os.path.join(self.dir.name, "fig8_rates.csv")) as f:
+            lines = f.read().splitlines()
+        self.assertEqual(lines[0], "scheme,controller_seed,controller,mp,successes,tests,"
+                                   "success_rate")
+        self.assertEqual(lines[1:3], ["vg-robust,1,controller-0.json,0.1,0,10,0.0",
+                                      "vg-robust,1,controller-0.json,0.15,1,10,0.1"])
+        self.assertEqual(len(lines), 1 + 3 * 6)
+        record = files.load_object(os.path.join(self.dir.name, "fig8_rates.json"))
+        self.assertEqual(record["masses"], self.MASSES)
+        self.assertTrue(record["schemes"]["vg-robust"]["commands"][0].startswith(
+            plot_fig8.cli.REPO))  # the default --evaluate-grid, build/bin/evaluate_grid
+        self.assertEqual(plot_fig8.main(self.folders + ["--seed", "2", "--png", png]), 2)
+
+    def test_a_stale_or_other_grid_is_refused(self):
+        remedy = r"\): run reproduce.py --only cartpole, or analysis/run_evaluations.py fig8"
+        with self.assertRaisesRegex(files.InputError, "missing .*grid.json .*run_evaluations"):
+            self.read()
+        cases = [({"seed": 2}, {}, "starts"), ({"tests": 20}, {}, "starts"),
+                 ({"masses": [0.1, 0.35]}, {}, "axes"),
+                 ({"order": (2, 0, 1)}, {}, "controller 0 is vg-standard"),
+                 ({"order": (0, 1)}, {}, "2 controllers, the folders have 3"),
+                 ({"extra": ["--set", "mu_p=0.01"]}, {}, "made with --set"),
+                 ({}, {"seed": 7}, "starts"), ({}, {"masses": self.MASSES[:-1]}, "axes")]
+        for made, asked, why in cases:
+            with self.subTest(made=made, asked=asked):
+                self.write_grid(**made)
+                with self.assertRaisesRegex(files.InputError, why + ".*" + remedy):
+                    self.read(**asked)
+        self.write_grid()
+        self.read()
+        later = os.path.getmtime(os.path.join(self.grid, "grid.json")) + 10
+        os.utime(os.path.join(self.folders[1], "controller-0.json"), (later, later))
+        with self.assertRaisesRegex(files.InputError, "older than .*vg-standard.*" + remedy):
+            self.read()
 
 
 class Runner(unittest.TestCase):

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "learner_binding.h"
+#include "rrl/learn/greedy_tests.h"
 
 namespace rrl::python {
 
@@ -83,36 +84,22 @@ template <class Recipe>
 py::dict evaluate_tests(const PyLearner<Recipe>& self, int tests, std::uint64_t seed,
                         bool stop_at_success, const py::object& plant,
                         const py::object& duration) {
-  using Task = typename Recipe::Problem;
   if (tests < 1) throw std::invalid_argument("tests must be >= 1");
   auto learner = evaluation_copy(self, plant, duration);
-  const Task& task = learner.task();
-  RandomEngine rng(seed);
-  std::vector<double> theta0s, t_ups;
-  int successes = 0, failures = 0, diverged = 0;
-  const double stop_after =
-      stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
+  learn::GreedyTests g;
   {
     py::gil_scoped_release release;
-    for (int k = 0; k < tests; ++k) {
-      const auto x0 = task.initial_state(rng);
-      const learn::GreedyTrial r = learn::run_greedy_trial(learner, x0, {}, stop_after);
-      successes += r.trial.t_up > task.success_time;
-      failures += r.trial.failed;
-      diverged += !r.divergence.empty();
-      theta0s.push_back(x0[Task::kAngle]);
-      t_ups.push_back(r.trial.t_up);
-    }
+    g = learn::run_greedy_tests(learner, tests, seed, stop_at_success);
   }
   py::dict out;
   out["tests"] = tests;
   out["seed"] = seed;
-  out["successes"] = successes;
-  out["success_rate"] = static_cast<double>(successes) / tests;
-  out["failures"] = failures;
-  out["diverged"] = diverged;
-  out["theta0"] = py::array_t<double>(theta0s.size(), theta0s.data());
-  out["t_up"] = py::array_t<double>(t_ups.size(), t_ups.data());
+  out["successes"] = g.successes;
+  out["success_rate"] = static_cast<double>(g.successes) / tests;
+  out["failures"] = g.failures;
+  out["diverged"] = g.diverged;
+  out["theta0"] = py::array_t<double>(g.theta0.size(), g.theta0.data());
+  out["t_up"] = py::array_t<double>(g.t_up.size(), g.t_up.data());
   return out;
 }
 

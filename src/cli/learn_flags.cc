@@ -21,10 +21,17 @@ void add_learn_flags(CLI::App& app, LearnFlags& flags, const std::string& unit) 
   app.add_option("--seed", flags.seed, "seed S of the first " + unit + " (0 to 2^64 - 1)")
       ->check(seed())
       ->capture_default_str();
-  app.add_option("--threads", flags.threads, "threads (0: all cores; at most 1024)")
+  add_thread_flag(app, flags.threads);
+  app.add_flag("--quiet", flags.quiet, "no progress lines");
+}
+
+CLI::Option* add_thread_flag(CLI::App& app, int& threads) {
+  return app
+      .add_option("--threads", threads,
+                  "threads of each process (0: all cores; at most 1024; under MPI: the cores "
+                  "of a rank)")
       ->check(whole_in(0, kMaxThreads))
       ->capture_default_str();
-  app.add_flag("--quiet", flags.quiet, "no progress lines");
 }
 
 int thread_count(int threads) {

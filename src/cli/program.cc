@@ -11,6 +11,7 @@
 
 #include "rrl/io/text.h"
 #include "rrl/learn/learner.h"
+#include "rrl/run/cluster.h"
 #include "rrl/version.h"
 
 namespace rrl::cli {
@@ -72,9 +73,9 @@ void parse(CLI::App& app, const std::vector<std::string>& argv) {
   app.parse(reversed);
 }
 
-}  // namespace
-
-int run(CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body) {
+// The frame of run(), before the study's processes end (run::finish).
+int run_body(CLI::App& app, const std::vector<std::string>& argv,
+             const std::function<int()>& body) {
   const std::string name = app.get_name();
   if (!app.get_version_ptr())
     app.set_version_flag("--version", version_line(name), "Print rrl's version and commit, exit");
@@ -91,6 +92,7 @@ int run(CLI::App& app, const std::vector<std::string>& argv, const std::function
     return kBadInput;
   }
   try {
+    run::cluster();  // MPI started, under a launcher (run/cluster.h)
     const int code = body();
     print_result("");  // anything still buffered must arrive too
     return code;
@@ -107,6 +109,12 @@ int run(CLI::App& app, const std::vector<std::string>& argv, const std::function
     print_error(name, e.what());
     return kEnvironmentFailure;
   }
+}
+
+}  // namespace
+
+int run(CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body) {
+  return run::finish(run_body(app, argv, body));
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {

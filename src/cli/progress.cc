@@ -6,8 +6,8 @@
 
 namespace rrl::cli {
 
-Progress::Progress(std::string name, long total, bool quiet)
-    : name_(std::move(name)), total_(total), quiet_(quiet), start_(Clock::now()), last_(start_) {}
+Progress::Progress(std::string name, long total, bool quiet, std::string what)
+    : name_(std::move(name)), what_(std::move(what)), total_(total), quiet_(quiet), start_(Clock::now()), last_(start_) {}
 
 void Progress::tick() {
   const long done = ++done_;
@@ -18,8 +18,8 @@ void Progress::tick() {
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double left = done > 0 ? elapsed * (total_ - done) / done : 0.0;
-  std::fprintf(stderr, "%s: %ld/%ld trials, %.0f s elapsed, ~%.0f s left\n", name_.c_str(), done,
-               total_, elapsed, left);
+  std::fprintf(stderr, "%s: %ld/%ld %s, %.0f s elapsed, ~%.0f s left\n", name_.c_str(), done,
+               total_, what_.c_str(), elapsed, left);
 }
 
 }  // namespace rrl::cli

@@ -12,6 +12,8 @@
 #include "rrl/io/files.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
+#include "rrl/cli/unit_journal.h"
+#include "rrl/run/cluster.h"
 
 namespace rrl::cli {
 
@@ -52,6 +54,34 @@ void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
       .add_option("--result", flags.result,
                   "also write the result to this file (a regular file or none)")
       ->check(cli::non_empty());
+  command
+      .add_flag("--resume", flags.resume,
+                "go on from the units an earlier, interrupted run of the same command kept in "
+                "RESULT.units (docs/CLUSTER.md#resume)")
+      ->needs("--result");
+}
+
+SearchJournal::SearchJournal(const LearningSearchFlags& flags, const std::string& program,
+                             const std::vector<std::string>& arguments,
+                             const nlohmann::json& study) {
+  if (flags.result.empty() || !run::is_root()) return;
+  folder_.emplace(flags.result + ".units",
+                  io::RunFolder::Options{"--result", program, arguments, {kUnitFiles},
+                                         !flags.resume, nullptr, flags.resume, study});
+  journal_ = folder_journal(*folder_);
+}
+
+void SearchJournal::finish(bool interrupted) {
+  if (folder_) folder_->finish(interrupted ? "interrupted" : "complete");
+}
+
+int SearchJournal::finish_shard(const std::string& program, const run::Shard& shard,
+                                const run::BatchResult& r) {
+  return folder_ ? cli::finish_shard(*folder_, program, shard, r) : 0;
+}
+
+void add_search_shard_flag(CLI::App& command, LearningSearchFlags& flags) {
+  add_shard_flag(command, flags.shard)->needs("--result");
 }
 
 void check_result(const std::string& result) {
@@ -84,18 +114,39 @@ nlohmann::json nominal_json(const search::NominalSearchResult& r) {
           {"evaluations", r.evaluations}};
 }
 
-int finish_search(const std::string& result, nlohmann::json out, int indent,
-                  const std::vector<std::string>& command_line) {
-  out["provenance"] = io::provenance(command_line);
-  const std::string text = out.dump(indent) + "\n";
+namespace {
+
+// The result text to stdout and `result`; 130 and a line on stderr when interrupted.
+int finish_text(const std::string& result, const std::string& text, bool interrupted) {
   if (!result.empty()) io::write_file_atomically(result, text);
   cli::print_result(text);
-  if (out.value("interrupted", false)) {
+  if (interrupted) {
     std::fprintf(stderr, "robustness_search: interrupted: the result holds the tests finished%s\n",
                  result.empty() ? "" : (", also in " + result).c_str());
     return cli::kInterrupted;
   }
   return 0;
+}
+
+}  // namespace
+
+int finish_search(const std::string& result, nlohmann::json out, int indent,
+                  const std::vector<std::string>& command_line) {
+  const bool interrupted = out.value("interrupted", false);
+  if (!run::is_root()) return interrupted ? cli::kInterrupted : 0;  // the root writes
+  out["provenance"] = io::provenance(command_line);
+  return finish_text(result, out.dump(indent) + "\n", interrupted);
+}
+
+int finish_search_lines(const std::string& result, std::vector<nlohmann::json> lines,
+                        bool interrupted, const std::vector<std::string>& command_line) {
+  if (!run::is_root()) return interrupted ? cli::kInterrupted : 0;
+  std::string text;
+  for (nlohmann::json& line : lines) {
+    line["provenance"] = io::provenance(command_line);
+    text += line.dump() + "\n";
+  }
+  return finish_text(result, text, interrupted);
 }
 
 }  // namespace rrl::cli

@@ -168,7 +168,13 @@ void RunFolder::replace_earlier_run() {
                                 std::find(listed.begin(), listed.end(), name) != listed.end()))
       old.push_back(name);
   if (!has_record && old.empty()) return;
-  if (!options_.replace) {
+  if (options_.resume && has_record && resume_earlier_run(earlier))
+    old.erase(std::remove_if(old.begin(), old.end(),
+                             [&](const std::string& n) {
+                               return std::find(kept_.begin(), kept_.end(), n) != kept_.end();
+                             }),
+              old.end());
+  else if (!options_.replace) {
     const std::string by =
         earlier.is_object() && earlier.contains("program") && earlier["program"].is_string()
             ? " of " + earlier["program"].get<std::string>()
@@ -187,12 +193,32 @@ void RunFolder::replace_earlier_run() {
   }
 }
 
+bool RunFolder::resume_earlier_run(const nlohmann::json& earlier) {
+  const std::string& flag = options_.flag;
+  if (!earlier.is_object() || earlier.value("program", "") != options_.program)
+    refuse(flag, path_, "--resume: the folder holds a run of another program");
+  if (!earlier.contains("study") || earlier["study"] != options_.study)
+    refuse(flag, path_,
+           "--resume: the folder holds a run of another study (other flags or settings); give "
+           "--replace to start it again, or choose another folder");
+  // Every unit file there, listed or not: a run killed between writing a unit and rewriting
+  // the record leaves one unlisted, complete (written atomically) and of this study.
+  for (const std::string& name : entries_of(path_))
+    if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) == 0) {
+      kept_.push_back(name);
+      written_.push_back(name);  // this run's file now: listed in its record
+    }
+  return true;
+}
+
 RunFolder::~RunFolder() {
   if (!finished_) {
-    for (const std::string& name : written_) ::unlink((path_ + "/" + name).c_str());
+    for (const std::string& name : written_)
+      if (std::find(kept_.begin(), kept_.end(), name) == kept_.end())
+        ::unlink((path_ + "/" + name).c_str());
     const std::string record_path = path_ + "/" + kRecordName;
     if (!written_.empty()) {
-      written_.clear();
+      written_ = kept_;  // what stays
       try {
         record("failed");  // the folder held part of this run: say so
       } catch (...) {
@@ -218,18 +244,32 @@ void RunFolder::write(const std::string& name, const std::string& content) {
   write_file_atomically(path_ + "/" + name, content);
 }
 
+void RunFolder::keep(const std::string& name, const std::string& content) {
+  if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) != 0)
+    throw std::logic_error(name + " is not the name of a unit file");
+  write(name, content);
+  if (std::find(kept_.begin(), kept_.end(), name) == kept_.end()) kept_.push_back(name);
+  record("running");  // the record lists the unit at once: a killed run's units are found again
+}
+
 void RunFolder::finish(const std::string& state) {
   record(state);
   finished_ = true;
 }
 
 void RunFolder::record(const std::string& state) const {
+  // Sorted: units finish in any order over threads and processes, the record does not.
+  std::vector<std::string> files = written_, units = kept_;
+  std::sort(files.begin(), files.end());
+  std::sort(units.begin(), units.end());
   nlohmann::json j = {
       {"format", "rrl-run"},         {"version", 1},
       {"program", options_.program}, {"arguments", options_.arguments},
       {"outputs", options_.outputs}, {"state", state},
-      {"files", written_},           {"provenance", provenance(options_.arguments)}};
+      {"files", files},              {"provenance", provenance(options_.arguments)}};
   if (!options_.settings.is_null()) j["settings"] = options_.settings;
+  if (!options_.study.is_null()) j["study"] = options_.study;
+  if (!units.empty()) j["units"] = units;
   write_file_atomically(path_ + "/" + kRecordName, j.dump(1) + "\n");
 }
 

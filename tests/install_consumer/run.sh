@@ -15,7 +15,7 @@ cmake --build "$work/build" > "$work/build.log"
 version=$(sed -n 's/^#define RRL_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\)$/\2/p' \
           "$here/../../include/rrl/version.h" | paste -sd.)
 installed=$(cd "$work/prefix/bin" && ls | sort | paste -sd' ')
-expected="rrl-cartpole_swingup rrl-evaluate rrl-linear_hinf rrl-pendulum_swingup rrl-robustness_search"
+expected="rrl-cartpole_swingup rrl-evaluate rrl-evaluate_grid rrl-linear_hinf rrl-pendulum_swingup rrl-robustness_search"
 [ "$installed" = "$expected" ] || { echo "installed programs: $installed (expected $expected)"; exit 1; }
 for program in $expected; do
   line=$("$work/prefix/bin/$program" --version)

@@ -41,6 +41,7 @@
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
+#include "rrl/learn/greedy_tests.h"
 #include "rrl/recipes/concept.h"
 
 namespace rrl::cli {
@@ -144,38 +145,25 @@ int evaluate_trial(Learner& learner, const EvaluateOptions& o, json out) {
 // --tests N: N greedy trials from the task's random initial states; the success rate.
 template <class Learner>
 int evaluate_tests(Learner& learner, const EvaluateOptions& o, json out) {
-  using Task = std::decay_t<decltype(learner.task())>;
-  const Task& task = learner.task();
-  rrl::RandomEngine rng(o.seed);
-  json theta0s = json::array(), t_ups = json::array();
-  int successes = 0, failures = 0, diverged = 0, done = 0;
-  const double stop_after =
-      o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity();
   install_stop_handlers();
-  for (; done < o.tests && !stop_requested().load(); ++done) {
-    const auto x0 = task.initial_state(rng);
-    const learn::GreedyTrial r = learn::run_greedy_trial(learner, x0, {}, stop_after);
-    successes += r.trial.t_up > task.success_time;
-    failures += r.trial.failed;
-    diverged += !r.divergence.empty();
-    theta0s.push_back(x0[Task::kAngle]);
-    t_ups.push_back(r.trial.t_up);
-  }
-  const bool interrupted = done < o.tests;
+  const learn::GreedyTests g =
+      learn::run_greedy_tests(learner, o.tests, o.seed, o.stop_at_success, &stop_requested());
+  const bool interrupted = g.completed < o.tests;
   out.update({{"tests", o.tests},
-              {"completed", done},
+              {"completed", g.completed},
               {"interrupted", interrupted},
-              {"diverged", diverged},  // trials whose state blew up: failed, not an error
+              {"diverged", g.diverged},  // trials whose state blew up: failed, not an error
               {"seed", o.seed},
-              {"successes", successes},
-              {"success_rate", done > 0 ? static_cast<double>(successes) / done : 0.0},
-              {"failures", failures},  // ended by the task's failure (track end, over-rotation)
+              {"successes", g.successes},
+              {"success_rate", g.completed > 0 ? static_cast<double>(g.successes) / g.completed
+                                               : 0.0},
+              {"failures", g.failures},  // ended by the task's failure (track end, over-rotation)
               {"stop_at_success", o.stop_at_success},
-              {"theta0", theta0s},
-              {"t_up", t_ups}});
+              {"theta0", g.theta0},
+              {"t_up", g.t_up}});
   print_result(out.dump() + "\n");
   if (interrupted)
-    std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", done, o.tests);
+    std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", g.completed, o.tests);
   return interrupted ? kInterrupted : 0;
 }
 

@@ -25,6 +25,9 @@ struct LearnFlags {
 /// the defaults; `unit` is what the help calls one of them ("controller", "learner").
 void add_learn_flags(CLI::App& app, LearnFlags& flags, const std::string& unit = "controller");
 
+/// --threads: the threads of each process of the study (0: all cores).
+CLI::Option* add_thread_flag(CLI::App& app, int& threads);
+
 /// The threads a run uses for --threads `threads`: all cores for 0.
 int thread_count(int threads);
 

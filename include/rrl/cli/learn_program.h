@@ -7,9 +7,11 @@
 /// when some diverge or a stop cuts the run short).
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "rrl/cli/controller_units.h"
 #include "rrl/cli/progress.h"
 #include "rrl/cli/run_report.h"
 #include "rrl/cli/stop.h"
@@ -21,6 +23,8 @@
 #include "rrl/learn/controllers.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/swing_up_options.h"
+#include "rrl/cli/unit_journal.h"
+#include "rrl/run/cluster.h"
 
 namespace rrl::cli {
 
@@ -108,8 +112,9 @@ void write_swing_up(io::RunFolder& folder, std::vector<learn::LearnedController<
   folder.finish(report.interrupted() ? "interrupted" : "complete");
 }
 
-/// The whole program after parsing: checks everything before the work, claims the folder,
-/// learns, writes; the exit code (rrl/cli/program.h).
+/// The whole program after parsing: checks everything before the work, claims the folder (the
+/// root), learns the controllers as units over the study's processes (cli/controller_units.h),
+/// writes; the exit code (rrl/cli/program.h).
 template <class Recipe, class Extra>
 int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extra& extra) {
   static_assert(recipes::check_recipe<Recipe>());
@@ -119,22 +124,42 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   const learn::LearnerSettings settings = swing_up_settings<Recipe>(o, scheme, task);
   const learn::NGnetArchitecture architecture = swing_up_architecture<Recipe>(o);
   check_swing_up_memory(o, task, architecture, settings);
-  io::RunFolder folder(o.out,
-                       {"--out",
-                        program,
-                        o.arguments,
-                        {"controller-*.json", "learning_curves.csv", "summary.json", "surface.csv"},
-                        o.replace,
-                        io::to_json(settings)});
+  const nlohmann::json summary = swing_up_summary<Recipe>(program, o, scheme, task, settings);
+  std::optional<io::RunFolder> folder;
+  run::Journal journal;
+  if (run::is_root()) {
+    nlohmann::json study = summary;
+    study.erase("provenance");
+    folder.emplace(o.out, io::RunFolder::Options{
+                              "--out",
+                              program,
+                              o.arguments,
+                              {"controller-*.json", "learning_curves.csv", "summary.json",
+                               "surface.csv", kUnitFiles},
+                              o.replace,
+                              io::to_json(settings),
+                              o.resume,
+                              study});
+    journal = folder_journal(*folder);
+  }
   cli::Progress progress(program + " " + o.scheme,
                          static_cast<long>(o.learn.trials) * o.learn.controllers, o.learn.quiet);
   cli::install_stop_handlers();
-  auto controllers = learn::learn_controllers(task, architecture, settings,
-                                              cli::learn_options(o.learn, progress));
+  run::BatchOptions units;
+  units.journal = folder ? &journal : nullptr;
+  units.stop = &cli::stop_requested();
+  units.shard = shard_of(o.shard);
+  units.on_remote_result = [&](int) {
+    for (int t = 0; t < o.learn.trials; ++t) progress.tick();
+  };
+  auto learned = learn_controller_units(task, architecture, settings,
+                                        cli::learn_options(o.learn, progress), units);
+  if (!folder) return learned.batch.stopped ? kInterrupted : 0;  // the root writes
+  if (learned.batch.partial && !learned.batch.stopped)
+    return finish_shard(*folder, program, units.shard, learned.batch);
+  auto& controllers = learned.controllers;
   const cli::RunReport report(controllers);
-  write_swing_up(folder, controllers, report,
-                 swing_up_summary<Recipe>(program, o, scheme, task, settings), o.learn.trials,
-                 extra);
+  write_swing_up(*folder, controllers, report, summary, o.learn.trials, extra);
   return report.finish(program, o.scheme, o.learn.trials, o.out);
 }
 

@@ -128,6 +128,8 @@ int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_
               {"theta0", a.theta0},
               {"parameters", io::parameters_to_json(task.plant)},
               {"settings", io::to_json(a.settings)}};
+  SearchJournal journal(o, "min-gamma", command_line, out);
+  a.journal = journal.get();
   cli::install_stop_handlers();
   bool interrupted = false;  // a search stopped before its end
   if (o.method == "nlopt" || o.method == "both") {
@@ -139,6 +141,7 @@ int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_
     interrupted = out["sweep"]["interrupted"].get<bool>();
   }
   out["interrupted"] = interrupted;
+  journal.finish(interrupted);
   return finish_search(o.result, out, 1, command_line);
 }
 

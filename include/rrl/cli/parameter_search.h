@@ -8,10 +8,16 @@
 /// (default a tenth of it). The nominal is tested first; a controller that fails there is
 /// reported as such ("status": "fails_at_nominal", no value). With --grid-step also a scan of
 /// the same ladder for comparison (include/rrl/search/from_nominal.h).
+///
+/// --controller takes several files (of one task): each controller's search is a work unit
+/// (run/batch.h) over the study's threads and processes, and the output is one result line per
+/// controller, in the order given, on stdout and in --result; with --result the finished ones
+/// are kept in RESULT.units, which --resume goes on from (docs/CLUSTER.md).
 
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +26,10 @@
 #include "rrl/cli/format.h"
 #include "rrl/cli/search_flags.h"
 #include "rrl/cli/stop.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/settings.h"
+#include "rrl/run/batch.h"
 #include "rrl/search/robustness.h"
 
 namespace rrl::cli {
@@ -31,12 +39,14 @@ using nlohmann::json;
 
 struct ParamOptions {
   search::Direction direction = search::Direction::kLargest;
-  std::string controller, param;
+  std::vector<std::string> controllers;
+  std::string param;
   double theta0 = std::nan("");
   std::vector<std::string> set;
   double bound = std::nan(""), grid_step = 0.0;  // bound: --upper (max) or --lower (min)
   BoundaryFlags boundary;
   bool quiet = false;  // accepted: the search prints no progress
+  LearningSearchFlags files;  // --result, --resume, --threads (files.learn.threads)
 };
 
 inline bool largest(const ParamOptions& o) { return o.direction == search::Direction::kLargest; }
@@ -58,18 +68,19 @@ search::BoundarySearchOptions search_range(Learner& controller, const ParamOptio
   return s;
 }
 
+// The search of one controller file: its result (without provenance), or nothing when a stop
+// cut it short.
 template <class Recipe>
-int param_search(const json& file, const ParamOptions& o,
-                 const std::vector<std::string>& command_line) {
-  auto controller = io::controller_from_json<typename Recipe::Problem>(file, o.controller);
+std::optional<json> param_search(const json& file, const std::string& path,
+                                 const ParamOptions& o) {
+  auto controller = io::controller_from_json<typename Recipe::Problem>(file, path);
   apply_sets(controller.environment(), o.set);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
   const search::BoundarySearchOptions s = search_range(controller, o);
-  install_stop_handlers();
   const auto r = search::parameter_search(controller, o.param, theta0, o.direction, s);
   json out = {{"format", largest(o) ? "rrl-max-param" : "rrl-min-param"},
               {"version", largest(o) ? kMaxParamVersion : kMinParamVersion},
-              {"controller", o.controller},
+              {"controller", path},
               {"task", Recipe::Problem::kName},
               {"settings", io::to_json(controller.settings())},
               {"param", o.param},
@@ -92,13 +103,61 @@ int param_search(const json& file, const ParamOptions& o,
     out["grid"]["step"] = o.grid_step;
     out["interrupted"] = g.interrupted;
   }
-  return finish_search("", out, -1, command_line);
+  return out;
+}
+
+// Every controller's search as a unit; the result lines, all there, or those before the first
+// a stop cut short, marked interrupted.
+template <class Recipe>
+int param_searches(const ParamOptions& o, const std::vector<std::string>& command_line) {
+  std::vector<json> files;
+  for (const std::string& path : o.controllers) {
+    files.push_back(io::parse_controller_text(io::read_file(path), path));
+    if (const std::string task = io::controller_task(files.back(), path);
+        task != Recipe::Problem::kName)
+      throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
+                                  ", not " + Recipe::Problem::kName + " as the first");
+    // Bad input (a bound, an unknown parameter) is refused before any search.
+    auto c = io::controller_from_json<typename Recipe::Problem>(files.back(), path);
+    apply_sets(c.environment(), o.set);
+    search_range(c, o);
+  }
+  nlohmann::json study = {{"controllers", o.controllers}, {"param", o.param},
+                          {"direction", largest(o) ? "max" : "min"}, {"set", o.set},
+                          {"theta0", o.theta0}, {"bound", o.bound}, {"grid_step", o.grid_step}};
+  add_budget(study, o.boundary);
+  SearchJournal journal(o.files, largest(o) ? "max-param" : "min-param", command_line, study);
+  run::Batch batch;
+  for (size_t k = 0; k < o.controllers.size(); ++k)
+    batch.ids.push_back(run::unit_id({"controller", std::to_string(k)}));
+  batch.compute = [&](int k, const std::atomic<bool>&) -> run::Result {
+    const auto out = param_search<Recipe>(files[k], o.controllers[k], o);
+    if (!out || out->value("interrupted", false)) return std::nullopt;
+    return out->dump();
+  };
+  run::BatchOptions options;
+  options.threads = thread_count(o.files.learn.threads);
+  options.journal = journal.get();
+  options.stop = &stop_requested();
+  options.shard = shard_of(o.files.shard);
+  install_stop_handlers();
+  const run::BatchResult r = run::run_batch(batch, options);
+  if (r.partial && !r.stopped)
+    return journal.finish_shard(largest(o) ? "max-param" : "min-param", options.shard, r);
+  journal.finish(r.stopped);
+  std::vector<json> lines;
+  for (const run::Result& x : r.results) {
+    if (!x) break;
+    lines.push_back(json::parse(*x));
+  }
+  return finish_search_lines(o.files.result, lines, r.stopped, command_line);
 }
 
 template <class Recipes>
 void add_param_flags(CLI::App& c, ParamOptions& o) {
-  c.add_option("--controller", o.controller,
-               "controller file of a task this program knows: " + Recipes::names())
+  c.add_option("--controller", o.controllers,
+               "controller files (several: one result line each), of one task this program "
+               "knows: " + Recipes::names())
       ->required()
       ->check(cli::non_empty());
   c.add_option("--param", o.param, "plant parameter to search")->required();
@@ -117,6 +176,15 @@ void add_param_flags(CLI::App& c, ParamOptions& o) {
   c.add_option("--grid-step", o.grid_step, "also scan the values from the nominal in this step")
       ->check(cli::positive_number());
   c.add_flag("--quiet", o.quiet, "no progress lines (this search prints none)");
+  add_thread_flag(c, o.files.learn.threads);
+  c.add_option("--result", o.files.result,
+               "also write the result lines to this file (a regular file or none)")
+      ->check(cli::non_empty());
+  c.add_flag("--resume", o.files.resume,
+             "go on from the searches an earlier, interrupted run of the same command kept in "
+             "RESULT.units (docs/CLUSTER.md#resume)")
+      ->needs("--result");
+  add_search_shard_flag(c, o.files);
 }
 
 template <class Recipes>
@@ -133,8 +201,9 @@ Search add_param_search(CLI::App& app, search::Direction direction) {
         add_param_flags<Recipes>(c, o);
       },
       [](const CLI::App&, const ParamOptions& o, const std::vector<std::string>& command_line) {
-        return with_controller_file<Recipes>(o.controller, [&](auto recipe, const json& file) {
-          return param_search<typename decltype(recipe)::type>(file, o, command_line);
+        check_result(o.files.result);
+        return with_controller_file<Recipes>(o.controllers.front(), [&](auto recipe, const json&) {
+          return param_searches<typename decltype(recipe)::type>(o, command_line);
         });
       });
 }

@@ -10,11 +10,14 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "rrl/cli/learn_flags.h"
+#include "rrl/io/output.h"
+#include "rrl/run/batch.h"
 #include "rrl/search/boundary.h"
 #include "rrl/search/from_nominal.h"
 
@@ -48,11 +51,36 @@ struct LearningSearchFlags {
   BoundaryFlags boundary;
   std::vector<std::string> setting;
   std::string result;
+  bool resume = false;  ///< --resume: go on from the units kept next to --result
+  std::string shard;    ///< --shard K/N, where a search offers it (empty: the whole study)
 };
 void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
                                const std::string& unit);
+/// --shard K/N for a search whose units are independent (table1, max-param): needs --result,
+/// next to which the shard's units are kept.
+void add_search_shard_flag(CLI::App& command, LearningSearchFlags& flags);
 /// Refuses a --result that cannot take the result (io/output.h), before the work.
 void check_result(const std::string& result);
+
+/// The journal of a search's work units (run/batch.h): the run folder RESULT.units next to
+/// --result, claimed by the root, an earlier run's units there replaced unless --resume goes on
+/// from them (docs/CLUSTER.md#resume); none without --result or off the root.
+class SearchJournal {
+ public:
+  /// `study`: what determines the units (a resumed run's must equal the earlier's).
+  SearchJournal(const LearningSearchFlags& flags, const std::string& program,
+                const std::vector<std::string>& arguments, const nlohmann::json& study);
+  const run::Journal* get() const { return folder_ ? &journal_ : nullptr; }
+  /// Records the search's end in the folder ("complete" or "interrupted").
+  void finish(bool interrupted);
+  /// Ends a shard's run (cli/unit_journal.h: finish_shard); off the root, exit 0.
+  int finish_shard(const std::string& program, const run::Shard& shard,
+                   const run::BatchResult& r);
+
+ private:
+  std::optional<io::RunFolder> folder_;
+  run::Journal journal_;
+};
 
 /// found, value, evaluations, tried and interrupted of a boundary search.
 nlohmann::json result_json(const search::BoundarySearchResult& r);
@@ -76,6 +104,11 @@ inline constexpr int kTable1Version = 2;
 /// says "interrupted".
 int finish_search(const std::string& result, nlohmann::json out, int indent,
                   const std::vector<std::string>& command_line);
+
+/// The same for results of one line each (a search over several controllers), in order:
+/// interrupted when a stop left some out.
+int finish_search_lines(const std::string& result, std::vector<nlohmann::json> lines,
+                        bool interrupted, const std::vector<std::string>& command_line);
 
 /// The subcommand `name` of `app` with the flags add_flags(command, options) adds, running
 /// run(command, options, command_line) once the command line chose it.

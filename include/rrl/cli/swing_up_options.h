@@ -11,6 +11,7 @@
 
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/learn_flags.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/cli/validators.h"
 #include "rrl/learn/angle_grid.h"
 #include "rrl/learn/settings.h"
@@ -26,6 +27,8 @@ struct SwingUpOptions {
   std::string angle_grid = "periodic";  // the networks' angle axes (learn/angle_grid.h)
   std::string out;
   bool replace = false;
+  bool resume = false;  // go on from the units an earlier run of the same study kept
+  std::string shard;    // --shard K/N (empty: the whole study)
   std::vector<std::string> set;
   std::vector<std::string> setting;
   std::vector<double> w_max;           // empty: the task's w_j^max
@@ -66,8 +69,14 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
   app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
       ->required()
       ->check(cli::non_empty());
-  app.add_flag("--replace", o.replace,
-               "replace the earlier run in --out (its files only; other files stay)");
+  auto* replace = app.add_flag("--replace", o.replace,
+                               "replace the earlier run in --out (its files only; other files "
+                               "stay)");
+  app.add_flag("--resume", o.resume,
+               "go on from the controllers an earlier, interrupted run of the same command kept "
+               "in --out (docs/CLUSTER.md#resume)")
+      ->excludes(replace);
+  add_shard_flag(app, o.shard);
 }
 
 /// The γ a swing-up run learns with: ∞ for a standard scheme; for a robust one --gamma, or the

@@ -12,6 +12,8 @@
 ///               --out, ...; cli/learn_program.h)
 ///   evaluate    run a saved controller greedily, or --tests N random starts
 ///               (evaluate's flags; cli/evaluate_program.h)
+///   grid        saved controllers over a grid of plant conditions and starts
+///               (evaluate_grid's flags; cli/grid_program.h)
 ///   max-param   the largest plant parameter a controller copes with, from the nominal
 ///   min-param   the smallest (robustness_search's; cli/parameter_search.h)
 ///   min-gamma   the smallest γ a robust scheme still learns with, for a problem with a γ
@@ -24,6 +26,7 @@
 
 #include "rrl/cli/dispatch.h"
 #include "rrl/cli/evaluate_program.h"
+#include "rrl/cli/grid_program.h"
 #include "rrl/cli/learn_program.h"
 #include "rrl/cli/min_gamma_search.h"
 #include "rrl/cli/parameter_search.h"
@@ -52,6 +55,10 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
   CLI::App* evaluate_command = app.add_subcommand(
       "evaluate", "run a saved controller greedily and report t_up (or --tests N starts)");
   add_evaluate_options<Recipes>(*evaluate_command, evaluate);
+  GridOptions grid;
+  CLI::App* grid_command = app.add_subcommand(
+      "grid", "saved controllers over a grid of plant conditions and starts");
+  add_grid_options<Recipes>(*grid_command, grid);
   std::vector<Search> searches = {add_max_param<Recipes>(app), add_min_param<Recipes>(app)};
   if constexpr (Recipe::Problem::kHasGamma) searches.push_back(add_min_gamma<Recipe>(app));
   const std::vector<std::string> command_line = arguments(argc, argv);
@@ -63,6 +70,10 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
     if (evaluate_command->parsed()) {
       evaluate.arguments = command_line;
       return run_evaluate<Recipes>(evaluate);
+    }
+    if (grid_command->parsed()) {
+      grid.arguments = command_line;
+      return run_grid<Recipes>(grid);
     }
     for (const Search& s : searches)
       if (s.command->parsed()) return s.run(command_line);

@@ -6,7 +6,8 @@
 ///     input of the same run, in a folder where a file can be created;
 ///   - a run folder (RunFolder) belongs to one run: created if missing, locked for the run's
 ///     life, refused when it holds an earlier run unless told to replace it, recorded in
-///     `.rrl-run.json`; a run that fails removes what it wrote.
+///     `.rrl-run.json`; a run that fails removes what it wrote, except the finished work units it
+///     kept (RunFolder::keep), which a run of the same study started with --resume goes on from.
 /// Every refusal is std::invalid_argument with one line naming the path (bad input, exit 2).
 
 #include <nlohmann/json.hpp>
@@ -40,8 +41,16 @@ class RunFolder {
     std::vector<std::string> outputs;    ///< the names this program may write
     bool replace = false;                ///< --replace: an earlier run's files are removed
     nlohmann::json settings;             ///< the run's effective settings; recorded unless null
+    /// --resume: an earlier run of the same program and study in the folder is gone on from:
+    /// the units it kept stay (kept_units()), its other files are replaced. A folder without an
+    /// earlier run is simply claimed.
+    bool resume = false;
+    /// What determines the run's results (recorded; a resumed run's must equal the earlier's).
+    nlohmann::json study;
   };
   static constexpr const char* kRecordName = ".rrl-run.json";
+  /// The names of kept work units (keep()); a resumed run adopts every such file in the folder.
+  static constexpr const char* kUnitPattern = "unit-*.json";
 
   /// Claims `path` for this run, before the work (see the file comment); throws
   /// std::invalid_argument when it cannot.
@@ -55,6 +64,11 @@ class RunFolder {
   const std::string& path() const { return path_; }
   /// Writes `name` (one of the outputs) atomically and records it.
   void write(const std::string& name, const std::string& content);
+  /// Writes a finished work unit `name` (one of the outputs, matching kUnitPattern) atomically
+  /// and records it; unlike write(), it stays when the run fails.
+  void keep(const std::string& name, const std::string& content);
+  /// The names of the units an earlier run of the same study kept (with resume).
+  const std::vector<std::string>& kept_units() const { return kept_; }
   /// Records the run's end ("complete" or "interrupted"); the files written are kept.
   void finish(const std::string& state);
 
@@ -62,11 +76,13 @@ class RunFolder {
   void open_or_create();       // the folder exists as one, or is created (created_)
   void lock();                 // the folder's lock, or the refusal of a concurrent run
   void replace_earlier_run();  // an earlier run's files removed, with --replace only
+  bool resume_earlier_run(const nlohmann::json& earlier);  // with resume: the units adopted
   void record(const std::string& state) const;
   void remove_created_folders();
   std::string path_;
   Options options_;
   std::vector<std::string> written_;
+  std::vector<std::string> kept_;  ///< units kept (by this run or the earlier one it resumes)
   int lock_fd_ = -1;
   std::vector<std::string> created_;  ///< folders this run created, leaf first
   bool finished_ = false;

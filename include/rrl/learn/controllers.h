@@ -98,6 +98,22 @@ struct LearnOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
+/// Learns one controller from `seed`: `trials` learning trials (learn_trials), on_trial(trial)
+/// after each. Nothing is allocated when `*stop` is already true.
+template <class Task>
+LearnedController<Task> learn_controller(const Task& task, const NGnetArchitecture& architecture,
+                                         const LearnerSettings& settings, std::uint64_t seed,
+                                         int trials, const std::function<void(int)>& on_trial = {},
+                                         const std::atomic<bool>* stop = nullptr) {
+  LearnedController<Task> c;
+  c.seed = seed;
+  if (stop && stop->load()) return c;  // stopped before it started: nothing allocated
+  c.learner.emplace(make_ngnet_learner(task, architecture, settings, c.seed));
+  c.t_up.reserve(trials);
+  learn_trials(*c.learner, trials, &c, on_trial, stop);
+  return c;
+}
+
 /// Learns options.controllers independent controllers over options.threads threads. Each
 /// controller depends on its seed only, so the results are identical for any thread count.
 template <class Task>
@@ -109,13 +125,8 @@ std::vector<LearnedController<Task>> learn_controllers(const Task& task,
   if (o.controllers < 1) throw std::invalid_argument("controllers must be >= 1");
   std::vector<LearnedController<Task>> out(o.controllers);
   parallel_for(o.controllers, o.threads, [&](int k) {
-    auto& c = out[k];
-    c.seed = o.seed + static_cast<std::uint64_t>(k);
-    if (o.stop && o.stop->load()) return;  // stopped before it started: nothing allocated
-    c.learner.emplace(make_ngnet_learner(task, architecture, settings, c.seed));
-    c.t_up.reserve(o.trials);
-    learn_trials(
-        *c.learner, o.trials, &c,
+    out[k] = learn_controller(
+        task, architecture, settings, o.seed + static_cast<std::uint64_t>(k), o.trials,
         [&](int t) {
           if (o.on_trial) o.on_trial(k, t);
         },

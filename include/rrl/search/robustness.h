@@ -17,12 +17,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "rrl/learn/controllers.h"
+#include "rrl/run/batch.h"
 #include "rrl/plant/parameters.h"
 #include "rrl/search/boundary.h"
 #include "rrl/search/from_nominal.h"
@@ -166,59 +168,84 @@ struct AcquisitionTest {
   std::function<void(double)> on_test;
   std::function<void()> on_trial;
   /// When it becomes true the learners stop, and a test not yet decided throws Stopped (the
-  /// searches then return what they tried); may be null.
-  const std::atomic<bool>* stop = nullptr;
+  /// searches then return what they tried); may be null. After each test every process of the
+  /// study holds the agreed value (run/batch.h).
+  std::atomic<bool>* stop = nullptr;
+  /// Where each learner's verdict is kept as it finishes, unit "gamma-G-seed-S" (may be null).
+  const run::Journal* journal = nullptr;
 };
+
+namespace internal {
+
+// Of the verdicts so far (in seed order, nullopt where pending), the decided prefix: how many
+// learners were judged, how many succeeded, and whether that decides the test.
+struct Judged {
+  int judged = 0, successes = 0;
+  bool decided = false;
+};
+inline Judged judge(const std::vector<run::Result>& verdicts, int required) {
+  Judged j;
+  const int controllers = static_cast<int>(verdicts.size());
+  for (int failures = 0; j.judged < controllers && verdicts[j.judged] && !j.decided;) {
+    (nlohmann::json::parse(*verdicts[j.judged++])["success"].get<bool>() ? j.successes
+                                                                          : failures) += 1;
+    j.decided = j.successes >= required || failures > controllers - required;
+  }
+  return j;
+}
+
+}  // namespace internal
 
 /// Runs the acquisition test at γ; closeness = successes / controllers. A learner that diverges
 /// (DivergenceError) has not acquired the task.
 ///
-/// The learners are judged in seed order, and the test stops as soon as that order decides it:
-/// after `required` successes, or after `controllers - required + 1` failures. So the answer,
-/// the closeness (successes among the learners judged, over `controllers`) and the count added
-/// to `*learner_runs` (the learners judged) depend on the seeds only, not on the thread count.
-/// With several threads, learners after the deciding one may already have started: they are
-/// stopped and neither judged nor counted.
+/// The learners are work units (run/batch.h) spread over the study's threads and processes,
+/// judged in seed order, and the test stops as soon as that order decides it: after `required`
+/// successes, or after `controllers - required + 1` failures. So the answer, the closeness
+/// (successes among the learners judged, over `controllers`) and the count added to
+/// `*learner_runs` (the learners judged) depend on the seeds only, not on the thread or process
+/// count. Learners after the deciding one may already have started: they are cancelled (on
+/// the root; elsewhere they finish) and neither judged nor counted.
 template <class Task>
 TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma,
                      int* learner_runs) {
   Task task = nominal;
   task.set_gamma(gamma);
-  enum Verdict : int { kPending = 0, kSuccess = 1, kFailure = 2 };
-  std::vector<int> verdict(a.controllers, kPending);
-  std::mutex mutex;
-  // halt: the learners stop (the test is decided, or a stop was asked for).
-  std::atomic<bool> decided{false}, halt{false};
-  int judged = 0, successes = 0, failures = 0;  // over the decided prefix, under mutex
   if (a.stop && a.stop->load()) throw Stopped();
   if (a.on_test) a.on_test(gamma);
-  const std::function<void(int)> tick = [&](int) {
-    if (a.on_trial) a.on_trial();
-    if (a.stop && a.stop->load()) halt = true;
-  };
-  learn::parallel_for(a.controllers, a.threads, [&](int k) {
-    if (halt.load()) return;
+  run::Batch batch;
+  for (int k = 0; k < a.controllers; ++k)
+    batch.ids.push_back(run::unit_id({"gamma", run::number_part(gamma), "seed",
+                                      std::to_string(a.seed + static_cast<std::uint64_t>(k))}));
+  batch.compute = [&](int k, const std::atomic<bool>& cancel) -> run::Result {
+    std::atomic<bool> halt{false};  // the test is decided, or a stop was asked for
+    const std::function<void(int)> tick = [&](int) {
+      if (a.on_trial) a.on_trial();
+      if (cancel.load() || (a.stop && a.stop->load())) halt = true;
+    };
     auto learner = learn::make_ngnet_learner(task, a.architecture, a.settings,
                                              a.seed + static_cast<std::uint64_t>(k));
     learn::LearnedController<Task> record;
     learn::learn_trials(learner, a.trials, &record, tick, &halt);
-    if (halt.load()) return;  // stopped, or finished after the decision: not judged
+    if (halt.load()) return std::nullopt;  // stopped, or cancelled after the decision
     bool success = false;
     if (record.divergence.empty())  // diverged (learning or the greedy trial): not acquired
       success =
           learn::run_greedy_trial(learner, task.start_at(a.theta0)).trial.t_up > task.success_time;
-    std::lock_guard<std::mutex> lock(mutex);
-    verdict[k] = success ? kSuccess : kFailure;
-    // Extend the judged prefix in seed order until it decides the test.
-    while (!decided.load() && judged < a.controllers && verdict[judged] != kPending) {
-      (verdict[judged++] == kSuccess ? successes : failures) += 1;
-      if (successes >= a.required || failures > a.controllers - a.required)
-        decided = halt = true;
-    }
-  });
-  if (!decided.load()) throw Stopped();  // only a stop leaves a test undecided
-  *learner_runs += judged;
-  return {successes >= a.required, static_cast<double>(successes) / a.controllers};
+    return nlohmann::json{{"success", success}}.dump();
+  };
+  batch.decided = [&](const std::vector<run::Result>& verdicts) {
+    return internal::judge(verdicts, a.required).decided;
+  };
+  run::BatchOptions options;
+  options.threads = a.threads;
+  options.journal = a.journal;
+  options.stop = a.stop;
+  const run::BatchResult r = run::run_batch(batch, options);
+  const internal::Judged j = internal::judge(r.results, a.required);
+  if (!j.decided) throw Stopped();  // only a stop leaves a test undecided
+  *learner_runs += j.judged;
+  return {j.successes >= a.required, static_cast<double>(j.successes) / a.controllers};
 }
 
 /// The smallest γ in [gamma_lo, gamma_hi] with which the scheme acquires the task, by DIRECT-L

@@ -1,0 +1,108 @@
+#pragma once
+/// \file
+/// Learning K controllers as work units (run/batch.h): unit "seed-S" learns the controller of
+/// seed S, over the threads and processes of the study, kept in the run folder's journal as it
+/// finishes (docs/CLUSTER.md). A unit's text holds what the learning left: the learning curve,
+/// the failures, the divergence message and the controller file (without provenance, which the
+/// root adds when it writes the file), so the root rebuilds every controller from it exactly.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rrl/io/controller.h"
+#include "rrl/learn/controllers.h"
+#include "rrl/run/batch.h"
+
+namespace rrl::cli {
+
+/// The unit identity of the controller learned from `seed`.
+inline std::string controller_unit(std::uint64_t seed) {
+  return run::unit_id({"seed", std::to_string(seed)});
+}
+
+/// A finished (complete or diverged) learned controller as a unit's text.
+template <class Task>
+std::string learned_to_text(const learn::LearnedController<Task>& c) {
+  nlohmann::json j = {{"seed", c.seed},
+                      {"t_up", c.t_up},
+                      {"failed", c.failed},
+                      {"complete", c.complete},
+                      {"divergence", c.divergence},
+                      {"controller", nullptr}};
+  if (c.complete) j["controller"] = io::controller_to_json(*c.learner, c.seed);
+  return j.dump() + "\n";
+}
+
+/// The learned controller of a unit's text (`where` names it in errors: a journal file).
+template <class Task>
+learn::LearnedController<Task> learned_from_text(const std::string& text,
+                                                 const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(where + ": not JSON: " + e.what());
+  }
+  learn::LearnedController<Task> c;
+  try {
+    c.seed = j.at("seed").get<std::uint64_t>();
+    c.t_up = j.at("t_up").get<std::vector<double>>();
+    c.failed = j.at("failed").get<std::vector<bool>>();
+    c.complete = j.at("complete").get<bool>();
+    c.divergence = j.at("divergence").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(where + ": not a learned controller: " + e.what());
+  }
+  if (c.complete) c.learner.emplace(io::controller_from_json<Task>(j.at("controller"), where));
+  return c;
+}
+
+/// What learn_controller_units left on the root: the controllers by index (those not finished
+/// here, by a stop or in another shard, incomplete and without a learner), and the batch's end
+/// without its result texts.
+template <class Task>
+struct LearnedUnits {
+  std::vector<learn::LearnedController<Task>> controllers;  ///< empty off the root
+  run::BatchResult batch;
+};
+
+/// Learns o.controllers controllers (seeds o.seed, o.seed + 1, ...) as units over the study's
+/// processes and o.threads threads each (`options`: the journal, stop flag, shard and
+/// on_remote_result; its threads are o.threads), o.on_trial(k, t) after each trial learned here.
+template <class Task>
+LearnedUnits<Task> learn_controller_units(const Task& task,
+                                          const learn::NGnetArchitecture& architecture,
+                                          const learn::LearnerSettings& settings,
+                                          const learn::LearnOptions& o, run::BatchOptions options) {
+  run::Batch batch;
+  for (int k = 0; k < o.controllers; ++k)
+    batch.ids.push_back(controller_unit(o.seed + static_cast<std::uint64_t>(k)));
+  batch.compute = [&](int k, const std::atomic<bool>&) -> run::Result {
+    const auto c = learn::learn_controller(
+        task, architecture, settings, o.seed + static_cast<std::uint64_t>(k), o.trials,
+        [&](int t) {
+          if (o.on_trial) o.on_trial(k, t);
+        },
+        options.stop);
+    if (!c.complete && c.divergence.empty()) return std::nullopt;  // stopped
+    return learned_to_text(c);
+  };
+  options.threads = o.threads;
+  options.everywhere = false;  // the root writes the controllers
+  LearnedUnits<Task> out;
+  out.batch = run::run_batch(batch, options);
+  if (out.batch.results.empty()) return out;
+  out.controllers.resize(o.controllers);
+  for (int k = 0; k < o.controllers; ++k) {
+    if (auto& text = out.batch.results[k]) {
+      out.controllers[k] = learned_from_text<Task>(*text, "unit " + batch.ids[k]);
+      text = "";  // read: the controller holds it now (the result still says it finished)
+    } else {
+      out.controllers[k].seed = o.seed + static_cast<std::uint64_t>(k);
+    }
+  }
+  return out;
+}
+
+}  // namespace rrl::cli

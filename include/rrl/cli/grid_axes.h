@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// The plant conditions of an evaluation grid (cli/grid_program.h): --grid NAME=V1,V2,... or
+/// --grid NAME=LO:HI:N (N values from LO to HI, evenly spaced, both included), repeatable; the
+/// conditions are every combination, the first axis varying slowest.
+
+#include <string>
+#include <vector>
+
+namespace rrl::cli {
+
+struct GridAxis {
+  std::string name;            ///< a plant parameter
+  std::vector<double> values;  ///< in the order given (LO:HI:N: increasing)
+};
+
+/// The most conditions a grid may have (each is a unit of tests per controller).
+inline constexpr long kMaxGridConditions = 1'000'000;
+
+/// Parses one --grid value; std::invalid_argument ("--grid NAME: ...") for a missing name, an
+/// empty list, a value that is not a number, a range with LO > HI, or N < 1 (N = 1 needs
+/// LO = HI), or more than kMaxGridConditions values.
+GridAxis parse_grid_axis(const std::string& text);
+
+/// Every --grid value parsed; a parameter given twice is refused.
+std::vector<GridAxis> parse_grid_axes(const std::vector<std::string>& texts);
+
+/// The number of conditions (the product of the axes' sizes; 1 for no axes), refused above
+/// kMaxGridConditions.
+long condition_count(const std::vector<GridAxis>& axes);
+
+/// Condition `index`'s value on each axis (the first axis varying slowest).
+std::vector<double> condition(const std::vector<GridAxis>& axes, long index);
+
+}  // namespace rrl::cli

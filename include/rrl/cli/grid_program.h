@@ -1,0 +1,302 @@
+#pragma once
+/// \file
+/// The evaluation grid (docs/CLUSTER.md, docs/FORMATS.md#evaluation-grid): saved controllers of
+/// one task × plant conditions (--grid, cli/grid_axes.h) × starts, each pair a work unit
+/// (run/batch.h) over the study's threads and processes, kept in --out as it finishes:
+///
+///   evaluate_grid --controller FILE... --grid NAME=V1,V2|LO:HI:N... [--set NAME=VALUE]...
+///       (--tests N [--seed S] [--stop-at-success] | [--theta0 RAD]) [--duration S]
+///       --out DIR [--replace | --resume] [--threads T] [--quiet]
+///
+/// Each unit runs greedy trials of one controller on its plant with the condition's parameters
+/// (the controller is not told, as in evaluate --set): N from the task's random initial states
+/// drawn with --seed (the same starts for every controller and condition; Fig. 8), or one from
+/// rest at --theta0 (default: the task's test angle; the robustness maps). The folder gets
+/// grid.json (the controllers, the axes, every cell: successes, tests, rate, mean t_up, the t_up
+/// of every start) and grid.csv (one row per cell: controller, seed, the axes' values,
+/// successes, tests, success_rate, mean_t_up).
+
+#include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rrl/cli/assignments.h"
+#include "rrl/cli/controller_file.h"
+#include "rrl/cli/format.h"
+#include "rrl/cli/grid_axes.h"
+#include "rrl/cli/learn_flags.h"
+#include "rrl/cli/program.h"
+#include "rrl/cli/progress.h"
+#include "rrl/cli/stop.h"
+#include "rrl/cli/unit_journal.h"
+#include "rrl/cli/validators.h"
+#include "rrl/io/output.h"
+#include "rrl/io/provenance.h"
+#include "rrl/learn/greedy_tests.h"
+#include "rrl/run/batch.h"
+#include "rrl/run/cluster.h"
+
+namespace rrl::cli {
+
+struct GridOptions {
+  std::vector<std::string> controllers, grid, set;
+  int tests = 0;  // 0: one trial from --theta0
+  std::uint64_t seed = 1;
+  bool stop_at_success = false;
+  double theta0 = std::nan("");
+  double duration = 0.0;
+  std::string out;
+  bool replace = false, resume = false, quiet = false;
+  std::string shard;  // --shard K/N (empty: the whole grid)
+  int threads = 0;
+  std::vector<std::string> arguments;
+};
+
+/// grid.json's format (docs/FORMATS.md#evaluation-grid).
+inline constexpr const char* kGridFormat = "rrl-evaluation-grid";
+inline constexpr int kGridVersion = 1;
+
+namespace internal {
+
+using nlohmann::json;
+
+template <class Task>
+struct GridController {
+  std::string file;
+  learn::NGnetLearner<Task> learner;  // its environment with --set applied
+  std::uint64_t seed;
+};
+
+// Every controller file, of the task of the first; --set and --duration applied.
+template <class Task>
+std::vector<GridController<Task>> grid_controllers(const GridOptions& o) {
+  std::vector<GridController<Task>> out;
+  for (const std::string& path : o.controllers) {
+    const json file = io::parse_controller_text(io::read_file(path), path);
+    if (const std::string task = io::controller_task(file, path); task != Task::kName)
+      throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
+                                  ", not " + Task::kName + " as the first: a grid compares "
+                                  "controllers of one plant");
+    GridController<Task> c{path, io::controller_from_json<Task>(file, path),
+                           file.at("seed").get<std::uint64_t>()};
+    apply_sets(c.learner.environment(), o.set);
+    if (o.duration > 0) {
+      learn::check_trial_steps(o.duration, c.learner.settings().dt, "--duration");
+      c.learner.task().trial_duration = o.duration;
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// Each axis a parameter of the plant, each value admissible (set_parameter's checks).
+template <class Plant>
+void check_axes(Plant plant, const std::vector<GridAxis>& axes) {
+  for (const GridAxis& a : axes) try {
+      for (double v : a.values) plant::set_parameter(plant, a.name, v);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--grid: ") + e.what());
+    }
+}
+
+inline std::string cell_id(int controller, const std::vector<GridAxis>& axes,
+                           const std::vector<double>& values) {
+  std::vector<std::string> parts = {"controller", std::to_string(controller)};
+  for (size_t i = 0; i < axes.size(); ++i)
+    parts.push_back(axes[i].name + "=" + run::number_part(values[i]));
+  return run::unit_id(parts);
+}
+
+// One cell: the controller's tests on the condition's plant; nothing when a stop cut it short.
+template <class Task>
+run::Result grid_cell(const GridController<Task>& c, const std::vector<GridAxis>& axes,
+                      const std::vector<double>& values, const GridOptions& o) {
+  learn::NGnetLearner<Task> learner = c.learner;
+  for (size_t i = 0; i < axes.size(); ++i)
+    plant::set_parameter(learner.environment(), axes[i].name, values[i]);
+  const Task& task = learner.task();
+  learn::GreedyTests g;
+  if (o.tests > 0) {
+    g = learn::run_greedy_tests(learner, o.tests, o.seed, o.stop_at_success, &stop_requested());
+    if (g.completed < o.tests) return std::nullopt;
+  } else {
+    const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
+    const learn::GreedyTrial r = learn::run_greedy_trial(learner, task.start_at(theta0));
+    g = {1, r.trial.t_up > task.success_time, r.trial.failed, !r.divergence.empty(), {theta0},
+         {r.trial.t_up}};
+  }
+  double mean = 0;
+  for (double t : g.t_up) mean += t / g.t_up.size();
+  return json{{"successes", g.successes}, {"tests", g.completed},
+              {"success_rate", static_cast<double>(g.successes) / g.completed},
+              {"failures", g.failures},   {"diverged", g.diverged},
+              {"mean_t_up", mean},        {"theta0", g.theta0},
+              {"t_up", g.t_up}}
+      .dump();
+}
+
+// grid.json without its cells: what was asked (the study, with the provenance).
+template <class Task>
+json grid_header(const std::vector<GridController<Task>>& controllers,
+                 const std::vector<GridAxis>& axes, const GridOptions& o) {
+  json cs = json::array(), as = json::array();
+  for (size_t k = 0; k < controllers.size(); ++k) {
+    const auto& c = controllers[k];
+    cs.push_back({{"index", k},
+                  {"file", c.file},
+                  {"seed", c.seed},
+                  {"scheme", learn::scheme_name(c.learner.settings().scheme)},
+                  {"parameters", io::parameters_to_json(c.learner.environment())}});
+  }
+  for (const GridAxis& a : axes) as.push_back({{"name", a.name}, {"values", a.values}});
+  const Task& task = controllers.front().learner.task();
+  json starts = o.tests > 0 ? json{{"tests", o.tests}, {"seed", o.seed},
+                                   {"stop_at_success", o.stop_at_success}}
+                            : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0}};
+  return {{"format", kGridFormat},  {"version", kGridVersion},
+          {"task", Task::kName},    {"controllers", cs},
+          {"axes", as},             {"starts", starts},
+          {"duration", task.trial_duration}, {"success_time", task.success_time}};
+}
+
+// grid.csv: one row per cell, numbers only (docs/FORMATS.md#csv-files: the controllers' files and
+// schemes are in grid.json).
+inline std::string grid_csv(const json& grid) {
+  std::string csv = "controller,seed";
+  for (const json& a : grid["axes"]) csv += "," + a["name"].get<std::string>();
+  csv += ",successes,tests,success_rate,mean_t_up\n";
+  for (const json& cell : grid["cells"]) {
+    const json& c = grid["controllers"][cell["controller"].get<size_t>()];
+    csv += std::to_string(cell["controller"].get<int>()) + "," +
+           std::to_string(c["seed"].get<std::uint64_t>());
+    for (const json& v : cell["values"]) csv += "," + format_double(v.get<double>());
+    csv += "," + std::to_string(cell["successes"].get<int>()) + "," +
+           std::to_string(cell["tests"].get<int>()) + "," +
+           format_double(cell["success_rate"].get<double>()) + "," +
+           format_double(cell["mean_t_up"].get<double>()) + "\n";
+  }
+  return csv;
+}
+
+template <class Recipe>
+int run_grid_of(const GridOptions& o) {
+  using Task = typename Recipe::Problem;
+  const std::vector<GridAxis> axes = parse_grid_axes(o.grid);
+  const auto controllers = grid_controllers<Task>(o);
+  check_axes(controllers.front().learner.environment(), axes);
+  const long conditions = condition_count(axes);
+  json grid = grid_header(controllers, axes, o);
+  std::optional<io::RunFolder> folder;
+  run::Journal journal;
+  if (run::is_root()) {
+    folder.emplace(o.out, io::RunFolder::Options{"--out", "evaluate_grid", o.arguments,
+                                                 {"grid.json", "grid.csv", kUnitFiles},
+                                                 o.replace, nullptr, o.resume, grid});
+    journal = folder_journal(*folder);
+  }
+  run::Batch batch;
+  for (size_t k = 0; k < controllers.size(); ++k)
+    for (long c = 0; c < conditions; ++c)
+      batch.ids.push_back(cell_id(static_cast<int>(k), axes, condition(axes, c)));
+  Progress progress("evaluate_grid", static_cast<long>(batch.ids.size()), o.quiet, "cells");
+  batch.compute = [&](int i, const std::atomic<bool>&) {
+    run::Result r = grid_cell(controllers[i / conditions], axes, condition(axes, i % conditions), o);
+    if (r) progress.tick();
+    return r;
+  };
+  run::BatchOptions options;
+  options.threads = thread_count(o.threads);
+  options.journal = folder ? &journal : nullptr;
+  options.stop = &stop_requested();
+  options.everywhere = false;
+  options.on_remote_result = [&](int) { progress.tick(); };
+  options.shard = shard_of(o.shard);
+  install_stop_handlers();
+  const run::BatchResult r = run::run_batch(batch, options);
+  if (!folder) return r.stopped ? kInterrupted : 0;
+  if (r.partial && !r.stopped) return finish_shard(*folder, "evaluate_grid", options.shard, r);
+  if (r.stopped) {
+    folder->finish("interrupted");
+    long kept = 0;
+    for (const run::Result& x : r.results) kept += x.has_value();
+    std::fprintf(stderr, "evaluate_grid: interrupted: %ld of %zu cells kept in %s (--resume goes "
+                 "on from them)\n", kept, r.results.size(), o.out.c_str());
+    return kInterrupted;
+  }
+  grid["provenance"] = io::provenance(o.arguments);
+  grid["cells"] = json::array();
+  for (size_t i = 0; i < r.results.size(); ++i) {
+    json cell = json::parse(*r.results[i]);
+    cell["controller"] = static_cast<long>(i) / conditions;
+    cell["values"] = condition(axes, static_cast<long>(i) % conditions);
+    grid["cells"].push_back(std::move(cell));
+  }
+  folder->write("grid.csv", grid_csv(grid));
+  folder->write("grid.json", grid.dump(1) + "\n");
+  folder->finish("complete");
+  print_result(formatted("evaluate_grid: %zu controllers x %ld conditions in %s\n",
+                         controllers.size(), conditions, o.out.c_str()));
+  return 0;
+}
+
+}  // namespace internal
+
+/// The grid's flags, for the controller files of `Recipes` (a RecipeList).
+template <class Recipes>
+void add_grid_options(CLI::App& app, GridOptions& o) {
+  app.add_option("--controller", o.controllers,
+                 "controller files, of one task this program knows: " + Recipes::names())
+      ->required()
+      ->check(non_empty());
+  app.add_option("--grid", o.grid,
+                 "plant parameter NAME=V1,V2,... or NAME=LO:HI:N (repeatable: every "
+                 "combination)");
+  add_set_flag(app, o.set, "plant parameter NAME=VALUE held everywhere (repeatable)");
+  auto* tests = app.add_option("--tests", o.tests,
+                               "trials per controller and condition from the task's random "
+                               "initial states (default: one from rest at --theta0)")
+                    ->check(whole_in(1, 1'000'000));
+  app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
+  app.add_flag("--stop-at-success", o.stop_at_success,
+               "--tests: end each trial once t_up exceeds the success time")
+      ->needs(tests);
+  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
+      ->check(number_in(-100.0, 100.0))
+      ->excludes(tests);
+  app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
+      ->check(positive_number());
+  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
+      ->required()
+      ->check(non_empty());
+  auto* replace = app.add_flag("--replace", o.replace, "replace the earlier run in --out");
+  app.add_flag("--resume", o.resume,
+               "go on from the cells an earlier, interrupted run of the same command kept in "
+               "--out (docs/CLUSTER.md#resume)")
+      ->excludes(replace);
+  add_shard_flag(app, o.shard);
+  add_thread_flag(app, o.threads);
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+}
+
+/// The grid after parsing: the recipe of the first controller file among `Recipes`.
+template <class Recipes>
+int run_grid(const GridOptions& o) {
+  return with_controller_file<Recipes>(o.controllers.front(), [&](auto recipe, const nlohmann::json&) {
+    return internal::run_grid_of<typename decltype(recipe)::type>(o);
+  });
+}
+
+/// The whole evaluate_grid program, as a main.
+template <class Recipes>
+int grid_main(int argc, char** argv, const std::string& program = "evaluate_grid") {
+  CLI::App app{"Evaluate saved controllers over a grid of plant conditions", program};
+  GridOptions o;
+  add_grid_options<Recipes>(app, o);
+  o.arguments = arguments(argc, argv);
+  return run(app, o.arguments, [&] { return run_grid<Recipes>(o); });
+}
+
+}  // namespace rrl::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// The processes of one study (docs/CLUSTER.md): this process alone, or the ranks of an MPI job
+/// when rrl was built with MPI and the program was started by an MPI launcher (mpirun, srun).
+/// Rank 0 is the root: it coordinates the batches (run/batch.h), writes every file and prints
+/// every line; the other ranks only compute, their stdout and stderr going to /dev/null unless
+/// RRL_RANK_LOGS=1 is set.
+
+namespace rrl::run {
+
+struct Cluster {
+  int rank = 0;      ///< this process's rank (0 without MPI)
+  int size = 1;      ///< the number of processes of the study
+  bool mpi = false;  ///< MPI was initialised (size may still be 1)
+};
+
+/// The study's processes. The first call initialises MPI when the environment says an MPI
+/// launcher started this process (OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_RANK set); throws
+/// std::invalid_argument when it did so with more than one process but rrl was built without
+/// MPI (each would run the whole study), or MPI cannot give the thread support batches need.
+const Cluster& cluster();
+
+/// Whether this process writes the outputs (rank 0, or the only process).
+inline bool is_root() { return cluster().rank == 0; }
+
+/// Whether rrl was built with MPI.
+bool built_with_mpi();
+
+/// Ends this process's part of the study with exit code `code`, returned: with MPI, finalises
+/// it when every rank ends alike (code 0 or the agreed 130 of a stopped study); after an error
+/// on one rank it returns without finalising, since the other ranks may be waiting for it and
+/// the launcher ends them all when one exits with a non-zero code.
+int finish(int code);
+
+}  // namespace rrl::run
