@@ -36,7 +36,7 @@ if [ ! -f "$llvm/include/c++/v1/vector" ]; then
   ln -sf libunwind.so.1 "$llvm/lib/libunwind.so"  # the link name libunwind-14-dev would add
 fi
 cmake -S . -B build-libcxx/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
-  -DRRL_BUILD_TESTS=OFF -DRRL_BUILD_BENCHMARKS=OFF \
+  -DRRL_BUILD_TESTS=OFF -DRRL_BUILD_BENCHMARKS=OFF -DRRL_MPI=OFF \
   "-DCMAKE_CXX_FLAGS=-nostdinc++ -isystem $llvm/include/c++/v1" \
   "-DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++ -L$llvm/lib -Wl,-rpath,$llvm/lib" \
   > build-libcxx/configure.log 2>&1 || { cat build-libcxx/configure.log; exit 1; }

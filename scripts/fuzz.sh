@@ -30,7 +30,7 @@ fi
 start=$(date +%s)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER="$clangxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DRRL_SANITIZE=ON -DRRL_BUILD_FUZZ=ON -DRRL_BUILD_TESTS=OFF -DRRL_BUILD_EXPERIMENTS=OFF \
-      -DRRL_BUILD_BENCHMARKS=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+      -DRRL_BUILD_BENCHMARKS=OFF -DRRL_MPI=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
 cmake --build build-fuzz -j"$(nproc)" --target controller_reader_fuzz >> build-fuzz.log 2>&1 ||
   { tail -50 build-fuzz.log; exit 1; }
 echo "rrl: fuzz: built in $(( $(date +%s) - start )) s (log in build-fuzz.log)"

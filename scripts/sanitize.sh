@@ -4,6 +4,9 @@
 # Run scripts/setup.sh (or scripts/test.sh) first: it installs the Debian packages this needs.
 # Every test of the suite runs here, the long learning ones included: on a 2-core machine the
 # sanitized build takes about 16 min and the sanitized suite about 4 min (.ci/run runs this).
+# Without MPI: OpenMPI's own allocations that live until exit would be leak reports, and the
+# Cluster.* cases' learning runs would take ~20x longer; batches in one process (batch_test)
+# are sanitized, the MPI transport is tested in the Release suite (scripts/test.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,7 +14,7 @@ start=$(date +%s)
 # float-cast-overflow is not part of GCC's -fsanitize=undefined: add it (double -> int casts of
 # huge or non-finite values are undefined behaviour, and the NGnet grid code does such casts).
 cmake -S . -B build-sanitize -DRRL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DRRL_BUILD_BENCHMARKS=OFF -DRRL_BUILD_PYTHON=OFF \
+      -DRRL_BUILD_BENCHMARKS=OFF -DRRL_BUILD_PYTHON=OFF -DRRL_MPI=OFF \
       -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
 cmake --build build-sanitize -j"$(nproc)" >> build-sanitize.log 2>&1 || { tail -50 build-sanitize.log; exit 1; }
 built=$(date +%s)

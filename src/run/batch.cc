@@ -56,9 +56,10 @@ void print_stats(const BatchResult& r, int ranks, int threads) {
   for (int n : r.stats.units_by_rank) per += (per.empty() ? "" : ",") + std::to_string(n);
   std::fprintf(stderr,
                "rrl run: %zu units over %d ranks x %d threads in %.3f s; root waited %.3f s, "
-               "handled messages %.3f s; units by rank %s; %d from the journal\n",
+               "handled messages %.3f s, its threads idle at the end %.3f s; units by rank %s; "
+               "%d from the journal\n",
                r.results.size(), ranks, threads, r.stats.total_seconds, r.stats.wait_seconds,
-               r.stats.handle_seconds, per.c_str(), r.stats.from_journal);
+               r.stats.handle_seconds, r.stats.idle_seconds, per.c_str(), r.stats.from_journal);
 }
 
 void rethrow(const std::string& id, const Outcome& failure) {

@@ -8,7 +8,9 @@
 
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +28,7 @@ namespace rrl::run::internal {
 
 namespace {
 
-enum Tag : int { kRequest = 1, kAssign = 2, kResult = 3, kDone = 4, kEnd = 5 };
+enum Tag : int { kRequest = 1, kAssign = 2, kResult = 3, kDone = 4, kEnd = 5, kCancel = 6 };
 
 // Bytes written and read in order.
 struct Writer {
@@ -56,8 +58,10 @@ struct Reader {
   }
 };
 
-// Waits for a message matching (source, tag) by polling, sleeping between polls; its status.
-MPI_Status wait_for(int source, int tag, double* waited = nullptr) {
+// Waits for a message matching (source, tag) by polling, sleeping between polls (calling
+// `between()` there); its status.
+MPI_Status wait_for(int source, int tag, double* waited = nullptr,
+                    const std::function<void()>& between = {}) {
   const auto start = std::chrono::steady_clock::now();
   auto pause = std::chrono::microseconds(50);
   for (;;) {
@@ -69,6 +73,7 @@ MPI_Status wait_for(int source, int tag, double* waited = nullptr) {
         *waited += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return status;
     }
+    if (between) between();
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(2000));
   }
@@ -142,13 +147,22 @@ End decode_end(const std::string& bytes) {
 // done; then the end goes to every rank.
 End coordinate(const Batch& batch, const BatchOptions& options, int size) {
   RootState state(batch, options);
+  auto computed = std::chrono::steady_clock::now();  // when the root's threads ran out of units
   std::thread computing([&] {
     compute_threads(
         batch, std::max(1, options.threads), state.cancel(), [&] { return state.take(); },
         [&](int i, Outcome o) { state.deliver(i, std::move(o), 0); });
+    computed = std::chrono::steady_clock::now();
   });
+  bool cancel_sent = false;  // the decision (or a failure) told to the other ranks
+  auto tell_cancel = [&] {
+    if (cancel_sent || !state.cancel().load()) return;
+    for (int rank = 1; rank < size; ++rank) send("", rank, kCancel);
+    cancel_sent = true;
+  };
   for (int done = 0; done < size - 1;) {
-    const MPI_Status status = wait_for(MPI_ANY_SOURCE, MPI_ANY_TAG, &state.stats.wait_seconds);
+    const MPI_Status status =
+        wait_for(MPI_ANY_SOURCE, MPI_ANY_TAG, &state.stats.wait_seconds, tell_cancel);
     const auto start = std::chrono::steady_clock::now();
     const std::string bytes = receive(status);
     if (status.MPI_TAG == kRequest) {
@@ -160,6 +174,7 @@ End coordinate(const Batch& batch, const BatchOptions& options, int size) {
       const int index = r.i32();
       const auto ending = static_cast<Ending>(r.i32());
       state.deliver(index, Outcome{ending, r.text()}, status.MPI_SOURCE);
+      tell_cancel();
     } else if (status.MPI_TAG == kDone) {
       ++done;
     }
@@ -167,6 +182,9 @@ End coordinate(const Batch& batch, const BatchOptions& options, int size) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   computing.join();
+  state.stats.idle_seconds =
+      std::max(0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - computed)
+                        .count());
   End e;
   if (const int f = state.first_failure(); f >= 0) {
     e.failed_id = batch.ids[f];
@@ -181,10 +199,11 @@ End coordinate(const Batch& batch, const BatchOptions& options, int size) {
 }
 
 // Another rank's side: its threads ask the root for units, compute them and send the results
-// back, one thread at MPI at a time; then the end of the batch from the root.
+// back, one thread at MPI at a time, while a listener turns the root's cancel (the batch is
+// decided) into the units' cancel flag; then the end of the batch from the root.
 End serve(const Batch& batch, const BatchOptions& options) {
   std::mutex mpi;
-  std::atomic<bool> cancel{false};
+  std::atomic<bool> cancel{false}, computing{true};
   auto take = [&] {
     std::lock_guard<std::mutex> lock(mpi);
     send("", 0, kRequest);
@@ -197,9 +216,33 @@ End serve(const Batch& batch, const BatchOptions& options) {
     std::lock_guard<std::mutex> lock(mpi);
     send(bytes, 0, kResult);
   };
+  auto cancel_arrived = [&] {
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, kCancel, MPI_COMM_WORLD, &flag, &status);
+    if (flag) {
+      receive(status);
+      cancel = true;
+    }
+    return flag != 0;
+  };
+  std::thread listener([&] {
+    while (computing.load() && !cancel.load()) {
+      {
+        std::lock_guard<std::mutex> lock(mpi);
+        cancel_arrived();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  });
   compute_threads(batch, std::max(1, options.threads), cancel, take, deliver);
+  computing = false;
+  listener.join();
   send("", 0, kDone);
-  return decode_end(receive(wait_for(0, kEnd)));
+  End e = decode_end(receive(wait_for(0, kEnd)));
+  while (cancel_arrived()) {
+  }  // a cancel sent before the end, not yet read: it belongs to this batch
+  return e;
 }
 
 }  // namespace

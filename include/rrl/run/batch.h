@@ -80,11 +80,12 @@ struct BatchOptions {
   Shard shard;
 };
 
-/// What the root's coordinator did in a batch run over several processes (for
-/// docs/PERFORMANCE.md; RRL_RUN_STATS=1 prints it): time waiting for messages, time handling
-/// them (receiving results, keeping them in the journal), units per process.
+/// What the root did in a batch (for docs/PERFORMANCE.md; RRL_RUN_STATS=1 prints it): over
+/// several processes, the time its coordinator waited for messages and handled them (receiving
+/// results, keeping them in the journal), and how long its compute threads sat idle at the end
+/// while other ranks finished; units per process.
 struct BatchStats {
-  double wait_seconds = 0, handle_seconds = 0, total_seconds = 0;
+  double wait_seconds = 0, handle_seconds = 0, total_seconds = 0, idle_seconds = 0;
   int from_journal = 0;
   std::vector<int> units_by_rank;
 };
