@@ -50,7 +50,8 @@ add_test(NAME RobustnessSearch.ReportsAFailureAtTheNominalPlant
 # Bad input to every program: exit code 2, one "NAME: error: ..." line, no stdout, no files left.
 if(RRL_BUILD_EXPERIMENTS)
   foreach(entry LinearHinf:linear_hinf PendulumSwingup:pendulum_swingup
-                CartpoleSwingup:cartpole_swingup Evaluate:evaluate RobustnessSearch:robustness_search)
+                CartpoleSwingup:cartpole_swingup Evaluate:evaluate EvaluateGrid:evaluate_grid
+                RobustnessSearch:robustness_search)
     string(REPLACE ":" ";" entry "${entry}")
     list(GET entry 0 test_name)
     list(GET entry 1 program)

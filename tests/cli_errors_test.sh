@@ -3,7 +3,7 @@
 # "<program>: error: ..." on stderr that names the problem, print nothing on stdout, and leave no
 # file behind (neither in a fresh --out folder nor in a fresh working folder). --help exits 0.
 #
-# usage: cli_errors_test.sh BUILD_DIR BIN_DIR [PROGRAM...]   (default: all five programs)
+# usage: cli_errors_test.sh BUILD_DIR BIN_DIR [PROGRAM...]   (default: all six programs)
 # Needs python3 (to write the corrupt controller files).
 set -uo pipefail
 
@@ -15,7 +15,7 @@ build=$(cd "$1" && pwd) || exit 64
 bin=$(cd "$2" && pwd) || exit 64
 shift 2
 programs=("$@")
-[ ${#programs[@]} -gt 0 ] || programs=(linear_hinf pendulum_swingup cartpole_swingup evaluate robustness_search)
+[ ${#programs[@]} -gt 0 ] || programs=(linear_hinf pendulum_swingup cartpole_swingup evaluate evaluate_grid robustness_search)
 
 work=$(mktemp -d "$build/cli_errors.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT
@@ -322,6 +322,10 @@ swing_up_common() {
   expect_error "--setting modulate_noise.*true or false" $p "${base[@]}" --setting modulate_noise=yes
   expect_error "--setting.*noise.*on_action.*inside_output" $p "${base[@]}" --setting noise=sideways
   expect_error "--setting.*input_gain.*exact.*model" $p "${base[@]}" --setting input_gain=
+  expect_error "--shard expects K/N" $p "${base[@]}" --shard 2/2
+  expect_error "--shard expects K/N" $p "${base[@]}" --shard 1
+  expect_error "--shard expects K/N" $p "${base[@]}" --shard a/b
+  expect_error "--resume.*--replace|--replace.*--resume|excludes" $p "${base[@]}" --resume --replace
   if [ "$p" = cartpole_swingup ]; then
     expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1
     expect_error "--w-max.*2 values" $p "${base[@]}" --w-max 1,2,3
@@ -381,6 +385,44 @@ test_evaluate() {
   expect_error "--tests.*--trace|--trace.*--tests|excludes" $p --controller "$REAL" --tests 2 --trace @OUT@/t.csv
   expect_error "--stop-at-success.*--tests|requires" $p --controller "$REAL" --stop-at-success
   expect_error "--tests.*--linearize|--linearize.*--tests|excludes" $p --controller "$REAL" --tests 2 --linearize
+}
+
+test_evaluate_grid() {
+  local p=evaluate_grid
+  expect_help $p
+  make_controller_files || return 0
+  local base=(--controller "$REAL" --out @OUT@ --quiet)
+  expect_error "--bogus" $p "${base[@]}" --bogus
+  expect_error "--controller is required" $p --out @OUT@ --grid m=1,2
+  expect_error "--out is required" $p --controller "$REAL" --grid m=1,2
+  expect_error "--grid: .*unknown parameter 'bogus'" $p "${base[@]}" --grid bogus=1,2
+  expect_error "--grid m: no values" $p "${base[@]}" --grid m=
+  expect_error "--grid.*NAME=VALUE" $p "${base[@]}" --grid m
+  expect_error "--grid m: the range is reversed" $p "${base[@]}" --grid m=3:1:5
+  expect_error "--grid m: N must be >= 1" $p "${base[@]}" --grid m=1:2:0
+  expect_error "--grid m N: .*not a whole number" $p "${base[@]}" --grid m=1:2:abc
+  expect_error "--grid m: one value needs LO = HI" $p "${base[@]}" --grid m=1:2:1
+  expect_error "--grid m: a range is LO:HI:N" $p "${base[@]}" --grid m=1:2
+  expect_error "--grid m: .*not a number" $p "${base[@]}" --grid m=1,abc
+  expect_error "--grid m.*nan|--grid m: .*not a number" $p "${base[@]}" --grid m=nan
+  expect_error "--grid: .*parameter m = -1" $p "${base[@]}" --grid m=1,-1
+  expect_error "--grid m is given twice" $p "${base[@]}" --grid m=1 --grid m=2
+  expect_error "--grid: more than 1000000 conditions" $p "${base[@]}" --grid m=1:2:1000 --grid l=1:2:1001
+  expect_error "--tests" $p "${base[@]}" --grid m=1 --tests 0
+  expect_error "--theta0.*--tests|--tests.*--theta0|excludes" $p "${base[@]}" --grid m=1 --tests 2 --theta0 1
+  expect_error "--stop-at-success.*--tests|requires" $p "${base[@]}" --grid m=1 --stop-at-success
+  expect_error "--shard expects K/N" $p "${base[@]}" --grid m=1 --shard 0/0
+  expect_error "--resume.*--replace|--replace.*--resume|excludes" $p "${base[@]}" --grid m=1 --resume --replace
+  bad_sets m l $p "${base[@]}" --grid mu=0,0.1
+  bad_controller_files $p --controller @FILE@ --out @OUT@ --grid m=1
+  # Controllers of two plants: a pendulum's and a cart-pole's.
+  if "$bin/cartpole_swingup" --scheme vg-standard --controllers 1 --trials 1 --threads 1 --quiet \
+       --out "$F/cart" > /dev/null 2>&1; then
+    expect_error "a controller of task cart_pole_swing_up, not pendulum_swing_up" $p \
+      --controller "$REAL" "$F/cart/controller-0.json" --grid m=1 --out @OUT@
+  else
+    fail "cartpole_swingup could not make a controller file to test with"
+  fi
 }
 
 test_robustness_search() {
@@ -467,6 +509,12 @@ test_robustness_search() {
   bad_numbers integer --controllers $p table1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
   bad_numbers integer --trials $p table1 --controllers 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}"
   expect_error "--xtol" $p "${t1[@]}" --xtol 0
+  # units: --resume and --shard keep them beside --result
+  expect_error "--resume requires --result|--result" $p table1 --controllers 1 --trials 1 --quiet --resume
+  expect_error "--shard requires --result|--result" $p table1 --controllers 1 --trials 1 --quiet --shard 0/2
+  expect_error "--shard expects K/N" $p "${t1[@]}" --shard 5/2
+  expect_error "min-gamma: .*--shard" $p "${mg[@]}" --shard 0/2
+  expect_error "--resume requires --result|--result" $p "${mp[@]}" --resume
 }
 
 start=$SECONDS
@@ -481,6 +529,7 @@ for prog in "${programs[@]}"; do
     cartpole_swingup) test_cartpole_swingup ;;
     evaluate) test_evaluate ;;
     robustness_search) test_robustness_search ;;
+    evaluate_grid) test_evaluate_grid ;;
     *) fail "unknown program $prog" ;;
   esac
 done
