@@ -7,6 +7,8 @@
 //   robustness_search min-gamma [--scheme adc|vg-robust] [--method nlopt|sweep|both]
 //       [--required R] [--gamma-lo G] [--gamma-hi G] [--set NAME=VALUE]... LEARNING
 //   robustness_search table1 LEARNING
+//   robustness_search map --group NAME=DIR... --x NAME=LO:HI:N --y NAME=LO:HI:N
+//       (--tests N [--seed S] | [--theta0 RAD]) BUDGET --out DIR (rrl/cli/map_program.h)
 // BUDGET: [--xtol T] [--max-evaluations N] [--global-evaluations N]; LEARNING: [--controllers K]
 // [--trials N] [--seed S] [--threads J] [--quiet] [--setting NAME=VALUE]... [--result FILE]
 // BUDGET (the sweep of min-gamma --method sweep takes no BUDGET and no --gamma-hi).
@@ -15,6 +17,7 @@
 // Each prints one JSON object on stdout (docs/FORMATS.md#search-results), with the command line
 // as given in its provenance.
 
+#include "rrl/cli/map_program.h"
 #include "rrl/cli/min_gamma_search.h"
 #include "rrl/cli/paper_recipes.h"
 #include "rrl/cli/parameter_search.h"
@@ -28,7 +31,8 @@ int main(int argc, char** argv) {
   using Recipes = rrl::cli::PaperSwingUpRecipes;
   const std::vector<rrl::cli::Search> searches = {
       rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
-      rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app), rrl::programs::add_table1(app)};
+      rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app), rrl::programs::add_table1(app),
+      rrl::cli::add_map<Recipes>(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);

@@ -107,6 +107,7 @@ if(NOT RRL_SANITIZE)
 endif()
 rrl_add_test(search_test)
 rrl_add_test(batch_test)
+rrl_add_test(map_test rrl::cli)
 rrl_add_test(io_test)
 rrl_add_test(output_test)
 
@@ -200,7 +201,7 @@ target_link_libraries(cluster_batch_check PRIVATE rrl::rrl)
 set_target_properties(cluster_batch_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 find_program(RRL_MPIRUN NAMES mpirun mpiexec)
 if(rrl_with_mpi AND RRL_MPIRUN AND RRL_BUILD_EXPERIMENTS)
-  foreach(part batches learning table1 gamma grid max-param resume stop shards)
+  foreach(part batches learning table1 gamma grid max-param map resume stop shards)
     add_test(NAME Cluster.${part}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_test.sh ${CMAKE_BINARY_DIR}
                      ${RRL_MPIRUN} ${part})

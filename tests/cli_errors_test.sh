@@ -410,7 +410,6 @@ test_evaluate_grid() {
   expect_error "--grid: more than 1000000 conditions" $p "${base[@]}" --grid m=1:2:1000 --grid l=1:2:1001
   expect_error "--tests" $p "${base[@]}" --grid m=1 --tests 0
   expect_error "--theta0.*--tests|--tests.*--theta0|excludes" $p "${base[@]}" --grid m=1 --tests 2 --theta0 1
-  expect_error "--stop-at-success.*--tests|requires" $p "${base[@]}" --grid m=1 --stop-at-success
   expect_error "--shard expects K/N" $p "${base[@]}" --grid m=1 --shard 0/0
   expect_error "--resume.*--replace|--replace.*--resume|excludes" $p "${base[@]}" --grid m=1 --resume --replace
   bad_sets m l $p "${base[@]}" --grid mu=0,0.1
@@ -435,7 +434,7 @@ test_robustness_search() {
   local mg=(min-gamma --controllers 1 --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json)
   local t1=(table1 --controllers 1 --trials 1 --threads 1 --quiet --result @OUT@/t1.json "${small[@]}")
   expect_error "--bogus" $p "${mp[@]}" --bogus
-  expect_error "subcommand is required: max-param, min-param, min-gamma or table1" $p --controller "$REAL" --param m
+  expect_error "subcommand is required: max-param, min-param, min-gamma, table1 or map" $p --controller "$REAL" --param m
   expect_error "unknown subcommand 'bogus': expected max-param" $p bogus --controller "$REAL" --param m
   expect_error "--search: bogus not in .max-param,min-param,min-gamma,table1" $p --search bogus --controller "$REAL" --param m
   expect_error "--search" $p --search
@@ -515,6 +514,27 @@ test_robustness_search() {
   expect_error "--shard expects K/N" $p "${t1[@]}" --shard 5/2
   expect_error "min-gamma: .*--shard" $p "${mg[@]}" --shard 0/2
   expect_error "--resume requires --result|--result" $p "${mp[@]}" --resume
+  # map: groups of controllers over two parameters
+  local g1="$F/real" map=(map --out @OUT@ --quiet)
+  expect_error "map: --group is required" $p "${map[@]}" --x m=1:2:3 --y mu=0:1:2
+  expect_error "map: --x is required" $p "${map[@]}" --group a="$g1" --y mu=0:1:2
+  expect_error "--grid: .*unknown parameter 'bogus'" $p "${map[@]}" --group a="$g1" --x bogus=1:2:3 --y mu=0:1:2
+  expect_error "--grid m: the range is reversed" $p "${map[@]}" --group a="$g1" --x m=3:1:3 --y mu=0:1:2
+  expect_error "--grid mu: no values" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=
+  expect_error "--grid m: N must be >= 1" $p "${map[@]}" --group a="$g1" --x m=1:2:0 --y mu=0:1:2
+  expect_error "--grid m is given twice" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y m=0:1:2
+  expect_error "--x: its largest value.* must be > the nominal m = 1" $p "${map[@]}" --group a="$g1" --x m=0.2:0.8:3 --y mu=0:1:2
+  expect_error "--group a is given twice" $p "${map[@]}" --group a="$g1" --group a="$g1" --x m=1:2:3 --y mu=0:1:2
+  expect_error "--group a: no controller-<k>.json" $p "${map[@]}" --group a=@OUT@ --x m=1:2:3 --y mu=0:1:2
+  expect_error "--group.*NAME=VALUE" $p "${map[@]}" --group "$g1" --x m=1:2:3 --y mu=0:1:2
+  if [ -f "$F/cart/controller-0.json" ] ||
+     "$bin/cartpole_swingup" --scheme vg-standard --controllers 1 --trials 1 --threads 1 --quiet \
+       --out "$F/cart" > /dev/null 2>&1; then
+    expect_error "a controller of task cart_pole_swing_up, not pendulum_swing_up" $p "${map[@]}" \
+      --group a="$g1" --group b="$F/cart" --x m=1:2:3 --y mu=0:1:2
+  else
+    fail "cartpole_swingup could not make a controller file to test with"
+  fi
 }
 
 start=$SECONDS

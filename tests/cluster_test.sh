@@ -13,6 +13,7 @@
 #   grid       evaluate_grid of Fig. 8 (cart-pole, 2 + 2 controllers, 6 masses, 10 starts), and a
 #              cell against evaluate --tests
 #   max-param  robustness_search max-param over 3 controllers
+#   map        robustness_search map of two groups over mass × friction, boundaries included
 #   resume     SIGKILL to a learning study and to Table 1 under 2 ranks, then --resume
 #   stop       SIGTERM to mpirun: every rank stops, the finished units are kept, --resume ends it
 #   shards     a job array: --shard K/3 runs (one under 2 ranks), scripts/merge_units.py, --resume;
@@ -118,6 +119,14 @@ PY
     "$bin/pendulum_swingup" "${learn_args[@]}" --controllers 3 --threads 2 --out c > /dev/null
     against_ranks mp --result "$bin/robustness_search" max-param --param m \
       --controller c/controller-0.json c/controller-1.json c/controller-2.json
+    ;;
+  map)
+    "$bin/pendulum_swingup" --scheme vg-robust --trials 150 --controllers 2 --quiet --threads 2 \
+      --out r > /dev/null
+    "$bin/pendulum_swingup" --scheme vg-standard --trials 150 --controllers 2 --quiet --threads 2 \
+      --out s > /dev/null
+    against_ranks map --out "$bin/robustness_search" map --group robust=r --group standard=s \
+      --x m=0.5:4:8 --y mu=0:0.3:4 --max-evaluations 8 --global-evaluations 4 --quiet
     ;;
   resume)
     # The uninterrupted study, then the same killed with SIGKILL (every process) once some

@@ -51,6 +51,7 @@ SCHEMAS = {
     "rrl-table1": "table1.schema.json",
     "rrl-evaluation-grid": "evaluation-grid.schema.json",
     "rrl-unit": "unit.schema.json",
+    "rrl-robustness-map": "robustness-map.schema.json",
 }
 PROVENANCE_KEYS = ["rrl_version", "commit", "compiler", "standard_library", "build_type"]
 # "NAME rrl VERSION (commit C, COMPILER, LIBRARY, BUILD_TYPE)", rrl::version_line.
@@ -189,6 +190,9 @@ class Check:
                                      "pr/controller-1.json", "--grid", "m=1,2", "--grid",
                                      "mu=0:0.1:2", "--duration", "1", "--quiet", "--out",
                                      "grid"))
+        self.folder("map", self.run("robustness_search", "map", "--group", "robust=pr",
+                                    "--group", "adc=pa", "--x", "m=1:3:2", "--y", "mu=0,0.1",
+                                    *budget, "--quiet", "--out", "map"))
 
     def result_file(self, name, stdout, argv):
         """A --result file: the same document as the program's stdout."""

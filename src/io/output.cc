@@ -249,7 +249,8 @@ void RunFolder::keep(const std::string& name, const std::string& content) {
     throw std::logic_error(name + " is not the name of a unit file");
   write(name, content);
   if (std::find(kept_.begin(), kept_.end(), name) == kept_.end()) kept_.push_back(name);
-  record("running");  // the record lists the unit at once: a killed run's units are found again
+  // The record lists the units at the run's end; a resumed run finds a killed run's units by
+  // their names (resume_earlier_run), so the record is not rewritten for each.
 }
 
 void RunFolder::finish(const std::string& state) {

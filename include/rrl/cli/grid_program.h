@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -124,7 +125,9 @@ run::Result grid_cell(const GridController<Task>& c, const std::vector<GridAxis>
     if (g.completed < o.tests) return std::nullopt;
   } else {
     const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
-    const learn::GreedyTrial r = learn::run_greedy_trial(learner, task.start_at(theta0));
+    const learn::GreedyTrial r = learn::run_greedy_trial(
+        learner, task.start_at(theta0), {},
+        o.stop_at_success ? task.success_time : std::numeric_limits<double>::infinity());
     g = {1, r.trial.t_up > task.success_time, r.trial.failed, !r.divergence.empty(), {theta0},
          {r.trial.t_up}};
   }
@@ -155,7 +158,8 @@ json grid_header(const std::vector<GridController<Task>>& controllers,
   const Task& task = controllers.front().learner.task();
   json starts = o.tests > 0 ? json{{"tests", o.tests}, {"seed", o.seed},
                                    {"stop_at_success", o.stop_at_success}}
-                            : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0}};
+                            : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0},
+                                   {"stop_at_success", o.stop_at_success}};
   return {{"format", kGridFormat},  {"version", kGridVersion},
           {"task", Task::kName},    {"controllers", cs},
           {"axes", as},             {"starts", starts},
@@ -261,8 +265,8 @@ void add_grid_options(CLI::App& app, GridOptions& o) {
                     ->check(whole_in(1, 1'000'000));
   app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
   app.add_flag("--stop-at-success", o.stop_at_success,
-               "--tests: end each trial once t_up exceeds the success time")
-      ->needs(tests);
+               "end each trial once t_up exceeds the success time (the same successes, faster; "
+               "t_up then counts up to that point)");
   app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
       ->check(number_in(-100.0, 100.0))
       ->excludes(tests);

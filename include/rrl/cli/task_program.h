@@ -16,6 +16,8 @@
 ///               (evaluate_grid's flags; cli/grid_program.h)
 ///   max-param   the largest plant parameter a controller copes with, from the nominal
 ///   min-param   the smallest (robustness_search's; cli/parameter_search.h)
+///   map         a robustness map of groups of controllers over two plant parameters
+///               (robustness_search's; cli/map_program.h)
 ///   min-gamma   the smallest γ a robust scheme still learns with, for a problem with a γ
 ///               (robustness_search's; cli/min_gamma_search.h)
 /// The recipe is checked (recipes/concept.h): without printed_gamma, a robust scheme needs
@@ -28,6 +30,7 @@
 #include "rrl/cli/evaluate_program.h"
 #include "rrl/cli/grid_program.h"
 #include "rrl/cli/learn_program.h"
+#include "rrl/cli/map_program.h"
 #include "rrl/cli/min_gamma_search.h"
 #include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
@@ -59,7 +62,8 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
   CLI::App* grid_command = app.add_subcommand(
       "grid", "saved controllers over a grid of plant conditions and starts");
   add_grid_options<Recipes>(*grid_command, grid);
-  std::vector<Search> searches = {add_max_param<Recipes>(app), add_min_param<Recipes>(app)};
+  std::vector<Search> searches = {add_max_param<Recipes>(app), add_min_param<Recipes>(app),
+                                  add_map<Recipes>(app)};
   if constexpr (Recipe::Problem::kHasGamma) searches.push_back(add_min_gamma<Recipe>(app));
   const std::vector<std::string> command_line = arguments(argc, argv);
   return run(app, command_line, [&] {
