@@ -248,6 +248,39 @@ int run_grid_of(const GridOptions& o) {
 
 }  // namespace internal
 
+/// The flags of the plant and the starts a grid and a map share: --set, --tests (a `point`'s
+/// trials), --seed, --theta0 (`theta0_help`; excludes --tests, except where the map's boundary
+/// searches also start there) and --duration.
+inline void add_start_flags(CLI::App& app, GridOptions& o, const std::string& point,
+                            const std::string& theta0_help, bool theta0_excludes_tests = true) {
+  add_set_flag(app, o.set, "plant parameter NAME=VALUE held everywhere (repeatable)");
+  auto* tests = app.add_option("--tests", o.tests,
+                               "trials per controller and " + point +
+                                   " from the task's random initial states (default: one from "
+                                   "rest at --theta0)")
+                    ->check(whole_in(1, 1'000'000));
+  app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
+  auto* theta0 = app.add_option("--theta0", o.theta0, theta0_help)->check(number_in(-100.0, 100.0));
+  if (theta0_excludes_tests) theta0->excludes(tests);
+  app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
+      ->check(positive_number());
+}
+
+/// The flags of a run folder of units: --out, --replace, --resume, --shard, --threads, --quiet.
+inline void add_unit_run_flags(CLI::App& app, GridOptions& o) {
+  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
+      ->required()
+      ->check(non_empty());
+  auto* replace = app.add_flag("--replace", o.replace, "replace the earlier run in --out");
+  app.add_flag("--resume", o.resume,
+               "go on from the units an earlier, interrupted run of the same command kept in "
+               "--out (docs/CLUSTER.md#resume)")
+      ->excludes(replace);
+  add_shard_flag(app, o.shard);
+  add_thread_flag(app, o.threads);
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+}
+
 /// The grid's flags, for the controller files of `Recipes` (a RecipeList).
 template <class Recipes>
 void add_grid_options(CLI::App& app, GridOptions& o) {
@@ -258,31 +291,11 @@ void add_grid_options(CLI::App& app, GridOptions& o) {
   app.add_option("--grid", o.grid,
                  "plant parameter NAME=V1,V2,... or NAME=LO:HI:N (repeatable: every "
                  "combination)");
-  add_set_flag(app, o.set, "plant parameter NAME=VALUE held everywhere (repeatable)");
-  auto* tests = app.add_option("--tests", o.tests,
-                               "trials per controller and condition from the task's random "
-                               "initial states (default: one from rest at --theta0)")
-                    ->check(whole_in(1, 1'000'000));
-  app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
+  add_start_flags(app, o, "condition", "initial angle [rad] (default: the task's test angle)");
   app.add_flag("--stop-at-success", o.stop_at_success,
                "end each trial once t_up exceeds the success time (the same successes, faster; "
                "t_up then counts up to that point)");
-  app.add_option("--theta0", o.theta0, "initial angle [rad] (default: the task's test angle)")
-      ->check(number_in(-100.0, 100.0))
-      ->excludes(tests);
-  app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")
-      ->check(positive_number());
-  app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
-      ->required()
-      ->check(non_empty());
-  auto* replace = app.add_flag("--replace", o.replace, "replace the earlier run in --out");
-  app.add_flag("--resume", o.resume,
-               "go on from the cells an earlier, interrupted run of the same command kept in "
-               "--out (docs/CLUSTER.md#resume)")
-      ->excludes(replace);
-  add_shard_flag(app, o.shard);
-  add_thread_flag(app, o.threads);
-  app.add_flag("--quiet", o.quiet, "no progress lines");
+  add_unit_run_flags(app, o);
 }
 
 /// The grid after parsing: the recipe of the first controller file among `Recipes`.

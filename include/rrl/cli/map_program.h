@@ -241,32 +241,13 @@ void add_map_flags(CLI::App& c, MapOptions& o) {
                            "the boundary's")
       ->required();
   c.add_option("--y", o.y, "second parameter NAME=LO:HI:N (or NAME=V1,V2,...)")->required();
-  GridOptions& g = o.cells;
-  add_set_flag(c, g.set, "plant parameter NAME=VALUE held everywhere (repeatable)");
-  auto* tests = c.add_option("--tests", g.tests,
-                             "trials per controller and point from the task's random initial "
-                             "states (default: one from rest at --theta0)")
-                    ->check(whole_in(1, 1'000'000));
-  c.add_option("--seed", g.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
-  c.add_option("--theta0", g.theta0,
-               "initial angle [rad] of the trials without --tests and of the boundary searches "
-               "(default: the task's test angle)")
-      ->check(number_in(-100.0, 100.0));
-  c.add_option("--duration", g.duration, "trial length [s] (default: the task's)")
-      ->check(positive_number());
+  add_start_flags(c, o.cells, "point",
+                  "initial angle [rad] of the trials without --tests and of the boundary "
+                  "searches (default: the task's test angle)",
+                  false);
   c.add_flag("--no-boundary", o.no_boundary, "no boundary searches, the map only");
   add_boundary_flags(c, o.boundary);
-  c.add_option("--out", g.out, "results folder (created; must not hold an earlier run)")
-      ->required()
-      ->check(non_empty());
-  auto* replace = c.add_flag("--replace", g.replace, "replace the earlier run in --out");
-  c.add_flag("--resume", g.resume,
-             "go on from the units an earlier, interrupted run of the same command kept in --out "
-             "(docs/CLUSTER.md#resume)")
-      ->excludes(replace);
-  add_shard_flag(c, g.shard);
-  add_thread_flag(c, g.threads);
-  c.add_flag("--quiet", g.quiet, "no progress lines");
+  add_unit_run_flags(c, o.cells);
 }
 
 }  // namespace internal
