@@ -12,8 +12,10 @@ stops the run with a one-line error naming the command and its exit code (exit s
 Every file is written atomically.
 
 The experiments are the modules of rrl_analysis/ (fig3, pendulum, table1, gamma_search,
-cartpole), each holding its Experiment: adding one is writing such a module and appending its
-EXPERIMENT below (analysis/README.md, "Adding an experiment").
+cartpole, maps), each holding its Experiment: adding one is writing such a module and appending
+its EXPERIMENT below (analysis/README.md, "Adding an experiment"). maps reuses the controllers
+of pendulum and cartpole: run alone (--only maps), it needs them in the same --out folder and
+refuses to start without them.
 """
 
 import argparse
@@ -23,15 +25,26 @@ import shlex
 import sys
 import time
 
-from rrl_analysis import REPO, cartpole, fig3, gamma_search, pendulum, table1
+from rrl_analysis import REPO, cartpole, fig3, gamma_search, maps, pendulum, table1
 from rrl_analysis.files import InputError, write_text
 from rrl_analysis.registry import Context
 from rrl_analysis.report import md_table
 from rrl_analysis.runner import (Failure, Log, command_text, format_seconds, git_revision,
                                  log_names, run_batch, run_command, shown, time_left)
 
+# In this order: an experiment comes after those it `needs` (maps: pendulum and cartpole).
 EXPERIMENTS = [fig3.EXPERIMENT, pendulum.EXPERIMENT, table1.EXPERIMENT, gamma_search.EXPERIMENT,
-               cartpole.EXPERIMENT]
+               cartpole.EXPERIMENT, maps.EXPERIMENT]
+
+
+def check_needs(selected, ctx):
+    """Before anything runs: an experiment that reads the results of experiments not run now
+    (`needs`, e.g. --only maps) checks that they are in the results folder (InputError)."""
+    names = {e.name for e in selected}
+    for exp in selected:
+        absent = [n for n in exp.needs if n not in names]
+        if absent and exp.check:
+            exp.check(ctx, absent)
 
 
 def run_step(step, exp_dir, log):
@@ -150,6 +163,7 @@ def main(argv=None):
         log(f"reproduce.py: {len(selected)} experiment(s), {'quick' if ctx.quick else 'full'} "
             f"mode, results in {shown(ctx.out)}, programs in {shown(ctx.bin)}, commit "
             f"{git_revision()}, started {started.strftime('%Y-%m-%d %H:%M:%S %Z')}")
+        check_needs(selected, ctx)
         durations = run_all(selected, ctx, log)
         write_report(ctx, selected, durations, invocation(args, ctx), started)
         log(f"report: {shown(os.path.join(ctx.out, 'report.md'))}; "

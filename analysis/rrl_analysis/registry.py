@@ -69,6 +69,11 @@ class Experiment:
     columns: List[str]  # header of the paper-vs-ours table
     rows: Callable[[Context, str], List[list]]       # function(ctx, exp_dir) -> table rows
     notes: Optional[Callable[[Context, str], List[str]]] = None  # markdown below the table
+    # The experiments whose results it reads (listed before it in EXPERIMENTS), and
+    # check(ctx, names): called before anything runs with those of them that are not run now;
+    # it raises InputError when their results are not in the results folder.
+    needs: tuple = ()
+    check: Optional[Callable[[Context, List[str]], None]] = None
     # Run time measured on the 2-core development machine, (full, quick) in seconds: the basis
     # of the estimate of the time left that the run prints.
     expected: tuple = (60.0, 10.0)

@@ -18,8 +18,9 @@ from concurrent.futures import ThreadPoolExecutor
 from . import REPO
 from .files import write_text
 
-# A learning program's progress line (experiments/swing_up_main.h, Progress).
-PROGRESS_LINE = re.compile(r"^\S.*: \d+/\d+ trials, \d+ s elapsed, ~\d+ s left$")
+# A progress line of the learning programs (experiments/swing_up_main.h, Progress: trials) and
+# of robustness_search map (include/rrl/cli/map_program.h: units).
+PROGRESS_LINE = re.compile(r"^\S.*: \d+/\d+ (trials|units), \d+ s elapsed, ~\d+ s left$")
 PROGRESS_INTERVAL = 10.0  # s between progress lines shown
 
 

@@ -11,8 +11,8 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from rrl_analysis import (REPO, cartpole_runs, evaluations, files, paper, report,  # noqa: E402
-                          runner, swingup)
+from rrl_analysis import (REPO, cartpole_runs, evaluations, files, maps, paper,  # noqa: E402
+                          registry, report, runner, swingup)
 
 
 class Settings(unittest.TestCase):
@@ -231,6 +231,171 @@ class AngleGridStudy(unittest.TestCase):
         self.assertEqual(rows["c: \\|∇V\\| there, vg-standard"], "0.500 (0.500 to 0.500)")
         u_row = "c: greedy u there [N or N·m], vg-robust (mean \\|u\\|; u's range)"
         self.assertEqual(rows[u_row], "1.00; -1.50 to +0.50")
+
+
+class RobustnessMaps(unittest.TestCase):
+    """plot_maps.py's reading of map.json and its statistics (a small map made here as
+    robustness_search map writes it), and the maps experiment's commands."""
+
+    X, Y = [0.5, 1.0, 2.0], [0.0, 0.25]
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+        self.folder = os.path.join(self.dir.name, "pendulum_m_mu")
+        os.mkdir(self.folder)
+
+    @staticmethod
+    def rate(g, x, y):
+        """Group 0 (2 controllers) swings up to m = 1 everywhere and both at m = 2 without
+        friction; group 1 (1 controller) only m = 0.5."""
+        if g == 0:
+            return 1.0 if x <= 1.0 else (1.0 if y == 0.0 else 0.5)
+        return 1.0 if x <= 0.5 else 0.0
+
+    def map_json(self, boundary=True):
+        sizes = (2, 1)
+        points = [{"group": g, "x": x, "y": y, "successes": int(self.rate(g, x, y) * sizes[g]),
+                   "tests": sizes[g], "success_rate": self.rate(g, x, y), "mean_t_up": 5.0,
+                   "sd_t_up": 0.0}
+                  for g in (0, 1) for x in self.X for y in self.Y]
+        curves = [{"group": 0, "y": 0.0, "mean": 1.9, "min": 1.8, "max": 2.0,
+                   "failing_at_nominal": 0, "values": [2.0, 1.8]},
+                  {"group": 0, "y": 0.25, "mean": 1.5, "min": 1.5, "max": 1.5,
+                   "failing_at_nominal": 1, "values": [1.5, None]},
+                  {"group": 1, "y": 0.0, "mean": 0.8, "min": 0.8, "max": 0.8,
+                   "failing_at_nominal": 0, "values": [0.8]},
+                  {"group": 1, "y": 0.25, "mean": None, "min": None, "max": None,
+                   "failing_at_nominal": 1, "values": [None]}]
+        params = {"g": 9.8, "l": 1.0, "m": 1.0, "mu": 0.01}
+        return {"format": "rrl-robustness-map", "version": 1, "task": "pendulum_swing_up",
+                "provenance": {"command_line": ["robustness_search", "map"]},
+                "groups": [{"name": "robust", "folder": "r", "controllers": [0, 1]},
+                           {"name": "standard", "folder": "s", "controllers": [2]}],
+                "controllers": [{"index": k, "file": f"c{k}.json", "seed": k + 1,
+                                 "scheme": "vg-robust" if k < 2 else "vg-standard",
+                                 "parameters": params} for k in range(3)],
+                "x": {"name": "m", "values": self.X, "nominal": 1.0},
+                "y": {"name": "mu", "values": self.Y, "nominal": 0.01},
+                "starts": {"theta0": 2.6179938779914944, "stop_at_success": True},
+                "duration": 20.0, "success_time": 5.0,
+                "boundary": ({"theta0": 2.6179938779914944, "method": "nlopt-direct-l",
+                              "xtol": 0.01, "max_evaluations": 60, "global_evaluations": 20}
+                             if boundary else None),
+                "points": points, "curves": curves if boundary else [], "cells": []}
+
+    def write(self, data):
+        files.write_json(os.path.join(self.folder, "map.json"), data)
+
+    def test_stats_of_a_map(self):
+        self.write(self.map_json())
+        data = maps.read(self.folder)
+        self.assertEqual(data["rate"].shape, (2, 3, 2))
+        self.assertEqual(data["rate"][0, 2, 1], 0.5)
+        st = maps.stats(data)
+        r, s = st["groups"]
+        self.assertAlmostEqual(r["fraction_points_at_least_50"], 1.0)   # 0.5 counts
+        self.assertAlmostEqual(r["fraction_points_all"], 5 / 6)
+        self.assertAlmostEqual(r["mean_success_rate"], 5.5 / 6)
+        self.assertAlmostEqual(s["fraction_points_at_least_50"], 2 / 6)
+        self.assertEqual(r["success_rate_at_nominal"], 1.0)
+        self.assertEqual(st["nominal_point"], {"x": 1.0, "y": 0.0})  # μ 0.01: closest 0
+        b = r["boundary_at_nominal_y"]
+        self.assertEqual((b["y"], b["mean"], b["min"], b["max"], b["passing"]),
+                         (0.0, 1.9, 1.8, 2.0, 2))
+        self.assertEqual(b["at_upper_end"], 1)  # 2.0, the grid's top: a lower bound
+        self.assertAlmostEqual(r["boundary_mean_over_y"], 1.7)
+        self.assertEqual(s["boundary_y_without_passing"], 1)
+        self.assertEqual(s["boundary_at_nominal_y"]["mean"], 0.8)
+        d = st["difference"]
+        self.assertAlmostEqual(d["fraction_points_first_ahead"], 4 / 6)
+        self.assertAlmostEqual(d["fraction_points_second_ahead"], 0.0)
+        self.assertAlmostEqual(d["mean"], 3.5 / 6)
+        self.assertEqual(st["starts_text"], "from rest at θ(0) = 5π/6, one trial per controller "
+                                            "and point")
+        text = maps.sentence(st, "x")
+        self.assertIn("robust succeeds (rate ≥ 50 %) on 100 % of the map's 6 points, standard "
+                      "on 33 %;", text)
+        self.assertIn("boundary m at μ = 0 (the grid's closest to the training 0.01)", text)
+        self.assertIn("robust 1.90 kg (1.80-2.00; 1 at the top 2, a lower bound)", text)
+
+    def test_points_in_any_order_and_no_boundary(self):
+        data = self.map_json(boundary=False)
+        data["points"].reverse()
+        data["x"]["values"] = list(reversed(self.X))
+        self.write(data)
+        read = maps.read(self.folder)
+        self.assertIsNone(read["curves"])
+        self.assertEqual(read["x"]["values"], self.X)
+        self.assertEqual(read["rate"][1].tolist(), [[1.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
+        st = maps.stats(read)
+        self.assertIsNone(st["groups"][0]["boundary_at_nominal_y"])
+        self.assertIn("no boundary searched", maps.sentence(st, "x"))
+
+    def test_plot_maps_writes_the_png_and_the_stats(self):
+        import plot_maps
+        self.write(self.map_json())
+        self.assertEqual(plot_maps.main([self.folder]), 0)
+        png = os.path.join(self.dir.name, "pendulum_m_mu.png")  # next to the map's folder
+        self.assertTrue(os.path.getsize(png) > 0)
+        st = files.load_object(os.path.join(self.dir.name, "pendulum_m_mu_stats.json"))
+        self.assertEqual(st["groups"][1]["name"], "standard")
+        self.assertEqual(st["x"]["label"], "pendulum mass m [kg]")
+
+    def test_a_broken_map_is_refused(self):
+        import plot_maps
+        cases = [(lambda d: d.update(format="rrl-evaluation-grid"), "not a robustness map"),
+                 (lambda d: d.update(version=2), "version 2"),
+                 (lambda d: d["points"].pop(), "points has 11 entries, .* make 12"),
+                 (lambda d: d["points"][3].update(success_rate=1.5), r"not in \[0, 1\]"),
+                 (lambda d: d["points"][3].update(x=0.7), "not on the grid"),
+                 (lambda d: d["points"][1].update(y=0.0), "repeats the point"),
+                 (lambda d: d["points"][0].update(group=5), "not a group's index"),
+                 (lambda d: d["groups"][1].update(controllers=[7]), "names controller 7"),
+                 (lambda d: d["curves"][0].update(values=[1.0]), "one value per controller"),
+                 (lambda d: d["curves"][1].update(mean="x"), "curves.1.*mean|mean is not"),
+                 (lambda d: d.pop("x"), "missing x"),
+                 (lambda d: d["y"].update(values=[0.0, 0.0]), "repeats a value")]
+        for change, why in cases:
+            with self.subTest(why=why):
+                data = self.map_json()
+                change(data)
+                self.write(data)
+                with self.assertRaisesRegex(files.InputError, why):
+                    maps.read(self.folder)
+        with open(os.path.join(self.folder, "map.json"), "w") as f:
+            f.write("{not json")
+        with self.assertRaisesRegex(files.InputError, "cannot parse"):
+            maps.read(self.folder)
+        os.remove(os.path.join(self.folder, "map.json"))
+        with self.assertRaisesRegex(files.InputError, "map.json not found"):
+            maps.read(self.folder)
+        self.assertEqual(plot_maps.main([self.folder]), 2)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "pendulum_m_mu.png")))
+
+    def test_the_experiment_maps_the_pendulum_and_cartpole_controllers(self):
+        import reproduce
+        names = [e.name for e in reproduce.EXPERIMENTS]
+        for exp in reproduce.EXPERIMENTS:
+            for need in exp.needs:
+                self.assertLess(names.index(need), names.index(exp.name))
+        ctx = registry.Context(out=self.dir.name, quick=True, bin="/bin")
+        quick = maps.map_command(ctx, os.path.join(self.dir.name, "maps"), maps.MAPS[2])
+        d = os.path.join(self.dir.name, "cartpole")
+        self.assertEqual(quick, ["/bin/robustness_search", "map",
+                                 "--group", f"robust={d}/vg-robust",
+                                 "--group", f"standard={d}/vg-standard",
+                                 "--x", "mp=0.1:0.3:3", "--y", "mc=0.5:1.5:3", "--tests", "2",
+                                 "--seed", "1", "--max-evaluations", "4",
+                                 "--global-evaluations", "2",
+                                 "--out", f"{self.dir.name}/maps/cartpole_mp_mc", "--replace"])
+        full = registry.Context(out=self.dir.name, quick=False, bin="/bin")
+        self.assertEqual(maps.map_command(full, "m", maps.MAPS[0])[6:10],
+                         ["--x", "m=0.5:8:25", "--y", "mu=0:0.5:21"])
+        with self.assertRaisesRegex(files.InputError, "controllers of the cartpole experiment"
+                                                      ".*--only pendulum,cartpole,maps"):
+            maps.check_sources(ctx, ["cartpole"])
+        maps.check_sources(ctx, [])  # nothing asked for, nothing checked
 
 
 if __name__ == "__main__":
