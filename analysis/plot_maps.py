@@ -33,8 +33,8 @@ import numpy as np
 
 from rrl_analysis import cli
 from rrl_analysis.files import save_figure, write_json
-from rrl_analysis.maps import (angle_text, parameter_label, parameter_symbol, parameter_value,
-                               read, stats)
+from rrl_analysis.map_files import (angle_text, parameter_label, parameter_symbol,
+                                    parameter_value, read, stats)
 
 import matplotlib  # noqa: E402
 
