@@ -2,8 +2,8 @@
 /// \file
 /// The journal of a program's work units (run/batch.h) in its run folder: each finished unit as
 /// `unit-<id>.json` (docs/FORMATS.md#unit-files: {"format": "rrl-unit", "version": 1, "unit":
-/// id, "result": the unit's result}), written atomically as it finishes and listed in the
-/// folder's record, so that the same command with --resume goes on from them
+/// id, "result": the unit's result}), written atomically as it finishes (the folder's record
+/// lists the units at the run's end), so that the same command with --resume goes on from them
 /// (docs/CLUSTER.md#resume). A unit file holds no provenance: it is the same bytes whichever
 /// run, shard or process made it, so that shards merge (scripts/merge_units.py).
 
