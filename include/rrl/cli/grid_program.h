@@ -36,6 +36,7 @@
 #include "rrl/cli/validators.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
+#include "rrl/io/settings.h"
 #include "rrl/learn/greedy_tests.h"
 #include "rrl/run/batch.h"
 #include "rrl/run/cluster.h"
@@ -152,6 +153,7 @@ json grid_header(const std::vector<GridController<Task>>& controllers,
                   {"file", c.file},
                   {"seed", c.seed},
                   {"scheme", learn::scheme_name(c.learner.settings().scheme)},
+                  {"settings", io::to_json(c.learner.settings())},
                   {"parameters", io::parameters_to_json(c.learner.environment())}});
   }
   for (const GridAxis& a : axes) as.push_back({{"name", a.name}, {"values", a.values}});
