@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -145,7 +146,7 @@ TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
   o.resume = true;
   {
     RunFolder resumed(at("run"), o);
-    EXPECT_EQ(resumed.kept_units(), (std::vector<std::string>{"unit-a.json", "unit-b.json"}));
+    EXPECT_EQ(resumed.kept_units(), (std::set<std::string>{"unit-a.json", "unit-b.json"}));
     resumed.finish("complete");
   }
   const json record = json::parse(read_file(at("run/.rrl-run.json")));

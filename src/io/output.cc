@@ -171,7 +171,7 @@ void RunFolder::replace_earlier_run() {
   if (options_.resume && has_record && resume_earlier_run(earlier))
     old.erase(std::remove_if(old.begin(), old.end(),
                              [&](const std::string& n) {
-                               return std::find(kept_.begin(), kept_.end(), n) != kept_.end();
+                               return kept_.count(n) > 0;
                              }),
               old.end());
   else if (!options_.replace) {
@@ -205,8 +205,8 @@ bool RunFolder::resume_earlier_run(const nlohmann::json& earlier) {
   // the record leaves one unlisted, complete (written atomically) and of this study.
   for (const std::string& name : entries_of(path_))
     if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) == 0) {
-      kept_.push_back(name);
-      written_.push_back(name);  // this run's file now: listed in its record
+      kept_.insert(name);
+      written_.insert(name);  // this run's file now: listed in its record
     }
   return true;
 }
@@ -214,8 +214,7 @@ bool RunFolder::resume_earlier_run(const nlohmann::json& earlier) {
 RunFolder::~RunFolder() {
   if (!finished_) {
     for (const std::string& name : written_)
-      if (std::find(kept_.begin(), kept_.end(), name) == kept_.end())
-        ::unlink((path_ + "/" + name).c_str());
+      if (kept_.count(name) == 0) ::unlink((path_ + "/" + name).c_str());
     const std::string record_path = path_ + "/" + kRecordName;
     if (!written_.empty()) {
       written_ = kept_;  // what stays
@@ -240,7 +239,7 @@ void RunFolder::remove_created_folders() {
 void RunFolder::write(const std::string& name, const std::string& content) {
   if (!matches_any(name, options_.outputs))
     throw std::logic_error(name + " is not among the run's declared outputs");
-  if (std::find(written_.begin(), written_.end(), name) == written_.end()) written_.push_back(name);
+  written_.insert(name);
   write_file_atomically(path_ + "/" + name, content);
 }
 
@@ -248,7 +247,7 @@ void RunFolder::keep(const std::string& name, const std::string& content) {
   if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) != 0)
     throw std::logic_error(name + " is not the name of a unit file");
   write(name, content);
-  if (std::find(kept_.begin(), kept_.end(), name) == kept_.end()) kept_.push_back(name);
+  kept_.insert(name);
   // The record lists the units at the run's end; a resumed run finds a killed run's units by
   // their names (resume_earlier_run), so the record is not rewritten for each.
 }
@@ -259,10 +258,9 @@ void RunFolder::finish(const std::string& state) {
 }
 
 void RunFolder::record(const std::string& state) const {
-  // Sorted: units finish in any order over threads and processes, the record does not.
-  std::vector<std::string> files = written_, units = kept_;
-  std::sort(files.begin(), files.end());
-  std::sort(units.begin(), units.end());
+  // Sets, so sorted: units finish in any order over threads and processes, the record does not.
+  const std::vector<std::string> files(written_.begin(), written_.end()),
+      units(kept_.begin(), kept_.end());
   nlohmann::json j = {
       {"format", "rrl-run"},         {"version", 1},
       {"program", options_.program}, {"arguments", options_.arguments},

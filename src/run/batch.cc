@@ -11,11 +11,10 @@
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 
 #include "batch_state.h"
 #include "rrl/io/text.h"
+#include "rrl/learn/parallel.h"
 #include "rrl/learn/trial.h"
 #include "rrl/run/cluster.h"
 
@@ -75,19 +74,10 @@ void rethrow(const std::string& id, const Outcome& failure) {
 void compute_threads(const Batch& batch, int threads, const std::atomic<bool>& cancel,
                      const std::function<int()>& take,
                      const std::function<void(int, Outcome)>& deliver) {
-  auto worker = [&] {
+  // One worker per thread, each taking units until none is left (compute_unit throws nothing).
+  learn::parallel_for(threads, threads, [&](int) {
     for (int i = take(); i >= 0; i = take()) deliver(i, compute_unit(batch, i, cancel));
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // the system has no more threads to give: the units run on those there are
-    }
-  }
-  worker();
-  for (auto& t : pool) t.join();
+  });
 }
 
 RootState::RootState(const Batch& batch, const BatchOptions& options)
@@ -190,10 +180,12 @@ std::string unit_id(const std::vector<std::string>& parts) {
 BatchResult run_batch(const Batch& batch, const BatchOptions& options) {
   if (cluster().size > 1) return internal::run_batch_over_ranks(batch, options);
   internal::RootState state(batch, options);
+  const int threads = std::clamp(options.threads, 1, std::max<int>(1, batch.ids.size()));
   internal::compute_threads(
-      batch, std::clamp(options.threads, 1, std::max<int>(1, batch.ids.size())), state.cancel(), [&] { return state.take(); },
+      batch, threads, state.cancel(), [&] { return state.take(); },
       [&](int i, internal::Outcome o) { state.deliver(i, std::move(o), 0); });
-  if (const int f = state.first_failure(); f >= 0) internal::rethrow(batch.ids[f], state.failure(f));
+  if (const int f = state.first_failure(); f >= 0)
+    internal::rethrow(batch.ids[f], state.failure(f));
   BatchResult r = state.result();
   if (options.stop) options.stop->store(r.stopped || options.stop->load());
   internal::print_stats(r, 1, std::max(1, options.threads));

@@ -51,7 +51,6 @@ Cluster start() {
         "MPI gives no MPI_THREAD_SERIALIZED support: batches need it to compute on threads");
   MPI_Comm_rank(MPI_COMM_WORLD, &c.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &c.size);
-  c.mpi = true;
   silence_other_ranks(c.rank);
 #else
   if (size > 1)
@@ -63,14 +62,6 @@ Cluster start() {
 }
 
 }  // namespace
-
-bool built_with_mpi() {
-#ifdef RRL_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
 
 const Cluster& cluster() {
   static const Cluster c = start();

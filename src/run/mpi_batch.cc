@@ -190,11 +190,9 @@ End coordinate(const Batch& batch, const BatchOptions& options, int size) {
     e.failed_id = batch.ids[f];
     e.failure = state.failure(f);
   }
-  e.result = state.result();
-  if (options.stop && options.stop->load()) e.result.stopped = !e.result.decided;
-  const std::string everywhere = encode_end(e, options.everywhere),
-                    status_only = options.everywhere ? everywhere : encode_end(e, false);
-  for (int rank = 1; rank < size; ++rank) send(status_only, rank, kEnd);
+  e.result = state.result();  // its stop: a unit missing, or the root's flag
+  const std::string end = encode_end(e, options.everywhere);
+  for (int rank = 1; rank < size; ++rank) send(end, rank, kEnd);
   return e;
 }
 

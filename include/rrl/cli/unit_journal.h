@@ -32,9 +32,7 @@ inline run::Journal folder_journal(io::RunFolder& folder) {
   run::Journal j;
   j.read = [&folder](const std::string& id) -> run::Result {
     const std::string name = "unit-" + id + ".json", path = folder.path() + "/" + name;
-    bool kept = false;
-    for (const std::string& k : folder.kept_units()) kept = kept || k == name;
-    if (!kept) return std::nullopt;
+    if (folder.kept_units().count(name) == 0) return std::nullopt;
     nlohmann::json unit;
     try {
       unit = nlohmann::json::parse(io::read_file(path));

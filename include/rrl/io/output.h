@@ -11,6 +11,7 @@
 /// Every refusal is std::invalid_argument with one line naming the path (bad input, exit 2).
 
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -68,7 +69,7 @@ class RunFolder {
   /// and records it; unlike write(), it stays when the run fails.
   void keep(const std::string& name, const std::string& content);
   /// The names of the units an earlier run of the same study kept (with resume).
-  const std::vector<std::string>& kept_units() const { return kept_; }
+  const std::set<std::string>& kept_units() const { return kept_; }
   /// Records the run's end ("complete" or "interrupted"); the files written are kept.
   void finish(const std::string& state);
 
@@ -81,8 +82,8 @@ class RunFolder {
   void remove_created_folders();
   std::string path_;
   Options options_;
-  std::vector<std::string> written_;
-  std::vector<std::string> kept_;  ///< units kept (by this run or the earlier one it resumes)
+  std::set<std::string> written_;
+  std::set<std::string> kept_;  ///< units kept (by this run or the earlier one it resumes)
   int lock_fd_ = -1;
   std::vector<std::string> created_;  ///< folders this run created, leaf first
   bool finished_ = false;

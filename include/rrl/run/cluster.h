@@ -9,9 +9,8 @@
 namespace rrl::run {
 
 struct Cluster {
-  int rank = 0;      ///< this process's rank (0 without MPI)
-  int size = 1;      ///< the number of processes of the study
-  bool mpi = false;  ///< MPI was initialised (size may still be 1)
+  int rank = 0;  ///< this process's rank (0 without MPI)
+  int size = 1;  ///< the number of processes of the study
 };
 
 /// The study's processes. The first call initialises MPI when the environment says an MPI
@@ -22,9 +21,6 @@ const Cluster& cluster();
 
 /// Whether this process writes the outputs (rank 0, or the only process).
 inline bool is_root() { return cluster().rank == 0; }
-
-/// Whether rrl was built with MPI.
-bool built_with_mpi();
 
 /// Ends this process's part of the study with exit code `code`, returned: with MPI, finalises
 /// it when every rank ends alike (code 0 or the agreed 130 of a stopped study); after an error
