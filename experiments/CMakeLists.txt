@@ -3,7 +3,7 @@ add_custom_target(experiments)
 
 # rrl_add_experiment(NAME [SOURCE...]): the program NAME from NAME.cc and the other sources.
 function(rrl_add_experiment name)
-  add_executable(${name} ${name}.cc ${ARGN})
+  add_executable(${name} ${name}.cc memory_guard.cc ${ARGN})
   add_dependencies(experiments ${name})
   target_link_libraries(${name} PRIVATE rrl::cli)
   target_compile_options(${name} PRIVATE -Wall -Wextra)

@@ -23,6 +23,7 @@
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/recipes/linear_case.h"
+#include "rrl/run/cluster.h"
 
 namespace {
 
@@ -220,6 +221,7 @@ int interrupted(rrl::io::RunFolder& folder, const std::string& adc_csv, const st
 }
 
 int run(const Options& o, const std::vector<std::string>& arguments) {
+  rrl::run::refuse_several_processes("linear_hinf");  // two learners in one process, one folder
   rrl::recipes::LinearCaseOptions options = o.learner;
   options.critic_offset = !o.no_offset;
   const rrl::problem::LinearBalance task;

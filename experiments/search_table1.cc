@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ std::vector<learn::LearnerSettings> row_settings(const Table1Options& o) {
         learn::make_ngnet_learner(task, Recipe::architecture(), settings, o.learn.seed);
     io::check_memory(
         o.learn.controllers * (learn::learner_memory_bytes(one) + 16.0 * o.learn.trials),
-        "--controllers " + std::to_string(o.learn.controllers));
+        "--controllers " + std::to_string(o.learn.controllers),
+        io::thread_reserve_bytes(cli::thread_count(o.learn.threads)));
     all.push_back(settings);
   }
   return all;
@@ -88,6 +90,20 @@ run::Result table1_unit(const Table1Options& o, double gamma,
   found.erase("value");  // max_m says it
   c.update(found);
   return c.dump();
+}
+
+// Checks a unit before a resumed Table 1 adopts it: one of the table's (γ, seed) units holding
+// that seed's controller, its heaviest mass in [0, 10 m] and the search's status.
+void check_table1_unit(const std::string& id, const std::string& text,
+                       const std::vector<std::string>& ids) {
+  cli::unit_check::known(id, std::set<std::string>(ids.begin(), ids.end()));
+  const json unit = cli::unit_check::object(text);
+  const std::string seed = id.substr(id.rfind('-') + 1);
+  if (cli::unit_check::member(unit, "seed", "number").dump() != seed)
+    throw std::invalid_argument("its result is the controller of seed " + unit["seed"].dump() +
+                                ", not " + seed);
+  cli::unit_check::number(unit, "max_m", 0, 10 * problem::PendulumSwingUp().plant.m);
+  cli::unit_check::member(unit, "status", "string");
 }
 
 // Row `row` from its units' results (all there): the masses' mean and standard deviation.
@@ -147,7 +163,11 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
   json study = out;
   study["settings"] = json::array();
   for (const auto& s : settings) study["settings"].push_back(io::to_json(s));
-  SearchJournal journal(o, "robustness_search table1", command_line, study);
+  const run::Batch batch = table1_batch(o, settings, progress);
+  SearchJournal journal(o, "robustness_search table1", command_line, study,
+                        [&](const std::string& id, const std::string& text) {
+                          check_table1_unit(id, text, batch.ids);
+                        });
   cli::install_stop_handlers();
   run::BatchOptions options;
   options.threads = cli::thread_count(o.learn.threads);
@@ -157,7 +177,7 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
   options.on_remote_result = [&](int) {
     for (int t = 0; t < o.learn.trials; ++t) progress.tick();
   };
-  const run::BatchResult r = run::run_batch(table1_batch(o, settings, progress), options);
+  const run::BatchResult r = run::run_batch(batch, options);
   if (r.partial && !r.stopped) return journal.finish_shard("table1", options.shard, r);
   // The rows in γ order up to the first one a stop left incomplete (a row is kept only whole).
   for (size_t row = 0; row < kGammas.size() && !r.results.empty(); ++row) {
@@ -181,7 +201,11 @@ Search add_table1(CLI::App& app) {
         add_learning_search_flags(c, o, "controller");
         add_search_shard_flag(c, o);
       },
-      [](const CLI::App&, const Table1Options& o, const std::vector<std::string>& command_line) {
+      [](const CLI::App& command, const Table1Options& o,
+         const std::vector<std::string>& command_line) {
+        check_budget(command, o.boundary);
+        const double m = problem::PendulumSwingUp().plant.m;  // searched from m to 10 m
+        check_resolution(m, 10 * m, o.boundary, "m", "from the nominal to 10 times it");
         check_result(o.result);
         return table1(o, command_line);
       });

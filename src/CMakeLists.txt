@@ -4,6 +4,8 @@ add_library(rrl STATIC
   io/memory.cc
   io/output.cc
   io/provenance.cc
+  io/sha256.cc
+  io/unit_file.cc
   run/batch.cc
   run/cluster.cc
   search/boundary.cc

@@ -115,10 +115,19 @@ rrl_add_test(output_test)
 # scratch folder, used run folders, runs at once, failed writes, memory bounds, stop handling,
 # refused flags and unclear messages, one ctest per class of tests/hostile_test.sh.
 if(RRL_BUILD_EXPERIMENTS)
-  foreach(class paths folders memory early silent signals errors)
+  file(GLOB hostile_classes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/*.sh)
+  set(classes paths folders memory early silent signals errors)
+  foreach(file ${hostile_classes})
+    get_filename_component(class ${file} NAME_WE)
+    list(APPEND classes ${class})
+  endforeach()
+  foreach(class ${classes})
     add_test(NAME Hostile.${class}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh ${CMAKE_BINARY_DIR}/bin ${class})
     set_tests_properties(Hostile.${class} PROPERTIES TIMEOUT 900)
+    if(class STREQUAL "mpi")  # mpirun at 2 ranks: not beside the Cluster.* tests
+      set_tests_properties(Hostile.${class} PROPERTIES RESOURCE_LOCK cores)
+    endif()
     if(RRL_SANITIZE)  # ~20x slower programs: longer bounds for a run and for "up front"
       set_tests_properties(Hostile.${class} PROPERTIES ENVIRONMENT
                            "HOSTILE_TIMEOUT=600;HOSTILE_FAST=30")

@@ -140,9 +140,10 @@ bad_sets() {
   expect_error "NAME=VALUE" "$prog" "$@" --set $mass
   expect_error "NAME=VALUE" "$prog" "$@" --set =1
   expect_error "--set $mass" "$prog" "$@" --set $mass=
-  expect_error "parameter $mass = 0" "$prog" "$@" --set $mass=0
-  expect_error "parameter $mass = -1" "$prog" "$@" --set $mass=-1
-  expect_error "parameter $length = 0" "$prog" "$@" --set $length=0
+  expect_error "--set $mass=0: .*parameter $mass = 0" "$prog" "$@" --set $mass=0
+  expect_error "--set $mass=-1: .*parameter $mass = -1" "$prog" "$@" --set $mass=-1
+  expect_error "--set $length=0: .*parameter $length = 0" "$prog" "$@" --set $length=0
+  expect_error "--set $mass is given twice" "$prog" "$@" --set $mass=2 --set $mass=3
 }
 
 # A real controller file (made once, when first needed) and corrupt versions of it.
@@ -322,6 +323,7 @@ swing_up_common() {
   expect_error "--setting modulate_noise.*true or false" $p "${base[@]}" --setting modulate_noise=yes
   expect_error "--setting.*noise.*on_action.*inside_output" $p "${base[@]}" --setting noise=sideways
   expect_error "--setting.*input_gain.*exact.*model" $p "${base[@]}" --setting input_gain=
+  expect_error "--setting eta is given twice" $p "${base[@]}" --setting eta=1 --setting eta=2
   expect_error "--shard expects K/N" $p "${base[@]}" --shard 2/2
   expect_error "--shard expects K/N" $p "${base[@]}" --shard 1
   expect_error "--shard expects K/N" $p "${base[@]}" --shard a/b
@@ -334,6 +336,8 @@ swing_up_common() {
     expect_error "--w-max" $p "${base[@]}" --w-max 1,nan
     expect_error "--w-max" $p "${base[@]}" --w-max 1,1e9
     expect_error "--w-max" $p "${base[@]}" --w-max 1,abc
+    expect_error "--w-max: '1,,10' has an empty value" $p "${base[@]}" --w-max 1,,10
+    expect_error "--w-max: '1,10,' has an empty value" $p "${base[@]}" --w-max 1,10,
   else
     expect_error "--w-max.*--gamma" $p "${base[@]}" --w-max 1
   fi
@@ -343,6 +347,7 @@ test_pendulum_swingup() {
   local p=pendulum_swingup
   swing_up_common $p m
   bad_numbers number --gamma $p --out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet
+  expect_error "--gamma .* is too small" $p --out @OUT@ --controllers 1 --trials 1 --threads 1 --quiet --gamma 1e-320
 }
 
 test_cartpole_swingup() {
@@ -374,6 +379,7 @@ test_evaluate() {
   expect_error "--theta0" $p "${base[@]}" --theta0 inf
   expect_error "--theta0" $p "${base[@]}" --theta0 1e9
   bad_sets m l $p "${base[@]}"
+  expect_error "--set m is given twice" $p "${base[@]}" --set m=2 --set m=3
   bad_controller_files $p --controller @FILE@ --trace @OUT@/trace.csv
   # --tests: success rate over random starts
   bad_numbers integer+ --tests $p --controller "$REAL"
@@ -395,7 +401,7 @@ test_evaluate_grid() {
   expect_error "--bogus" $p "${base[@]}" --bogus
   expect_error "--controller is required" $p --out @OUT@ --grid m=1,2
   expect_error "--out is required" $p --controller "$REAL" --grid m=1,2
-  expect_error "--grid: .*unknown parameter 'bogus'" $p "${base[@]}" --grid bogus=1,2
+  expect_error "--grid bogus=1: .*unknown parameter 'bogus'" $p "${base[@]}" --grid bogus=1,2
   expect_error "--grid m: no values" $p "${base[@]}" --grid m=
   expect_error "--grid.*NAME=VALUE" $p "${base[@]}" --grid m
   expect_error "--grid m: the range is reversed" $p "${base[@]}" --grid m=3:1:5
@@ -405,7 +411,11 @@ test_evaluate_grid() {
   expect_error "--grid m: a range is LO:HI:N" $p "${base[@]}" --grid m=1:2
   expect_error "--grid m: .*not a number" $p "${base[@]}" --grid m=1,abc
   expect_error "--grid m.*nan|--grid m: .*not a number" $p "${base[@]}" --grid m=nan
-  expect_error "--grid: .*parameter m = -1" $p "${base[@]}" --grid m=1,-1
+  expect_error "--grid m=-1: .*parameter m = -1" $p "${base[@]}" --grid m=1,-1
+  expect_error "--grid m: '1,,2' has an empty value" $p "${base[@]}" --grid m=1,,2
+  expect_error "--grid m: '1,2,' has an empty value" $p "${base[@]}" --grid m=1,2,
+  expect_error "--set m=3 conflicts with --grid m" $p "${base[@]}" --grid m=1,2 --set m=3
+  expect_error "--set mu is given twice" $p "${base[@]}" --grid m=1 --set mu=0.1 --set mu=0.2
   expect_error "--grid m is given twice" $p "${base[@]}" --grid m=1 --grid m=2
   expect_error "--grid: more than 1000000 conditions" $p "${base[@]}" --grid m=1:2:1000 --grid l=1:2:1001
   expect_error "--tests" $p "${base[@]}" --grid m=1 --tests 0
@@ -454,6 +464,10 @@ test_robustness_search() {
   expect_error "--upper|inf" $p "${mp[@]}" --upper inf
   expect_error "--upper must be > the nominal m = 1" $p "${mp[@]}" --upper 1
   expect_error "--upper must be > the nominal m = 2" $p "${mp[@]}" --upper 1.5 --set m=2
+  expect_error "--xtol 0.01 is too fine .*--upper 1e\\+308" $p max-param --controller "$REAL" --param m --upper 1e308
+  expect_error "--xtol .* is too fine" $p "${mp[@]}" --xtol 1e-320
+  expect_error "the default --upper .*--set m=1e308" $p "${mp[@]}" --set m=1e308
+  expect_error "--global-evaluations 100 is more than --max-evaluations 60 \\(the default\\)" $p max-param --controller "$REAL" --param m --global-evaluations 100
   expect_error "max-param: .*not expected: 0.5 --lower" $p "${mp[@]}" --lower 0.5
   # min-param: the same flags with --lower instead of --upper
   expect_error "min-param: --param is required" $p min-param --controller "$REAL" "${small[@]}"
@@ -464,8 +478,8 @@ test_robustness_search() {
   expect_error "--lower" $p "${np[@]}" --lower abc
   expect_error "--lower" $p "${np[@]}" --lower nan
   expect_error "--lower must be < the nominal m = 1" $p "${np[@]}" --lower 2
-  expect_error "--lower|m = 0|parameter m" $p "${np[@]}" --lower 0
-  expect_error "--lower|m = -1|parameter m" $p "${np[@]}" --lower -1
+  expect_error "--lower 0: .*parameter m = 0" $p "${np[@]}" --lower 0
+  expect_error "--lower -1: .*parameter m = -1" $p "${np[@]}" --lower -1
   expect_error "min-param: .*not expected: 5 --upper" $p "${np[@]}" --upper 5
   bad_sets m l $p "${np[@]}"
   bad_controller_files $p min-param --controller @FILE@ --param m "${small[@]}"
@@ -485,7 +499,10 @@ test_robustness_search() {
   expect_error "--controllers" $p min-gamma --trials 1 --required 1 --threads 1 --quiet --result @OUT@/mg.json --controllers 99999999
   bad_numbers number --gamma-lo $p "${mg[@]}"
   bad_numbers number --gamma-hi $p "${mg[@]}"
-  expect_error "--gamma-lo|--gamma-hi|lower < upper" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
+  expect_error "--gamma-lo 2 must be < --gamma-hi 1" $p "${mg[@]}" --gamma-lo 2 --gamma-hi 1
+  expect_error "--gamma-lo 1e-320|--gamma-lo 9.99989e-321" $p "${mg[@]}" --gamma-lo 1e-320
+  expect_error "--global-evaluations 5 is more than --max-evaluations 3" $p "${mg[@]}" --max-evaluations 3 --global-evaluations 5
+  expect_error "--setting eta is given twice" $p "${mg[@]}" --setting eta=1 --setting eta=2
   bad_sets m l $p "${mg[@]}"
   expect_error "--setting.*unknown.*bogus" $p "${mg[@]}" --setting bogus=1
   expect_error "--setting sigma_w.*not a number" $p "${mg[@]}" --setting sigma_w=abc
@@ -518,11 +535,15 @@ test_robustness_search() {
   local g1="$F/real" map=(map --out @OUT@ --quiet)
   expect_error "map: --group is required" $p "${map[@]}" --x m=1:2:3 --y mu=0:1:2
   expect_error "map: --x is required" $p "${map[@]}" --group a="$g1" --y mu=0:1:2
-  expect_error "--grid: .*unknown parameter 'bogus'" $p "${map[@]}" --group a="$g1" --x bogus=1:2:3 --y mu=0:1:2
-  expect_error "--grid m: the range is reversed" $p "${map[@]}" --group a="$g1" --x m=3:1:3 --y mu=0:1:2
-  expect_error "--grid mu: no values" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=
-  expect_error "--grid m: N must be >= 1" $p "${map[@]}" --group a="$g1" --x m=1:2:0 --y mu=0:1:2
-  expect_error "--grid m is given twice" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y m=0:1:2
+  expect_error "--x bogus=1: .*unknown parameter 'bogus'" $p "${map[@]}" --group a="$g1" --x bogus=1:2:3 --y mu=0:1:2
+  expect_error "--x m: the range is reversed" $p "${map[@]}" --group a="$g1" --x m=3:1:3 --y mu=0:1:2
+  expect_error "--y mu: no values" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=
+  expect_error "--x m: N must be >= 1" $p "${map[@]}" --group a="$g1" --x m=1:2:0 --y mu=0:1:2
+  expect_error "--y m: --x varies m too" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y m=0:1:2
+  expect_error "--set m=2 conflicts with --x m" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=0:1:2 --set m=2
+  expect_error "--xtol is not used with --no-boundary" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=0:1:2 --no-boundary --xtol 0.1
+  expect_error "--theta0 is not used with --no-boundary and --tests" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=0:1:2 --no-boundary --tests 2 --theta0 1
+  expect_error "--global-evaluations 9 is more than --max-evaluations 3" $p "${map[@]}" --group a="$g1" --x m=1:2:3 --y mu=0:1:2 --max-evaluations 3 --global-evaluations 9
   expect_error "--x: its largest value.* must be > the nominal m = 1" $p "${map[@]}" --group a="$g1" --x m=0.2:0.8:3 --y mu=0:1:2
   expect_error "--group a is given twice" $p "${map[@]}" --group a="$g1" --group a="$g1" --x m=1:2:3 --y mu=0:1:2
   expect_error "--group a: no controller-<k>.json" $p "${map[@]}" --group a=@OUT@ --x m=1:2:3 --y mu=0:1:2

@@ -41,21 +41,28 @@
 # what "refused up front" may take.
 set -uo pipefail
 
+# Further classes live one to a file in tests/hostile/CLASS.sh (sourced below), each defining
+# class_CLASS with the helpers of this file.
+here=$(cd "$(dirname "$0")" && pwd)
 classes_all=(paths folders memory early silent signals errors)
+for f in "$here"/hostile/*.sh; do
+  [ -e "$f" ] && classes_all+=("$(basename "$f" .sh)")
+done
 if [ $# -ne 2 ]; then
-  echo "usage: $0 BIN_DIR {paths|folders|memory|early|silent|signals|errors|all}" >&2
+  echo "usage: $0 BIN_DIR {$(IFS='|'; echo "${classes_all[*]}")|all}" >&2
   exit 64
 fi
 bin=$(cd "$1" && pwd) || exit 64
-here=$(cd "$(dirname "$0")" && pwd)
-case $2 in
-  all) classes=("${classes_all[@]}") ;;
-  paths | folders | memory | early | silent | signals | errors) classes=("$2") ;;
-  *)
-    echo "$0: unknown class '$2' (${classes_all[*]} or all)" >&2
-    exit 64
-    ;;
-esac
+classes=()
+if [ "$2" = all ]; then
+  classes=("${classes_all[@]}")
+else
+  for c in "${classes_all[@]}"; do [ "$c" = "$2" ] && classes=("$2"); done
+fi
+if [ ${#classes[@]} -eq 0 ]; then
+  echo "$0: unknown class '$2' (${classes_all[*]} or all)" >&2
+  exit 64
+fi
 python=/usr/bin/python3
 [ -x "$python" ] || python=$(command -v python3) || {
   echo "$0: python3 is needed" >&2
@@ -1069,6 +1076,13 @@ class_errors() {
     finish
   fi
 }
+
+# ---------------------------------------------------------------- classes of tests/hostile/
+
+for f in "$here"/hostile/*.sh; do
+  # shellcheck source=/dev/null
+  [ -e "$f" ] && . "$f"
+done
 
 # ---------------------------------------------------------------- main
 

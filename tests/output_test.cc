@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 #include <string>
@@ -18,6 +19,8 @@
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
+#include "rrl/io/sha256.h"
+#include "rrl/io/unit_file.h"
 #include "rrl/io/text.h"
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
@@ -135,23 +138,28 @@ TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
 TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
   RunFolder::Options o{"--out", "prog", {}, {"x.csv", "unit-*.json"}, false, nullptr, false,
                        {{"trials", 5}}};
+  const std::string digest = study_digest("prog", o.study);
   {
     RunFolder killed(at("run"), o);
-    killed.keep("unit-a.json", "{}\n");
+    EXPECT_EQ(killed.study_digest(), digest);
+    killed.keep("unit-a.json", unit_file_text("a", digest, "{\"v\":1}"));
     killed.write("x.csv", "1\n");  // then the run fails: no finish()
   }
   EXPECT_TRUE(fs::exists(at("run/unit-a.json")));  // a finished unit stays
   EXPECT_FALSE(fs::exists(at("run/x.csv")));       // the rest of the run is gone
-  put("run/unit-b.json", "{}\n");  // as a kill between a unit and its record leaves one
+  // as a kill between a unit and its record leaves one
+  put("run/unit-b.json", unit_file_text("b", digest, "{\"v\":2}"));
   o.resume = true;
   {
     RunFolder resumed(at("run"), o);
-    EXPECT_EQ(resumed.kept_units(), (std::set<std::string>{"unit-a.json", "unit-b.json"}));
+    EXPECT_EQ(resumed.adopted_units(),
+              (std::map<std::string, std::string>{{"a", "{\"v\":1}"}, {"b", "{\"v\":2}"}}));
     resumed.finish("complete");
   }
   const json record = json::parse(read_file(at("run/.rrl-run.json")));
   EXPECT_EQ(record["units"], json::array({"unit-a.json", "unit-b.json"}));
   EXPECT_EQ(record["study"], json({{"trials", 5}}));
+  EXPECT_EQ(record["study_digest"], digest);
   o.study = {{"trials", 6}};
   EXPECT_TRUE(has(refusal([&] { RunFolder other(at("run"), o); }), "another study"));
   o.program = "other";
@@ -159,6 +167,138 @@ TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
   o.resume = false;
   EXPECT_TRUE(has(refusal([&] { RunFolder plain(at("run"), o); }), "earlier run"));
   EXPECT_TRUE(fs::exists(at("run/unit-a.json")));  // refused: nothing removed
+}
+
+// FIPS 180-2's examples (appendix B) and the padding's edge (55 and 56 bytes: one or two
+// blocks of tail).
+TEST(Sha256, GivesTheStandardsDigests) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_NE(sha256_hex(std::string(55, 'a')), sha256_hex(std::string(56, 'a')));
+}
+
+TEST(UnitFile, IsVerifiedAsTheClaimItMakes) {
+  const std::string d = study_digest("prog", {{"trials", 5}});
+  const std::string text = unit_file_text("seed-2", d, "{\"t_up\": [1.5]}");
+  EXPECT_EQ(verified_unit_result(text, "u", "seed-2", d), "{\"t_up\":[1.5]}");
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text, "u", "seed-3", d); }),
+                  "not the unit file of unit seed-3"));
+  const std::string other = study_digest("prog", {{"trials", 6}});
+  EXPECT_NE(other, d);
+  EXPECT_NE(study_digest("other", {{"trials", 5}}), d);
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text, "u", "seed-2", other); }),
+                  "another study"));
+  std::string changed = text;
+  changed.replace(changed.find("1.5"), 3, "2.5");
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result(changed, "u", "seed-2", d); }), "checksum"));
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text.substr(0, 40), "u", "seed-2", d); }),
+                  "not JSON"));
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result("", "u", "seed-2", d); }), "empty"));
+  const std::string v1 = R"({"format":"rrl-unit","version":1,"unit":"seed-2","result":{}})";
+  EXPECT_TRUE(has(refusal([&] { verified_unit_result(v1, "u", "seed-2", d); }), "version"));
+}
+
+TEST_F(Scratch, ARefusedResumeChangesNothingAndTheUnitIsNamed) {
+  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "unit-*.json"}, false, nullptr, false,
+                       {{"trials", 5}}};
+  {
+    RunFolder first(at("run"), o);
+    first.keep("unit-a.json", unit_file_text("a", first.study_digest(), "{}"));
+    first.write("x.csv", "1\n");
+    first.finish("interrupted");
+  }
+  put("run/unit-b.json", unit_file_text("b", study_digest("prog", {{"trials", 4}}), "{}"));
+  const std::string record = read_file(at("run/.rrl-run.json"));
+  o.resume = true;
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "unit-b.json"));
+  o.check_unit = [](const std::string& id, const std::string&) {
+    if (id == "a") throw std::invalid_argument("t_up out of range");
+  };
+  fs::remove(at("run/unit-b.json"));
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "unit-a.json: t_up out of range"));
+  EXPECT_EQ(read_file(at("run/.rrl-run.json")), record);
+  EXPECT_EQ(read_file(at("run/x.csv")), "1\n");
+}
+
+TEST_F(Scratch, AFailedReplacementPutsTheEarlierRunBack) {
+  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv", "unit-*.json"}, false, nullptr,
+                       false, {{"trials", 5}}};
+  {
+    RunFolder first(at("run"), o);
+    first.write("x.csv", "old x\n");
+    first.write("y.csv", "old y\n");
+    first.keep("unit-a.json", unit_file_text("a", first.study_digest(), "{}"));
+    first.finish("complete");
+  }
+  const std::string record = read_file(at("run/.rrl-run.json"));
+  o.replace = true;
+  o.study = {{"trials", 6}};
+  {
+    RunFolder second(at("run"), o);
+    second.keep("unit-a.json", unit_file_text("a", second.study_digest(), "{}"));
+    second.write("x.csv", "new x\n");
+    // set aside while the run works, removed only at finish()
+    EXPECT_FALSE(fs::exists(at("run/y.csv")));
+    EXPECT_EQ(read_file(at("run/.rrl-replaced/y.csv")), "old y\n");
+  }  // fails: no finish()
+  EXPECT_EQ(read_file(at("run/x.csv")), "old x\n");
+  EXPECT_EQ(read_file(at("run/y.csv")), "old y\n");
+  EXPECT_EQ(read_file(at("run/.rrl-run.json")), record);
+  EXPECT_EQ(verified_unit_result(read_file(at("run/unit-a.json")), "u", "a",
+                                 study_digest("prog", {{"trials", 5}})),
+            "{}");
+  EXPECT_FALSE(fs::exists(at("run/.rrl-replaced")));
+  {
+    RunFolder third(at("run"), o);
+    third.write("x.csv", "new x\n");
+    third.finish("complete");
+  }
+  EXPECT_EQ(read_file(at("run/x.csv")), "new x\n");
+  EXPECT_FALSE(fs::exists(at("run/y.csv")));  // the earlier run's, not written again
+  EXPECT_FALSE(fs::exists(at("run/unit-a.json")));
+  EXPECT_FALSE(fs::exists(at("run/.rrl-replaced")));
+}
+
+TEST_F(Scratch, ReplaceRefusesBeforeRemovingInputsFoldersOrWhatABadRecordClaims) {
+  RunFolder::Options o{"--out", "prog", {}, {"x-*.csv"}, false, nullptr, false, nullptr};
+  {
+    RunFolder first(at("run"), o);
+    first.write("x-1.csv", "1\n");
+    first.finish("complete");
+  }
+  o.replace = true;
+  o.inputs = {at("run/x-1.csv")};
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "an input of this run"));
+  o.inputs.clear();
+  fs::create_directory(at("run/x-2.csv"));
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "x-2.csv is a folder"));
+  fs::remove(at("run/x-2.csv"));
+  const std::string good = read_file(at("run/.rrl-run.json"));
+  json bad = json::parse(good);
+  bad["outputs"] = {"*"};
+  put("run/.rrl-run.json", bad.dump());
+  put("run/notes.txt", "mine\n");
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "outputs"));
+  bad["outputs"] = {"x-*.csv"};
+  bad["files"] = {"../elsewhere"};
+  put("run/.rrl-run.json", bad.dump());
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "elsewhere"));
+  put("run/.rrl-run.json", "{\"format\": ");
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "not JSON"));
+  EXPECT_EQ(read_file(at("run/x-1.csv")), "1\n");
+  EXPECT_EQ(read_file(at("run/notes.txt")), "mine\n");
+}
+
+TEST_F(Scratch, ARunLayerFileThatIsAFifoIsRefusedWithoutWaiting) {
+  fs::create_directory(at("run"));
+  ASSERT_EQ(::mkfifo(at("run/.rrl-run.json").c_str(), 0600), 0);
+  const RunFolder::Options o{"--out", "prog", {}, {"x.csv"}, true, nullptr, false, nullptr};
+  EXPECT_TRUE(has(refusal([&] { RunFolder r(at("run"), o); }), "a FIFO"));
+  EXPECT_TRUE(has(refusal([&] { read_regular_file(at("run/.rrl-run.json")); }), "a FIFO"));
 }
 
 TEST_F(Scratch, RunFolderRefusesAFileAndAnUnwritablePlace) {

@@ -27,6 +27,21 @@ Assignment split_assignment(const std::string& s, const std::string& flag) {
   return {s.substr(0, eq), s.substr(eq + 1)};
 }
 
+std::vector<Assignment> split_assignments(const std::vector<std::string>& texts,
+                                          const std::string& flag) {
+  std::vector<Assignment> all;
+  for (const std::string& text : texts) {
+    Assignment a = split_assignment(text, flag);
+    for (const Assignment& earlier : all)
+      if (earlier.name == a.name)
+        throw std::invalid_argument(flag + " " + a.name + " is given twice (" + earlier.name + "=" +
+                                    earlier.text + ", then " + a.name + "=" + a.text +
+                                    "): give each name once");
+    all.push_back(std::move(a));
+  }
+  return all;
+}
+
 double assignment_value(const Assignment& a, const std::string& flag) {
   return io::parse_number(a.text, flag + " " + a.name);
 }
@@ -34,10 +49,8 @@ double assignment_value(const Assignment& a, const std::string& flag) {
 learn::LearnerSettings apply_settings(const learn::LearnerSettings& settings,
                                       const std::vector<std::string>& assignments) {
   learn::LearnerSettings s = settings;
-  for (const std::string& text : assignments) {
-    const Assignment a = split_assignment(text, "--setting");
+  for (const Assignment& a : split_assignments(assignments, "--setting"))
     io::assign_setting(&s, a.name, a.text, "--setting");
-  }
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "rrl/cli/assignments.h"
+#include "rrl/cli/validators.h"
 #include "rrl/io/text.h"
 
 namespace rrl::cli {
@@ -42,32 +43,44 @@ std::vector<double> range_values(const std::vector<std::string>& parts, const st
 
 }  // namespace
 
-GridAxis parse_grid_axis(const std::string& text) {
-  const Assignment a = split_assignment(text, "--grid");
-  const std::string what = "--grid " + a.name;
-  GridAxis axis{a.name, {}};
+GridAxis parse_grid_axis(const std::string& text, const std::string& flag) {
+  const Assignment a = split_assignment(text, flag);
+  const std::string what = flag + " " + a.name;
+  GridAxis axis{a.name, {}, flag};
   if (a.text.find(':') != std::string::npos) {
     axis.values = range_values(split(a.text, ':'), what);
     return axis;
   }
-  if (a.text.empty()) throw std::invalid_argument(what + ": no values");
-  for (const std::string& v : split(a.text, ',')) axis.values.push_back(io::parse_number(v, what));
-  if (static_cast<long>(axis.values.size()) > kMaxGridConditions)
+  if (std::count(a.text.begin(), a.text.end(), ',') >= kMaxGridConditions)
     throw std::invalid_argument(what + ": too many values");
+  axis.values = number_list(a.text, what);
   return axis;
 }
 
-std::vector<GridAxis> parse_grid_axes(const std::vector<std::string>& texts) {
+std::vector<GridAxis> parse_grid_axes(const std::vector<std::string>& texts,
+                                      const std::vector<std::string>& flags) {
   std::vector<GridAxis> axes;
-  for (const std::string& t : texts) {
-    GridAxis axis = parse_grid_axis(t);
+  for (size_t i = 0; i < texts.size(); ++i) {
+    GridAxis axis = parse_grid_axis(texts[i], i < flags.size() ? flags[i] : "--grid");
     for (const GridAxis& other : axes)
       if (other.name == axis.name)
-        throw std::invalid_argument("--grid " + axis.name + " is given twice");
+        throw std::invalid_argument(axis.flag + " " + axis.name +
+                                    (other.flag == axis.flag
+                                         ? " is given twice"
+                                         : ": " + other.flag + " varies " + axis.name + " too"));
     axes.push_back(std::move(axis));
   }
   condition_count(axes);
   return axes;
+}
+
+void refuse_sets_of_axes(const std::vector<GridAxis>& axes, const std::vector<std::string>& sets) {
+  for (const Assignment& s : split_assignments(sets, "--set"))
+    for (const GridAxis& a : axes)
+      if (a.name == s.name)
+        throw std::invalid_argument("--set " + s.name + "=" + s.text + " conflicts with " + a.flag +
+                                    " " + a.name + ", which sets " + a.name +
+                                    " in every cell: give its values in " + a.flag + " only");
 }
 
 long condition_count(const std::vector<GridAxis>& axes) {
@@ -75,8 +88,8 @@ long condition_count(const std::vector<GridAxis>& axes) {
   for (const GridAxis& a : axes) {
     count *= static_cast<long>(a.values.size());
     if (count > kMaxGridConditions)
-      throw std::invalid_argument("--grid: more than " + std::to_string(kMaxGridConditions) +
-                                  " conditions");
+      throw std::invalid_argument(a.flag + ": more than " + std::to_string(kMaxGridConditions) +
+                                  " conditions in all");
   }
   return count;
 }

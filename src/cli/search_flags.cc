@@ -12,6 +12,7 @@
 #include "rrl/io/files.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
+#include "rrl/io/text.h"
 #include "rrl/cli/unit_journal.h"
 #include "rrl/run/cluster.h"
 
@@ -28,6 +29,26 @@ void add_boundary_flags(CLI::App& command, BoundaryFlags& flags) {
       .add_option("--global-evaluations", flags.global_evaluations, "budget of the DIRECT-L phase")
       ->check(cli::whole_in(1, cli::kMaxEvaluations))
       ->capture_default_str();
+}
+
+void check_budget(const CLI::App& command, const BoundaryFlags& flags) {
+  if (command.count("--global-evaluations") == 0 ||
+      flags.global_evaluations <= flags.max_evaluations)
+    return;
+  throw std::invalid_argument(
+      "--global-evaluations " + std::to_string(flags.global_evaluations) +
+      " is more than --max-evaluations " + std::to_string(flags.max_evaluations) +
+      (command.count("--max-evaluations") == 0 ? " (the default)" : "") +
+      ", the budget of tests in all that the DIRECT-L phase is part of");
+}
+
+void check_resolution(double lower, double upper, const BoundaryFlags& flags,
+                      const std::string& param, const std::string& range) {
+  if ((upper - lower) / flags.xtol < 0x1p50) return;
+  throw std::invalid_argument("--xtol " + io::shown_number(flags.xtol) +
+                              " is too fine for the search of " + param + " over [" +
+                              io::shown_number(lower) + ", " + io::shown_number(upper) + "] (" +
+                              range + "): more than 2^50 steps");
 }
 
 void add_budget(nlohmann::json& out, const BoundaryFlags& flags) {
@@ -63,11 +84,13 @@ void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
 
 SearchJournal::SearchJournal(const LearningSearchFlags& flags, const std::string& program,
                              const std::vector<std::string>& arguments,
-                             const nlohmann::json& study) {
+                             const nlohmann::json& study,
+                             std::function<void(const std::string&, const std::string&)> check) {
   if (flags.result.empty() || !run::is_root()) return;
   folder_.emplace(flags.result + ".units",
                   io::RunFolder::Options{"--result", program, arguments, {kUnitFiles},
-                                         !flags.resume, nullptr, flags.resume, study});
+                                         !flags.resume, nullptr, flags.resume, study, {},
+                                         std::move(check)});
   journal_ = folder_journal(*folder_);
 }
 

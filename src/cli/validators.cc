@@ -51,6 +51,31 @@ CLI::Validator non_empty() {
       "NONEMPTY");
 }
 
+std::vector<double> number_list(const std::string& text, const std::string& what,
+                                const CLI::Validator& each) {
+  if (text.empty()) throw std::invalid_argument(what + ": no values");
+  std::vector<double> values;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (part.empty())
+      throw std::invalid_argument(what + ": " + io::quoted(text) +
+                                  " has an empty value (values are separated by single commas)");
+    const std::string why = each(part);
+    if (!why.empty()) throw std::invalid_argument(what + ": " + why);
+    values.push_back(io::parse_number(part, what));
+    if (comma == std::string::npos) return values;
+    start = comma + 1;
+  }
+}
+
+void check_gamma(double gamma, const std::string& flag) {
+  if (!(gamma * gamma > 0))
+    throw std::invalid_argument(flag + " " + io::shown_number(gamma) +
+                                " is too small: the disturbance cost's weight γ² underflows to 0");
+}
+
 void check_seed_range(std::uint64_t seed, int count) {
   if (count > 0 && seed > UINT64_MAX - static_cast<std::uint64_t>(count - 1))
     throw std::invalid_argument("--seed " + std::to_string(seed) + ": the seeds of " +

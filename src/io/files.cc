@@ -134,6 +134,56 @@ std::string non_regular_kind(const std::string& path) {
   }
 }
 
+namespace {
+
+// The rest of `fd` (at most max_bytes; `path` names it in errors).
+std::string read_all(int fd, const std::string& path, std::size_t max_bytes) {
+  auto too_large = [&] {
+    throw std::invalid_argument(path + " is larger than " + std::to_string(max_bytes >> 20) +
+                                " MiB, the most rrl reads from an input file");
+  };
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+    if (n == 0) break;
+    if (text.size() + static_cast<size_t>(n) > max_bytes) too_large();
+    text.append(buffer, static_cast<size_t>(n));
+  }
+  return text;
+}
+
+struct Closer {
+  int fd;
+  ~Closer() { ::close(fd); }
+};
+
+}  // namespace
+
+std::string read_regular_file(const std::string& path, std::size_t max_bytes) {
+  // O_NONBLOCK: opening a FIFO returns at once instead of waiting for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+  Closer closer{fd};
+  struct stat st;
+  if (::fstat(fd, &st) != 0)
+    throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) {
+    const char* kind = S_ISDIR(st.st_mode)    ? "a folder"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "a device";
+    throw std::invalid_argument(path + " is " + kind + ", not a regular file");
+  }
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
+    throw std::invalid_argument(path + " is larger than " + std::to_string(max_bytes >> 20) +
+                                " MiB, the most rrl reads from such a file");
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return read_all(fd, path, max_bytes);
+}
+
 std::string read_file(const std::string& path, std::size_t max_bytes) {
   // What the path is, before opening it: opening a device can block or have effects.
   struct stat st;
@@ -146,27 +196,11 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
                                 ", not a regular file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);  // a pipe: waits for its writer
   if (fd < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  auto too_large = [&] {
+  Closer closer{fd};
+  if (type == S_IFREG && static_cast<std::uint64_t>(st.st_size) > max_bytes)
     throw std::invalid_argument(path + " is larger than " + std::to_string(max_bytes >> 20) +
                                 " MiB, the most rrl reads from an input file");
-  };
-  if (type == S_IFREG && static_cast<std::uint64_t>(st.st_size) > max_bytes) too_large();
-  // A pipe is read as it comes, never more than max_bytes.
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::invalid_argument("cannot read " + path + ": " + std::strerror(errno));
-    if (n == 0) break;
-    if (text.size() + static_cast<size_t>(n) > max_bytes) too_large();
-    text.append(buffer, static_cast<size_t>(n));
-  }
-  return text;
+  return read_all(fd, path, max_bytes);  // a pipe is read as it comes, never more than max_bytes
 }
 
 }  // namespace rrl::io

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -11,8 +12,8 @@ namespace rrl::io {
 
 namespace {
 
-void lower(MemoryLimit* m, std::uint64_t bytes, const char* source) {
-  if (bytes > 0 && bytes < m->bytes) *m = {bytes, source};
+void lower(MemoryLimit* m, std::uint64_t bytes, const char* source, bool address_space = false) {
+  if (bytes > 0 && bytes < m->bytes) *m = {bytes, source, address_space};
 }
 
 std::uint64_t rlimit_of(int resource) {
@@ -41,7 +42,7 @@ MemoryLimit available_memory() {
   if (pages > 0 && page > 0)
     lower(&m, static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page),
           "physical memory");
-  lower(&m, rlimit_of(RLIMIT_AS), "the address-space limit (ulimit -v)");
+  lower(&m, rlimit_of(RLIMIT_AS), "the address-space limit (ulimit -v)", true);
   lower(&m, rlimit_of(RLIMIT_DATA), "the data-size limit (ulimit -d)");
   lower(&m, cgroup_limit(), "the cgroup's memory.max");
   return m;
@@ -56,14 +57,49 @@ std::string format_bytes(double bytes) {
   return text;
 }
 
-void check_memory(double needed, const std::string& what) {
+void check_memory(double needed, const std::string& what, double reserved) {
   const MemoryLimit limit = available_memory();
-  const double budget = limit.bytes / 2.0;
+  if (!limit.address_space) reserved = 0;
+  const double budget = (static_cast<double>(limit.bytes) - reserved) / 2.0;
   if (!(needed > budget)) return;
-  throw std::invalid_argument(what + " would need about " + format_bytes(needed) +
-                              ", more than the " + format_bytes(budget) +
-                              " this run may use (half of the " + format_bytes(limit.bytes) +
-                              " of " + limit.source + ")");
+  throw std::invalid_argument(
+      what + " would need about " + format_bytes(needed) + ", more than the " +
+      format_bytes(std::max(0.0, budget)) + " this run may use (half of the " +
+      format_bytes(limit.bytes) + " of " + limit.source +
+      (reserved > 0 ? " less the " + format_bytes(reserved) + " its threads reserve" : "") + ")");
+}
+
+double thread_reserve_bytes(int threads) {
+  struct rlimit r;
+  double stack = 32 << 20;  // glibc's thread stack without a stack-size limit (x86-64)
+  if (::getrlimit(RLIMIT_STACK, &r) == 0 && r.rlim_cur != RLIM_INFINITY)
+    stack = static_cast<double>(r.rlim_cur);
+  return std::max(0, threads - 1) * (stack + (64 << 20));
+}
+
+double json_memory_bytes(const std::string& text) {
+  double commas = 0, colons = 0, containers = 0, strings = 0, characters = 0;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  while (p < end) {
+    switch (*p++) {
+      case ',': ++commas; break;
+      case ':': ++colons; break;
+      case '[':
+      case '{': ++containers; break;
+      case '"':  // a string or a key: to its closing quote, escapes skipped
+        ++strings;
+        while (p < end && *p != '"') {
+          if (*p == '\\' && p + 1 < end) ++p;
+          ++p, ++characters;
+        }
+        if (p < end) ++p;  // the closing quote
+        break;
+      default: break;
+    }
+  }
+  const double values = commas + containers + 1;
+  return 80 * values + 96 * colons + 64 * containers + 48 * strings + 2 * characters;
 }
 
 }  // namespace rrl::io

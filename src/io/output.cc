@@ -14,6 +14,7 @@
 
 #include "rrl/io/files.h"
 #include "rrl/io/provenance.h"
+#include "rrl/io/unit_file.h"
 
 namespace rrl::io {
 
@@ -42,18 +43,17 @@ std::vector<std::string> entries_of(const std::string& dir) {
   return names;
 }
 
-// The earlier run's record in `dir`, or null if there is none (an unreadable one counts as a
-// record of unknown outputs).
-nlohmann::json earlier_record(const std::string& dir, bool* present) {
-  const std::string path = dir + "/" + RunFolder::kRecordName;
-  *present = ::access(path.c_str(), F_OK) == 0;
-  if (!*present) return nullptr;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(path, 1 << 24));
-    return j.is_object() ? j : nlohmann::json(nullptr);
-  } catch (const std::exception&) {
-    return nullptr;
-  }
+// A pattern a record may name among its outputs: a plain name, or one '*' between a prefix of
+// at least two characters and a suffix ("controller-*.json"); never "*" or "*.json", which
+// would let a record claim files of any origin.
+bool is_output_pattern(const std::string& p) {
+  if (p.empty() || p[0] == '.' || p.find_first_of("/?[]\\") != std::string::npos) return false;
+  const auto star = p.find('*');
+  return star == std::string::npos || (star >= 2 && p.find('*', star + 1) == std::string::npos);
+}
+
+bool is_plain_name(const std::string& n) {
+  return !n.empty() && n != "." && n != ".." && n.find('/') == std::string::npos;
 }
 
 std::vector<std::string> string_list(const nlohmann::json& record, const char* key) {
@@ -62,6 +62,43 @@ std::vector<std::string> string_list(const nlohmann::json& record, const char* k
     for (const auto& v : record[key])
       if (v.is_string()) out.push_back(v.get<std::string>());
   return out;
+}
+
+// The earlier run's record in `dir` (its bytes in *text), verified to be one rrl writes: a
+// regular file, JSON, format "rrl-run", a program, outputs that are patterns of rrl's kind and
+// files that are plain names among them. Null if there is none; std::invalid_argument otherwise.
+nlohmann::json earlier_record(const std::string& dir, const std::string& flag, std::string* text) {
+  const std::string path = dir + "/" + RunFolder::kRecordName;
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) return nullptr;
+  auto refuse_record = [&](const std::string& why) {
+    refuse(flag, dir, std::string(RunFolder::kRecordName) + " " + why +
+                          ": not a record rrl writes; remove it by hand or choose another folder");
+  };
+  try {
+    *text = read_regular_file(path, std::size_t{1} << 24);
+  } catch (const std::invalid_argument& e) {
+    refuse(flag, dir, e.what());
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception&) {
+    refuse_record("is not JSON");
+  }
+  if (!j.is_object() || j.value("format", "") != "rrl-run" || !j.contains("program") ||
+      !j["program"].is_string() || !j.contains("outputs") || !j["outputs"].is_array())
+    refuse_record("lacks its format, program or outputs");
+  for (const auto& p : j["outputs"])
+    if (!p.is_string() || !is_output_pattern(p.get<std::string>()))
+      refuse_record("names the outputs " + p.dump());
+  const std::vector<std::string> outputs = string_list(j, "outputs");
+  if (j.contains("files") && !j["files"].is_array()) refuse_record("has files that are no list");
+  for (const auto& f : j.value("files", nlohmann::json::array()))
+    if (!f.is_string() || !is_plain_name(f.get<std::string>()) ||
+        !matches_any(f.get<std::string>(), outputs))
+      refuse_record("names the file " + f.dump() + " outside its outputs");
+  return j;
 }
 
 }  // namespace
@@ -110,13 +147,17 @@ void check_result_file(const std::string& path, const std::vector<std::string>& 
 RunFolder::RunFolder(const std::string& path, Options options)
     : path_(path), options_(std::move(options)) {
   if (path_.empty()) throw std::invalid_argument(options_.flag + " must not be empty");
+  if (!options_.study.is_null()) digest_ = io::study_digest(options_.program, options_.study);
   open_or_create();
   try {
     lock();
     check_folder_writable(path_, options_.flag);
-    replace_earlier_run();
+    plan_earlier_run();  // everything checked; nothing changed yet
+    for (const std::string& name : earlier_) set_aside(name);
     record("running");
+    options_.check_unit = nullptr;  // used only here: what it refers to may not outlive the claim
   } catch (...) {
+    if (!set_aside_.empty()) restore_earlier_run();
     if (lock_fd_ >= 0) ::close(lock_fd_);
     remove_created_folders();
     throw;
@@ -155,75 +196,123 @@ void RunFolder::lock() {
     refuse(options_.flag, path_, "is in use by another run (it holds the folder's lock)");
 }
 
-void RunFolder::replace_earlier_run() {
+void RunFolder::plan_earlier_run() {
   const std::string& flag = options_.flag;
-  bool has_record = false;
-  const nlohmann::json earlier = earlier_record(path_, &has_record);
+  const nlohmann::json earlier = earlier_record(path_, flag, &earlier_record_);
+  had_record_ = !earlier.is_null();
   std::vector<std::string> patterns = options_.outputs;
   for (const std::string& p : string_list(earlier, "outputs")) patterns.push_back(p);
-  const std::vector<std::string> listed = string_list(earlier, "files");
-  std::vector<std::string> old;
   for (const std::string& name : entries_of(path_))
-    if (name != kRecordName && (matches_any(name, patterns) ||
-                                std::find(listed.begin(), listed.end(), name) != listed.end()))
-      old.push_back(name);
-  if (!has_record && old.empty()) return;
-  if (options_.resume && has_record && resume_earlier_run(earlier))
-    old.erase(std::remove_if(old.begin(), old.end(),
-                             [&](const std::string& n) {
-                               return kept_.count(n) > 0;
-                             }),
-              old.end());
-  else if (!options_.replace) {
-    const std::string by =
-        earlier.is_object() && earlier.contains("program") && earlier["program"].is_string()
-            ? " of " + earlier["program"].get<std::string>()
-            : "";
+    if (name != kRecordName && matches_any(name, patterns)) earlier_.insert(name);
+  if (!had_record_ && earlier_.empty()) return;
+  if (options_.resume && had_record_) {
+    adopt_units(earlier);
+  } else if (!options_.replace) {
+    const std::string by = had_record_ ? " of " + earlier["program"].get<std::string>() : "";
     refuse(flag, path_,
-           "holds an earlier run" + by + " (" + std::to_string(old.size()) +
+           "holds an earlier run" + by + " (" + std::to_string(earlier_.size()) +
                " files); give --replace to replace it, or choose another folder");
   }
-  for (const std::string& name : old) {
-    const std::string file = path_ + "/" + name;
-    struct stat st;
-    if (::lstat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      refuse(flag, path_, "cannot replace the earlier run: " + name + " is a folder");
-    if (::unlink(file.c_str()) != 0 && errno != ENOENT)
-      refuse(flag, path_, "cannot remove the earlier run's " + name + ": " + std::strerror(errno));
+  for (const std::string& name : earlier_) check_replaceable(name);
+  struct stat st;
+  const std::string aside = path_ + "/" + kReplacedName;
+  if (::lstat(aside.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+    refuse(flag, path_, std::string(kReplacedName) + " is not a folder; remove it by hand");
+}
+
+void RunFolder::check_replaceable(const std::string& name) const {
+  const std::string file = path_ + "/" + name;
+  struct stat st;
+  if (::lstat(file.c_str(), &st) != 0) return;
+  if (S_ISDIR(st.st_mode))
+    refuse(options_.flag, path_, "cannot replace the earlier run: " + name + " is a folder");
+  for (const std::string& input : options_.inputs) {
+    struct stat in;
+    if (::stat(input.c_str(), &in) == 0 && in.st_dev == st.st_dev && in.st_ino == st.st_ino)
+      refuse(options_.flag, path_,
+             "replacing the earlier run would remove " + name + ", an input of this run (" +
+                 input + "); choose another folder");
   }
 }
 
-bool RunFolder::resume_earlier_run(const nlohmann::json& earlier) {
+void RunFolder::adopt_units(const nlohmann::json& earlier) {
   const std::string& flag = options_.flag;
-  if (!earlier.is_object() || earlier.value("program", "") != options_.program)
+  if (earlier.value("program", "") != options_.program)
     refuse(flag, path_, "--resume: the folder holds a run of another program");
   if (!earlier.contains("study") || earlier["study"] != options_.study)
     refuse(flag, path_,
            "--resume: the folder holds a run of another study (other flags or settings); give "
            "--replace to start it again, or choose another folder");
-  // Every unit file there, listed or not: a run killed between writing a unit and rewriting
-  // the record leaves one unlisted, complete (written atomically) and of this study.
-  for (const std::string& name : entries_of(path_))
-    if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) == 0) {
-      kept_.insert(name);
-      written_.insert(name);  // this run's file now: listed in its record
+  // Every unit file there, listed or not (a run killed between writing a unit and its record
+  // leaves one unlisted), each a claim verified before anything is adopted.
+  const std::string prefix = "unit-", suffix = ".json";
+  for (const std::string& name : entries_of(path_)) {
+    if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) != 0) continue;
+    const std::string path = path_ + "/" + name;
+    const std::string id =
+        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    try {
+      const std::string result =
+          verified_unit_result(read_regular_file(path), path, id, digest_);
+      if (options_.check_unit) options_.check_unit(id, result);
+      adopted_[id] = result;
+    } catch (const std::invalid_argument& e) {
+      const std::string why = e.what();
+      // The reason without the path, which the message names once.
+      const bool named = why.compare(0, path.size(), path) == 0 && why.size() > path.size() + 1;
+      const std::string reason =
+          named ? why.substr(path.size() + (why[path.size()] == ':' ? 2 : 1)) : why;
+      refuse(flag, path_, "--resume: refusing " + name + ": " + reason + " (nothing was changed)");
     }
-  return true;
+    kept_.insert(name);
+    written_.insert(name);  // this run's file now: listed in its record
+    earlier_.erase(name);
+  }
+}
+
+void RunFolder::set_aside(const std::string& name) {
+  const std::string file = path_ + "/" + name, aside = path_ + "/" + kReplacedName;
+  struct stat st;
+  if (::lstat(file.c_str(), &st) != 0) return;  // gone meanwhile: nothing to keep
+  if (::mkdir(aside.c_str(), 0700) != 0 && errno != EEXIST)
+    throw std::runtime_error("cannot create " + aside + ": " + std::strerror(errno));
+  if (std::rename(file.c_str(), (aside + "/" + name).c_str()) != 0)
+    throw std::runtime_error("cannot set aside " + file + ": " + std::strerror(errno));
+  set_aside_.insert(name);
+}
+
+void RunFolder::restore_earlier_run() {
+  const std::string aside = path_ + "/" + kReplacedName;
+  for (const std::string& name : set_aside_)
+    std::rename((aside + "/" + name).c_str(), (path_ + "/" + name).c_str());
+  set_aside_.clear();
+  ::rmdir(aside.c_str());  // only if empty: a killed run's leftovers stay
+  if (!had_record_) return;
+  try {
+    write_file_atomically(path_ + "/" + kRecordName, earlier_record_);
+  } catch (...) {
+  }
 }
 
 RunFolder::~RunFolder() {
   if (!finished_) {
+    const bool earlier_run = had_record_ || !set_aside_.empty();
+    // A run that replaces another takes its own units too: they are of another study than the
+    // record put back. A resumed run's units are of the earlier run's study: they stay.
+    const bool drop_units = earlier_run && !options_.resume;
     for (const std::string& name : written_)
-      if (kept_.count(name) == 0) ::unlink((path_ + "/" + name).c_str());
-    const std::string record_path = path_ + "/" + kRecordName;
-    if (!written_.empty()) {
+      if (kept_.count(name) == 0 || drop_units) ::unlink((path_ + "/" + name).c_str());
+    if (earlier_run && had_record_) {
+      restore_earlier_run();
+    } else if (!earlier_run && !written_.empty()) {
       written_ = kept_;  // what stays
       try {
         record("failed");  // the folder held part of this run: say so
       } catch (...) {
       }
     } else {
-      ::unlink(record_path.c_str());  // nothing was written: as if the run never started
+      if (earlier_run) restore_earlier_run();
+      ::unlink((path_ + "/" + kRecordName).c_str());  // as if the run never started
       remove_created_folders();
     }
   }
@@ -249,12 +338,18 @@ void RunFolder::keep(const std::string& name, const std::string& content) {
   write(name, content);
   kept_.insert(name);
   // The record lists the units at the run's end; a resumed run finds a killed run's units by
-  // their names (resume_earlier_run), so the record is not rewritten for each.
+  // their names (adopt_units), so the record is not rewritten for each.
 }
 
 void RunFolder::finish(const std::string& state) {
+  // The record first (if it cannot be written, the destructor puts the earlier run back), then
+  // the earlier run's files, set aside when this run began, go.
   record(state);
   finished_ = true;
+  const std::string aside = path_ + "/" + kReplacedName;
+  for (const std::string& name : entries_of(aside)) ::unlink((aside + "/" + name).c_str());
+  ::rmdir(aside.c_str());
+  set_aside_.clear();
 }
 
 void RunFolder::record(const std::string& state) const {
@@ -267,7 +362,7 @@ void RunFolder::record(const std::string& state) const {
       {"outputs", options_.outputs}, {"state", state},
       {"files", files},              {"provenance", provenance(options_.arguments)}};
   if (!options_.settings.is_null()) j["settings"] = options_.settings;
-  if (!options_.study.is_null()) j["study"] = options_.study;
+  if (!options_.study.is_null()) j["study"] = options_.study, j["study_digest"] = digest_;
   if (!units.empty()) j["units"] = units;
   write_file_atomically(path_ + "/" + kRecordName, j.dump(1) + "\n");
 }

@@ -5,9 +5,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #ifdef RRL_WITH_MPI
 #include <mpi.h>
@@ -39,6 +43,16 @@ void silence_other_ranks(int rank) {
   ::close(null);
 }
 
+// This process's rank once MPI started (-1: not started).
+std::atomic<int> started_rank{-1};
+
+// This process's rank as the launcher's environment says it (-1: not said).
+int launched_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name); v && *v) return std::atoi(v);
+  return -1;
+}
+
 Cluster start() {
   Cluster c;
   const int size = launched_size();
@@ -51,8 +65,10 @@ Cluster start() {
         "MPI gives no MPI_THREAD_SERIALIZED support: batches need it to compute on threads");
   MPI_Comm_rank(MPI_COMM_WORLD, &c.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &c.size);
+  started_rank = c.rank;
   silence_other_ranks(c.rank);
 #else
+  silence_other_ranks(std::max(0, launched_rank()));
   if (size > 1)
     throw std::invalid_argument("started as " + std::to_string(size) +
                                 " MPI processes, but this rrl was built without MPI: each would "
@@ -68,6 +84,19 @@ const Cluster& cluster() {
   return c;
 }
 
+void mute_other_ranks() {
+  if (launched_size() > 1) silence_other_ranks(std::max(0, launched_rank()));
+}
+
+void refuse_several_processes(const std::string& program) {
+  const int size = launched_size();
+  if (size <= 1) return;
+  throw std::invalid_argument(
+      program + " runs as one process, but an MPI launcher (mpirun, srun) started " +
+      std::to_string(size) + " processes, each of which would run all of it on the same "
+      "outputs: run it without mpirun (docs/RELIABILITY.md#mpi)");
+}
+
 int finish(int code) {
 #ifdef RRL_WITH_MPI
   int initialized = 0, finalized = 0;
@@ -75,6 +104,13 @@ int finish(int code) {
   MPI_Finalized(&finalized);
   if (initialized && !finalized && (code == 0 || code == 130)) MPI_Finalize();
 #endif
+  // Another rank that fails lets rank 0 end first: every rank runs the same program, so rank 0
+  // fails alike and prints the error, and mpirun, which ends the job when the first process
+  // exits with an error, must not end rank 0 before that line is out. (A failure of this rank
+  // alone still ends the job, 3 s later.)
+  const int rank = started_rank >= 0 ? started_rank.load() : launched_rank();
+  if (code != 0 && code != 130 && launched_size() > 1 && rank > 0)
+    std::this_thread::sleep_for(std::chrono::seconds(3));
   return code;
 }
 

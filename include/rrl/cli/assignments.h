@@ -5,6 +5,7 @@
 /// A bad assignment is std::invalid_argument naming the flag (bad input, exit 2).
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,22 @@ Assignment split_assignment(const std::string& s, const std::string& flag);
 /// The assignment's value, a number of the rule in io/text.h.
 double assignment_value(const Assignment& a, const std::string& flag);
 
-/// Applies --set NAME=VALUE assignments to a plant.
+/// Every NAME=VALUE of option `flag`, in order; a NAME given twice is refused (the last would
+/// silently win).
+std::vector<Assignment> split_assignments(const std::vector<std::string>& texts,
+                                          const std::string& flag);
+
+/// Applies --set NAME=VALUE assignments to a plant; a value the plant refuses is refused naming
+/// the flag ("--set m=0: pendulum: parameter m = 0 kg must be > 0").
 template <class Plant>
 void apply_sets(Plant& plant, const std::vector<std::string>& sets) {
-  for (const std::string& s : sets) {
-    const Assignment a = split_assignment(s, "--set");
-    plant::set_parameter(plant, a.name, assignment_value(a, "--set"));
+  for (const Assignment& a : split_assignments(sets, "--set")) {
+    const double value = assignment_value(a, "--set");
+    try {
+      plant::set_parameter(plant, a.name, value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--set " + a.name + "=" + a.text + ": " + e.what());
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rrl/io/controller.h"
+#include "rrl/io/text.h"
 #include "rrl/learn/controllers.h"
 #include "rrl/run/batch.h"
 
@@ -41,8 +42,8 @@ learn::LearnedController<Task> learned_from_text(const std::string& text,
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": not JSON: " + e.what());
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(where + ": not JSON");
   }
   learn::LearnedController<Task> c;
   try {
@@ -51,11 +52,43 @@ learn::LearnedController<Task> learned_from_text(const std::string& text,
     c.failed = j.at("failed").get<std::vector<bool>>();
     c.complete = j.at("complete").get<bool>();
     c.divergence = j.at("divergence").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": not a learned controller: " + e.what());
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(where +
+                                ": not a learned controller (seed, t_up, failed, complete and "
+                                "divergence of the right types)");
   }
   if (c.complete) c.learner.emplace(io::controller_from_json<Task>(j.at("controller"), where));
   return c;
+}
+
+/// Checks a learned controller's unit `id` (result `text`) before a resumed run adopts it: the
+/// identity is "seed-S" with S among the run's seeds, the unit says seed S, the learning curve
+/// has a t_up in [0, trial_duration] and a failure flag for each trial (all `trials`, or fewer
+/// when learning diverged, with its message), and the controller was learned with `settings`
+/// (its loader checks the rest). std::invalid_argument saying what does not hold.
+template <class Task>
+void check_learned_unit(const std::string& id, const std::string& text, const Task& task,
+                        const nlohmann::json& settings, std::uint64_t first_seed, int controllers,
+                        int trials) {
+  const learn::LearnedController<Task> c = learned_from_text<Task>(text, "unit " + id);
+  auto bad = [&](const std::string& why) { throw std::invalid_argument(why); };
+  if (c.seed < first_seed || c.seed - first_seed >= static_cast<std::uint64_t>(controllers) ||
+      controller_unit(c.seed) != id)
+    bad("unit " + id + " holds the controller of seed " + std::to_string(c.seed) +
+        ", not one of this run's seeds at its place");
+  const size_t n = c.t_up.size();
+  if (c.failed.size() != n) bad("its learning curve has " + std::to_string(n) + " t_up and " +
+                                std::to_string(c.failed.size()) + " failure flags");
+  if (c.complete ? n != static_cast<size_t>(trials)
+                 : (c.divergence.empty() || n >= static_cast<size_t>(trials)))
+    bad("its learning curve has " + std::to_string(n) + " trials, this run learns " +
+        std::to_string(trials) + (c.complete || !c.divergence.empty() ? "" : " (and it did not end)"));
+  for (double t : c.t_up)
+    if (!(t >= 0 && t <= task.trial_duration))
+      bad("its learning curve has t_up " + io::shown_number(t) + ", outside [0, " +
+          io::shown_number(task.trial_duration) + "] s");
+  if (c.complete && io::to_json(c.learner->settings()) != settings)
+    bad("its controller was learned with other settings than this run's");
 }
 
 /// What learn_controller_units left on the root: the controllers by index (those not finished

@@ -37,12 +37,14 @@
 #include "rrl/cli/program.h"
 #include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
+#include "rrl/io/memory.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
 #include "rrl/learn/greedy_tests.h"
 #include "rrl/recipes/concept.h"
+#include "rrl/run/cluster.h"
 
 namespace rrl::cli {
 
@@ -177,6 +179,9 @@ int evaluate(const json& file, const EvaluateOptions& o) {
     learn::check_trial_steps(o.duration, learner.settings().dt, "--duration");
     learner.task().trial_duration = o.duration;
   }
+  if (!o.trace.empty())  // a line of about 100 characters per step, in a string that doubles
+    io::check_memory(200.0 * learner.task().trial_duration / learner.settings().dt,
+                     "--trace of a trial of " + format_double(learner.task().trial_duration) + " s");
   json out = {{"format", kEvaluationFormat},
               {"version", kEvaluationVersion},
               {"provenance", io::provenance(o.arguments)},
@@ -223,14 +228,27 @@ void add_evaluate_options(CLI::App& app, EvaluateOptions& o) {
   tests->excludes("--theta0")->excludes("--trace")->excludes("--linearize");
 }
 
+/// The memory evaluate --tests takes per test beside the controller: its θ(0) and t_up as
+/// doubles, as JSON values and as text. Measured 127 bytes (the smallest ulimit -v under which
+/// 100000 to 400000 tests run); docs/RELIABILITY.md#memory.
+inline constexpr double kEvaluateBytesPerTest = 160;
+
 /// evaluate after parsing: the controller file's recipe among `Recipes`, the trial or the tests,
-/// the result on stdout; the exit code.
+/// the result on stdout; the exit code. One process only (run::refuse_several_processes): the
+/// memory of the controller file and of the tests is checked before it is read.
 template <class Recipes>
 int run_evaluate(const EvaluateOptions& o) {
+  run::refuse_several_processes("evaluate");
   if (!o.trace.empty()) io::check_result_file(o.trace, {o.controller}, "--trace");
-  return with_controller_file<Recipes>(o.controller, [&](auto recipe, const nlohmann::json& file) {
-    return internal::evaluate<typename decltype(recipe)::type>(file, o);
-  });
+  MemoryBeside tests;
+  if (o.tests > 0)
+    tests = {kEvaluateBytesPerTest * o.tests, " with --tests " + std::to_string(o.tests)};
+  return with_controller_file<Recipes>(
+      o.controller,
+      [&](auto recipe, const nlohmann::json& file) {
+        return internal::evaluate<typename decltype(recipe)::type>(file, o);
+      },
+      tests);
 }
 
 /// The whole evaluate program, as a main.

@@ -12,18 +12,24 @@ namespace rrl::cli {
 struct GridAxis {
   std::string name;            ///< a plant parameter
   std::vector<double> values;  ///< in the order given (LO:HI:N: increasing)
+  std::string flag = "--grid";  ///< the flag that gave it (--grid, a map's --x or --y), for messages
 };
 
 /// The most conditions a grid may have (each is a unit of tests per controller).
 inline constexpr long kMaxGridConditions = 1'000'000;
 
-/// Parses one --grid value; std::invalid_argument ("--grid NAME: ...") for a missing name, an
-/// empty list, a value that is not a number, a range with LO > HI, or N < 1 (N = 1 needs
-/// LO = HI), or more than kMaxGridConditions values.
-GridAxis parse_grid_axis(const std::string& text);
+/// Parses one value of `flag` (--grid, --x, --y); std::invalid_argument ("FLAG NAME: ...") for a
+/// missing name, an empty list or an empty value in it ('1,,2'), a value that is not a number, a
+/// range with LO > HI, or N < 1 (N = 1 needs LO = HI), or more than kMaxGridConditions values.
+GridAxis parse_grid_axis(const std::string& text, const std::string& flag = "--grid");
 
-/// Every --grid value parsed; a parameter given twice is refused.
-std::vector<GridAxis> parse_grid_axes(const std::vector<std::string>& texts);
+/// Every value parsed, text i of flags[i] (default --grid); a parameter given twice is refused.
+std::vector<GridAxis> parse_grid_axes(const std::vector<std::string>& texts,
+                                      const std::vector<std::string>& flags = {});
+
+/// Refuses a --set of a parameter that an axis sets in every condition (it would be silently
+/// overridden).
+void refuse_sets_of_axes(const std::vector<GridAxis>& axes, const std::vector<std::string>& sets);
 
 /// The number of conditions (the product of the axes' sizes; 1 for no axes), refused above
 /// kMaxGridConditions.

@@ -16,11 +16,13 @@
 /// of every start) and grid.csv (one row per cell: controller, seed, the axes' values,
 /// successes, tests, success_rate, mean_t_up).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -72,12 +74,20 @@ struct GridController {
   std::uint64_t seed;
 };
 
-// Every controller file, of the task of the first; --set and --duration applied.
+// Every controller file, of the task of the first; --set and --duration applied. Each is read
+// with its memory checked beside `work` (the study's results), the learners read before it and
+// a learner per thread (the units' copies; and the threads' reserved address space); then all
+// of them.
 template <class Task>
-std::vector<GridController<Task>> grid_controllers(const GridOptions& o) {
+std::vector<GridController<Task>> grid_controllers(const GridOptions& o,
+                                                   const MemoryBeside& work = {}) {
   std::vector<GridController<Task>> out;
+  const int threads = thread_count(o.threads);
+  const double reserved = io::thread_reserve_bytes(threads);
+  double held = 0, largest = 0;
   for (const std::string& path : o.controllers) {
-    const json file = io::parse_controller_text(io::read_file(path), path);
+    const json file =
+        read_controller_json(path, {work.bytes + held + threads * largest, work.what, reserved});
     if (const std::string task = io::controller_task(file, path); task != Task::kName)
       throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
                                   ", not " + Task::kName + " as the first: a grid compares "
@@ -89,19 +99,37 @@ std::vector<GridController<Task>> grid_controllers(const GridOptions& o) {
       learn::check_trial_steps(o.duration, c.learner.settings().dt, "--duration");
       c.learner.task().trial_duration = o.duration;
     }
+    const double bytes = learn::learner_memory_bytes(c.learner);
+    held += bytes, largest = std::max(largest, bytes);
     out.push_back(std::move(c));
   }
+  io::check_memory(work.bytes + held + threads * largest,
+                   std::to_string(out.size()) + " controllers" + work.what, reserved);
   return out;
+}
+
+// What the results of `cells` cells of `tests` starts each (0: one from --theta0) take: the
+// root holds every cell's text, then grid.json as JSON and as text. Measured 130 to 160 bytes
+// per start and cell, and 2.9 kB per cell (the smallest ulimit -v under which evaluate_grid
+// runs: 2 to 8 cells of 50000 to 200000 starts, 2000 to 4000 cells of one);
+// docs/RELIABILITY.md#memory.
+inline constexpr double kGridBytesPerStart = 200, kGridBytesPerCell = 4096;
+inline MemoryBeside grid_results_memory(double cells, int tests) {
+  return {cells * (kGridBytesPerCell + kGridBytesPerStart * std::max(1, tests)),
+          " with " + format_double(cells) + " cells" +
+              (tests > 0 ? " of --tests " + std::to_string(tests) : std::string())};
 }
 
 // Each axis a parameter of the plant, each value admissible (set_parameter's checks).
 template <class Plant>
 void check_axes(Plant plant, const std::vector<GridAxis>& axes) {
-  for (const GridAxis& a : axes) try {
-      for (double v : a.values) plant::set_parameter(plant, a.name, v);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--grid: ") + e.what());
-    }
+  for (const GridAxis& a : axes)
+    for (double v : a.values) try {
+        plant::set_parameter(plant, a.name, v);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(a.flag + " " + a.name + "=" + format_double(v) + ": " +
+                                    e.what());
+      }
 }
 
 inline std::string cell_id(int controller, const std::vector<GridAxis>& axes,
@@ -140,6 +168,45 @@ run::Result grid_cell(const GridController<Task>& c, const std::vector<GridAxis>
               {"mean_t_up", mean},        {"theta0", g.theta0},
               {"t_up", g.t_up}}
       .dump();
+}
+
+// The starts a cell tries: --tests, or the one start of --theta0.
+inline long cell_tests(const GridOptions& o) { return o.tests > 0 ? o.tests : 1; }
+
+// Checks a cell's result before a resumed run adopts it (cli/unit_journal.h): every count
+// within its `tests` starts, one start and one t_up in [0, duration] for each.
+inline void check_cell(const json& cell, long tests, double duration) {
+  using namespace unit_check;
+  if (number(cell, "tests", 0, 1e18) != static_cast<double>(tests))
+    throw std::invalid_argument("its result has other tests than this run's " +
+                                std::to_string(tests));
+  const double successes = number(cell, "successes", 0, tests);
+  number(cell, "failures", 0, tests);
+  number(cell, "diverged", 0, tests);
+  if (number(cell, "success_rate", 0, 1) != successes / tests)
+    throw std::invalid_argument("its result's success_rate is not successes / tests");
+  number(cell, "mean_t_up", 0, duration);
+  const json& t_up = member(cell, "t_up", "array");
+  if (t_up.size() != static_cast<size_t>(tests) ||
+      member(cell, "theta0", "array").size() != static_cast<size_t>(tests))
+    throw std::invalid_argument("its result has not one start and one t_up per test");
+  for (const json& t : t_up)
+    number(json{{"t_up", t}}, "t_up", 0, duration);
+}
+
+// The run folder of a grid: the study `grid`, the controllers its inputs, each kept cell checked
+// (among `ids`, check_cell) before a resumed run adopts it.
+inline io::RunFolder::Options grid_folder_options(const GridOptions& o, const json& grid,
+                                                  const std::vector<std::string>& ids,
+                                                  double duration) {
+  const std::set<std::string> known(ids.begin(), ids.end());
+  const long tests = cell_tests(o);
+  return {"--out", "evaluate_grid", o.arguments, {"grid.json", "grid.csv", kUnitFiles},
+          o.replace, nullptr, o.resume, grid, o.controllers,
+          [known, tests, duration](const std::string& id, const std::string& text) {
+            unit_check::known(id, known);
+            check_cell(unit_check::object(text), tests, duration);
+          }};
 }
 
 // grid.json without its cells: what was asked (the study, with the provenance).
@@ -187,26 +254,36 @@ inline std::string grid_csv(const json& grid) {
   return csv;
 }
 
+// The grid's controllers, everything checked before the work: no --set of an axis, the memory
+// of the files and the results, every axis value admissible.
+template <class Task>
+std::vector<GridController<Task>> checked_grid_controllers(const GridOptions& o,
+                                                           const std::vector<GridAxis>& axes) {
+  refuse_sets_of_axes(axes, o.set);
+  const double cells = static_cast<double>(condition_count(axes)) * o.controllers.size();
+  auto controllers = grid_controllers<Task>(o, grid_results_memory(cells, o.tests));
+  check_axes(controllers.front().learner.environment(), axes);
+  return controllers;
+}
+
 template <class Recipe>
 int run_grid_of(const GridOptions& o) {
   using Task = typename Recipe::Problem;
   const std::vector<GridAxis> axes = parse_grid_axes(o.grid);
-  const auto controllers = grid_controllers<Task>(o);
-  check_axes(controllers.front().learner.environment(), axes);
   const long conditions = condition_count(axes);
+  const auto controllers = checked_grid_controllers<Task>(o, axes);
   json grid = grid_header(controllers, axes, o);
-  std::optional<io::RunFolder> folder;
-  run::Journal journal;
-  if (run::is_root()) {
-    folder.emplace(o.out, io::RunFolder::Options{"--out", "evaluate_grid", o.arguments,
-                                                 {"grid.json", "grid.csv", kUnitFiles},
-                                                 o.replace, nullptr, o.resume, grid});
-    journal = folder_journal(*folder);
-  }
   run::Batch batch;
   for (size_t k = 0; k < controllers.size(); ++k)
     for (long c = 0; c < conditions; ++c)
       batch.ids.push_back(cell_id(static_cast<int>(k), axes, condition(axes, c)));
+  std::optional<io::RunFolder> folder;
+  run::Journal journal;
+  if (run::is_root()) {
+    folder.emplace(o.out, grid_folder_options(o, grid, batch.ids,
+                                              controllers.front().learner.task().trial_duration));
+    journal = folder_journal(*folder);
+  }
   Progress progress("evaluate_grid", static_cast<long>(batch.ids.size()), o.quiet, "cells");
   batch.compute = [&](int i, const std::atomic<bool>&) {
     run::Result r = grid_cell(controllers[i / conditions], axes, condition(axes, i % conditions), o);
@@ -303,7 +380,7 @@ void add_grid_options(CLI::App& app, GridOptions& o) {
 /// The grid after parsing: the recipe of the first controller file among `Recipes`.
 template <class Recipes>
 int run_grid(const GridOptions& o) {
-  return with_controller_file<Recipes>(o.controllers.front(), [&](auto recipe, const nlohmann::json&) {
+  return with_controller_task<Recipes>(o.controllers.front(), [&](auto recipe) {
     return internal::run_grid_of<typename decltype(recipe)::type>(o);
   });
 }

@@ -28,21 +28,27 @@
 
 namespace rrl::cli {
 
-/// Refuses a run whose controllers would not fit in memory (io/memory.h): each holds its
-/// learner and its learning curve until the end, and one controller at a time is serialised.
+/// What learning `controllers` controllers of `learner_bytes` each (learn::learner_memory_bytes)
+/// over `trials` trials takes: each holds its learner and its learning curve until the end
+/// (per trial: t_up and its JSON in the summary, CSV text), and one controller at a time is
+/// serialised (per weight: a JSON value and its text).
+inline double learning_memory_bytes(double learner_bytes, long controllers, long trials) {
+  constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
+  return controllers * (learner_bytes + kPerTrial * trials) +
+         kPerSerialisedWeight * (learner_bytes / sizeof(double));
+}
+
+/// Refuses a run whose controllers would not fit in memory (io/memory.h, learning_memory_bytes).
 template <class Task>
 void check_swing_up_memory(const SwingUpOptions& o, const Task& task,
                            const learn::NGnetArchitecture& architecture,
                            const learn::LearnerSettings& settings) {
   const auto one = learn::make_ngnet_learner(task, architecture, settings, o.learn.seed);
-  const double learner = learn::learner_memory_bytes(one);
-  // Per trial: t_up and its JSON (summary), CSV text; per weight serialised: JSON value + text.
-  constexpr double kPerTrial = 64, kPerSerialisedWeight = 48;
-  const double weights = learner / sizeof(double);
   io::check_memory(
-      o.learn.controllers * (learner + kPerTrial * o.learn.trials) + kPerSerialisedWeight * weights,
+      learning_memory_bytes(learn::learner_memory_bytes(one), o.learn.controllers, o.learn.trials),
       "--controllers " + std::to_string(o.learn.controllers) + " --trials " +
-          std::to_string(o.learn.trials));
+          std::to_string(o.learn.trials),
+      io::thread_reserve_bytes(std::min(o.learn.controllers, cli::thread_count(o.learn.threads))));
 }
 
 /// summary.json's format (docs/FORMATS.md#swing-up-summaryjson).
@@ -139,7 +145,13 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
                               o.replace,
                               io::to_json(settings),
                               o.resume,
-                              study});
+                              study,
+                              {},
+                              [&](const std::string& id, const std::string& text) {
+                                check_learned_unit(id, text, task, io::to_json(settings),
+                                                   o.learn.seed, o.learn.controllers,
+                                                   o.learn.trials);
+                              }});
     journal = folder_journal(*folder);
   }
   cli::Progress progress(program + " " + o.scheme,

@@ -23,6 +23,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,27 @@ run::Result row_unit(const GridController<Task>& c, const std::vector<GridAxis>&
   return nlohmann::json{{"cells", cells}}.dump();
 }
 
+// Checks a map unit before a resumed run adopts it: a row holds a grid cell for every x
+// (check_cell), a boundary a search's verdict.
+inline void check_map_unit(const std::string& id, const std::string& text,
+                           const std::set<std::string>& ids, size_t nx, long tests,
+                           double duration) {
+  unit_check::known(id, ids);
+  const nlohmann::json unit = unit_check::object(text);
+  if (id.rfind("row-", 0) != 0) {
+    unit_check::member(unit, "status", "string");
+    return;
+  }
+  const nlohmann::json& cells = unit_check::member(unit, "cells", "array");
+  if (cells.size() != nx)
+    throw std::invalid_argument("its row has " + std::to_string(cells.size()) + " cells, not " +
+                                std::to_string(nx));
+  for (const nlohmann::json& cell : cells) {
+    if (!cell.is_object()) throw std::invalid_argument("its row has a cell that is no object");
+    check_cell(cell, tests, duration);
+  }
+}
+
 // The units: every controller's row at every y (a row is all the x points: units of a useful
 // size to keep), then every controller's boundary at every y.
 template <class Task>
@@ -136,16 +158,33 @@ run::Batch map_batch(const std::vector<GridController<Task>>& controllers,
 }
 
 // Every controller's boundary range is checked before the work: HI above its nominal x.
+// And --xtol must resolve it (cli/search_flags.h: check_resolution).
 template <class Task>
 void check_boundary_range(const std::vector<GridController<Task>>& controllers,
-                          const GridAxis& x) {
+                          const GridAxis& x, const BoundaryFlags& budget) {
   const double x_hi = *std::max_element(x.values.begin(), x.values.end());
   for (const auto& c : controllers) {
     search::BoundarySearchOptions s;
     search::set_range_from_nominal(c.learner.environment(), x.name, search::Direction::kLargest,
                                    x_hi, "--x: its largest value for the boundary of " + c.file,
                                    &s);
+    check_resolution(s.lower, s.upper, budget, x.name,
+                     "the boundary of " + c.file + ", from its nominal to --x's largest value");
   }
+}
+
+// What a map keeps beside its controllers: every point's cell of every controller (as an
+// evaluation grid's: kGridBytesPerCell, kGridBytesPerStart) and every boundary's search.
+inline MemoryBeside map_results_memory(const MapOptions& o, const std::vector<GridAxis>& axes) {
+  const double points = static_cast<double>(axes[0].values.size()) * axes[1].values.size();
+  const double controllers = static_cast<double>(o.cells.controllers.size());
+  MemoryBeside m = grid_results_memory(controllers * points, o.cells.tests);
+  m.what = " with " + format_double(points) + " points of " + format_double(controllers) +
+           " controllers" +
+           (o.cells.tests > 0 ? " of --tests " + std::to_string(o.cells.tests) : "");
+  if (!o.no_boundary)
+    m.bytes += controllers * axes[1].values.size() * (4096.0 + 200.0 * o.boundary.max_evaluations);
+  return m;
 }
 
 // map.json, map.csv and boundary.csv from the units' results.
@@ -188,24 +227,33 @@ int run_map_of(const MapOptions& given) {
   using Task = typename Recipe::Problem;
   MapOptions o = given;
   const std::vector<MapGroup> groups = map_groups(o.groups, &o.cells.controllers);
-  const std::vector<GridAxis> axes = parse_grid_axes({o.x, o.y});
-  const auto controllers = grid_controllers<Task>(o.cells);  // one task: other plants refused
+  const std::vector<GridAxis> axes = parse_grid_axes({o.x, o.y}, {"--x", "--y"});
+  refuse_sets_of_axes(axes, o.cells.set);
+  // One task: other plants refused; the memory of every file and result checked as they are read.
+  const auto controllers = grid_controllers<Task>(o.cells, map_results_memory(o, axes));
   check_axes(controllers.front().learner.environment(), axes);
-  if (!o.no_boundary) check_boundary_range(controllers, axes[0]);
+  if (!o.no_boundary) check_boundary_range(controllers, axes[0], o.boundary);
   const nlohmann::json map = map_header(groups, controllers, axes, o);
-  std::optional<io::RunFolder> folder;
-  run::Journal journal;
-  if (run::is_root()) {
-    folder.emplace(o.cells.out,
-                   io::RunFolder::Options{"--out", "robustness_search map", o.cells.arguments,
-                                          {"map.json", "map.csv", "boundary.csv", kUnitFiles},
-                                          o.cells.replace, nullptr, o.cells.resume, map});
-    journal = folder_journal(*folder);
-  }
   const long units = static_cast<long>(controllers.size() * axes[1].values.size()) *
                      (o.no_boundary ? 1 : 2);
   Progress shown("map", units, o.cells.quiet, "units");
   const run::Batch batch = map_batch(controllers, axes, o, shown);
+  std::optional<io::RunFolder> folder;
+  run::Journal journal;
+  if (run::is_root()) {
+    const std::set<std::string> ids(batch.ids.begin(), batch.ids.end());
+    const double duration = controllers.front().learner.task().trial_duration;
+    folder.emplace(o.cells.out,
+                   io::RunFolder::Options{"--out", "robustness_search map", o.cells.arguments,
+                                          {"map.json", "map.csv", "boundary.csv", kUnitFiles},
+                                          o.cells.replace, nullptr, o.cells.resume, map,
+                                          o.cells.controllers,
+                                          [&](const std::string& id, const std::string& text) {
+                                            check_map_unit(id, text, ids, axes[0].values.size(),
+                                                           cell_tests(o.cells), duration);
+                                          }});
+    journal = folder_journal(*folder);
+  }
   run::BatchOptions options;
   options.threads = thread_count(o.cells.threads);
   options.journal = folder ? &journal : nullptr;
@@ -229,6 +277,19 @@ int run_map_of(const MapOptions& given) {
                          groups.size(), controllers.size(), axes[0].values.size(),
                          axes[1].values.size(), o.cells.out.c_str()));
   return 0;
+}
+
+// --no-boundary leaves the boundary's flags unused: the budget, and --theta0 when the points
+// run --tests from random starts.
+inline void refuse_unused_map_flags(const CLI::App& command, const MapOptions& o) {
+  if (!o.no_boundary) return;
+  for (const char* flag : {"--xtol", "--max-evaluations", "--global-evaluations"})
+    if (command.count(flag) > 0)
+      throw std::invalid_argument(std::string(flag) + " is not used with --no-boundary (it is the "
+                                  "boundary searches' budget)");
+  if (o.cells.tests > 0 && command.count("--theta0") > 0)
+    throw std::invalid_argument("--theta0 is not used with --no-boundary and --tests (the points "
+                                "start from --tests random states)");
 }
 
 template <class Recipes>
@@ -260,13 +321,16 @@ Search add_map(CLI::App& app) {
       "where the controllers of each group succeed over two plant parameters, and their "
       "boundary by NLopt",
       internal::add_map_flags<Recipes>,
-      [](const CLI::App&, const MapOptions& given, const std::vector<std::string>& command_line) {
+      [](const CLI::App& command, const MapOptions& given,
+         const std::vector<std::string>& command_line) {
+        internal::refuse_unused_map_flags(command, given);
+        check_budget(command, given.boundary);
         MapOptions o = given;
         o.cells.arguments = command_line;
         o.cells.stop_at_success = true;  // as Fig. 8's tests: the same successes, faster
         std::vector<std::string> files;  // the first decides the task
         internal::map_groups(o.groups, &files);
-        return with_controller_file<Recipes>(files.front(), [&](auto recipe, const nlohmann::json&) {
+        return with_controller_task<Recipes>(files.front(), [&](auto recipe) {
           return internal::run_map_of<typename decltype(recipe)::type>(o);
         });
       });

@@ -20,9 +20,11 @@
 #include "rrl/cli/validators.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/settings.h"
+#include "rrl/io/text.h"
 #include "rrl/recipes/concept.h"
 #include "rrl/search/robustness.h"
 #include "rrl/cli/search_flags.h"
+#include "rrl/cli/unit_journal.h"
 
 namespace rrl::cli {
 namespace internal {
@@ -44,6 +46,26 @@ inline void refuse_for_sweep(const CLI::App& command, const MinGammaOptions& o) 
       throw std::invalid_argument(std::string(flag) + " is not used by --method sweep");
 }
 
+// The γ range before the work, each bound named: NLopt's [--gamma-lo, --gamma-hi] (lo < hi,
+// lo² > 0) and its budget; the sweep's floor, which must keep it from γ = 0.
+inline void check_gamma_range(const CLI::App& command, const MinGammaOptions& o) {
+  const auto given = [&](const char* flag) {
+    return std::string(command.count(flag) > 0 ? "" : " (the default)");
+  };
+  if (o.method != "sweep") {
+    check_budget(command, o.boundary);
+    check_gamma(o.gamma_lo, "--gamma-lo");
+    if (!(o.gamma_lo < o.gamma_hi))
+      throw std::invalid_argument("--gamma-lo " + io::shown_number(o.gamma_lo) +
+                                  given("--gamma-lo") + " must be < --gamma-hi " +
+                                  io::shown_number(o.gamma_hi) + given("--gamma-hi"));
+  }
+  if (o.method != "nlopt" && !(o.gamma_lo > 1e-12))  // search::min_gamma_sweep's tolerance
+    throw std::invalid_argument("--gamma-lo " + io::shown_number(o.gamma_lo) +
+                                " would take the sweep 1.0, 0.95, ... down to γ = 0 (its last "
+                                "γ is 0.05 for any --gamma-lo from 1e-12 to 0.05)");
+}
+
 // The acquisition test of every γ tried, with the learners' memory checked for the threads.
 template <class Recipe>
 search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
@@ -58,7 +80,8 @@ search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
   const auto one = learn::make_ngnet_learner(task, a.architecture, a.settings, o.learn.seed);
   io::check_memory(std::min(o.learn.controllers, a.threads) *
                        (learn::learner_memory_bytes(one) + 16.0 * o.learn.trials),
-                   "--trials " + std::to_string(o.learn.trials));
+                   "--trials " + std::to_string(o.learn.trials),
+                   io::thread_reserve_bytes(std::min(o.learn.controllers, a.threads)));
   a.stop = &cli::stop_requested();
   a.trials = o.learn.trials;
   a.controllers = o.learn.controllers;
@@ -66,6 +89,22 @@ search::AcquisitionTest acquisition_test(const MinGammaOptions& o,
   a.seed = o.learn.seed;
   a.theta0 = task.test_angle;
   return a;
+}
+
+// Checks a unit of the acquisition tests before a resumed search adopts it: gamma-G-seed-S with
+// G a positive γ and S one of the search's seeds, the verdict a boolean "success".
+inline void check_min_gamma_unit(const std::string& id, const std::string& text,
+                                 std::uint64_t first_seed, int controllers) {
+  const auto at = id.find("-seed-");
+  double gamma = 0;
+  std::uint64_t seed = 0;
+  std::string why;
+  if (id.rfind("gamma-", 0) != 0 || at == std::string::npos ||
+      !io::read_number(id.substr(6, at - 6), &gamma, &why) || !(gamma > 0) ||
+      !io::read_whole(id.substr(at + 6), &seed, &why) || seed < first_seed ||
+      seed - first_seed >= static_cast<std::uint64_t>(controllers))
+    throw std::invalid_argument("not a unit of this search (gamma-G-seed-S, S one of its seeds)");
+  unit_check::member(unit_check::object(text), "success", "boolean");
 }
 
 // The NLopt search (--method nlopt or both).
@@ -128,7 +167,10 @@ int min_gamma(const MinGammaOptions& o, const std::vector<std::string>& command_
               {"theta0", a.theta0},
               {"parameters", io::parameters_to_json(task.plant)},
               {"settings", io::to_json(a.settings)}};
-  SearchJournal journal(o, "min-gamma", command_line, out);
+  SearchJournal journal(o, "min-gamma", command_line, out,
+                        [&](const std::string& id, const std::string& text) {
+                          check_min_gamma_unit(id, text, o.learn.seed, o.learn.controllers);
+                        });
   a.journal = journal.get();
   cli::install_stop_handlers();
   bool interrupted = false;  // a search stopped before its end
@@ -177,6 +219,7 @@ Search add_min_gamma(CLI::App& app) {
       [](const CLI::App& command, const internal::MinGammaOptions& o,
          const std::vector<std::string>& command_line) {
         internal::refuse_for_sweep(command, o);
+        internal::check_gamma_range(command, o);
         check_result(o.result);
         return internal::min_gamma<Recipe>(o, command_line);
       });

@@ -52,12 +52,31 @@ struct ParamOptions {
 inline bool largest(const ParamOptions& o) { return o.direction == search::Direction::kLargest; }
 
 // The search's options: the range from the nominal to the bound (checked as values of the
-// parameter), the budget.
+// parameter), the budget. A bound the plant refuses, or a range --xtol cannot resolve, is refused
+// naming the flags (the default bound is 10 times the nominal, or a tenth of it).
 template <class Learner>
 search::BoundarySearchOptions search_range(Learner& controller, const ParamOptions& o) {
   search::BoundarySearchOptions s = boundary_options(o.boundary);
-  search::set_range_from_nominal(controller.environment(), o.param, o.direction, o.bound,
-                                 largest(o) ? "--upper" : "--lower", &s);
+  const std::string flag = largest(o) ? "--upper" : "--lower";
+  std::string bound = flag + " " + format_double(o.bound), range = "from the nominal to " + bound;
+  if (std::isnan(o.bound)) {
+    bound = "the default " + flag + " (" + (largest(o) ? "10 times" : "a tenth of") +
+            " the nominal " + o.param + " = " +
+            format_double(plant::get_parameter(controller.environment(), o.param));
+    for (const Assignment& a : split_assignments(o.set, "--set"))
+      if (a.name == o.param) bound += ", --set " + a.name + "=" + a.text;
+    bound += ")";
+    range = "from the nominal to " + bound;
+  }
+  try {
+    search::set_range_from_nominal(controller.environment(), o.param, o.direction, o.bound, flag,
+                                   &s);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    if (what.rfind(flag, 0) == 0) throw;  // it names the flag already
+    throw std::invalid_argument(bound + ": " + what);
+  }
+  check_resolution(s.lower, s.upper, o.boundary, o.param, range);
   if (o.grid_step > 0) {  // a grid too fine is bad input: say so before the search runs
     try {
       search::grid_points(s.lower, s.upper, o.grid_step);
@@ -111,8 +130,19 @@ std::optional<json> param_search(const json& file, const std::string& path,
 template <class Recipe>
 int param_searches(const ParamOptions& o, const std::vector<std::string>& command_line) {
   std::vector<json> files;
+  // In memory: every file, a learner per thread, every result (its tried points). Each file is
+  // read with its memory checked beside the rest (cli/controller_file.h).
+  const MemoryBeside results{o.controllers.size() * (4096.0 + 200.0 * o.boundary.max_evaluations),
+                             " with the searches of " + std::to_string(o.controllers.size()) +
+                                 " controllers"};
+  const int threads = thread_count(o.files.learn.threads);
+  const double reserved = io::thread_reserve_bytes(threads);
+  double held = 0, learner = 0;
   for (const std::string& path : o.controllers) {
-    files.push_back(io::parse_controller_text(io::read_file(path), path));
+    double parsed = 0;
+    files.push_back(read_controller_json(
+        path, {results.bytes + held + threads * learner, results.what, reserved}, &parsed));
+    held += parsed;
     if (const std::string task = io::controller_task(files.back(), path);
         task != Recipe::Problem::kName)
       throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
@@ -121,15 +151,21 @@ int param_searches(const ParamOptions& o, const std::vector<std::string>& comman
     auto c = io::controller_from_json<typename Recipe::Problem>(files.back(), path);
     apply_sets(c.environment(), o.set);
     search_range(c, o);
+    learner = std::max(learner, learn::learner_memory_bytes(c));
   }
   nlohmann::json study = {{"controllers", o.controllers}, {"param", o.param},
                           {"direction", largest(o) ? "max" : "min"}, {"set", o.set},
                           {"theta0", o.theta0}, {"bound", o.bound}, {"grid_step", o.grid_step}};
   add_budget(study, o.boundary);
-  SearchJournal journal(o.files, largest(o) ? "max-param" : "min-param", command_line, study);
   run::Batch batch;
   for (size_t k = 0; k < o.controllers.size(); ++k)
     batch.ids.push_back(run::unit_id({"controller", std::to_string(k)}));
+  const std::set<std::string> ids(batch.ids.begin(), batch.ids.end());
+  SearchJournal journal(o.files, largest(o) ? "max-param" : "min-param", command_line, study,
+                        [&](const std::string& id, const std::string& text) {
+                          unit_check::known(id, ids);
+                          unit_check::member(unit_check::object(text), "status", "string");
+                        });
   batch.compute = [&](int k, const std::atomic<bool>&) -> run::Result {
     const auto out = param_search<Recipe>(files[k], o.controllers[k], o);
     if (!out || out->value("interrupted", false)) return std::nullopt;
@@ -200,9 +236,11 @@ Search add_param_search(CLI::App& app, search::Direction direction) {
         o.direction = direction;
         add_param_flags<Recipes>(c, o);
       },
-      [](const CLI::App&, const ParamOptions& o, const std::vector<std::string>& command_line) {
+      [](const CLI::App& command, const ParamOptions& o,
+         const std::vector<std::string>& command_line) {
+        check_budget(command, o.boundary);
         check_result(o.files.result);
-        return with_controller_file<Recipes>(o.controllers.front(), [&](auto recipe, const json&) {
+        return with_controller_task<Recipes>(o.controllers.front(), [&](auto recipe) {
           return param_searches<typename decltype(recipe)::type>(o, command_line);
         });
       });

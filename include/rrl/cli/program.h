@@ -30,8 +30,19 @@ std::vector<std::string> arguments(int argc, char** argv);
 /// rrl::version_line, added unless the app has its own) exit 0; a parse error or
 /// std::invalid_argument is bad input (2), a DivergenceError 3, anything else (std::bad_alloc,
 /// a failed write) 1; each as one line "NAME: error: ..." (a subcommand's errors name it too).
-/// Returns body's exit code when it returns.
+/// Returns body's exit code when it returns. Memory running out anywhere, parsing included, is
+/// "NAME: error: out of memory (...)" and exit 1, never a signal: a std::bad_alloc that no
+/// handler can take (one thrown by a destructor while another unwinds) ends the program there
+/// with that line. Under an MPI launcher only rank 0 prints (run::mute_other_ranks).
 int run(CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body);
+
+/// The programs' handling of memory running out (run() installs it): a new-handler that frees a
+/// reserve so that unwinding can still allocate, and a terminate handler that turns a
+/// std::bad_alloc no handler can take into "NAME: error: out of memory (...)" and exit 1. For a
+/// program's process only, never a library's host (the Python module does not install it); the
+/// programs of experiments/ also install it before main (experiments/memory_guard.cc), so that
+/// memory running out while main builds its command line is covered too.
+void guard_memory(const char* name) noexcept;
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 }  // namespace rrl::cli

@@ -38,6 +38,15 @@ struct BoundaryFlags {
   int global_evaluations = 20;
 };
 void add_boundary_flags(CLI::App& command, BoundaryFlags& flags);
+/// Refuses --global-evaluations above --max-evaluations, given or the default (`command` is the
+/// subcommand that has them): the DIRECT-L phase is part of the budget in all, and would be cut
+/// short without a word.
+void check_budget(const CLI::App& command, const BoundaryFlags& flags);
+/// Refuses an --xtol too fine for a search of `param` over [lower, upper] (more than 2^50 steps,
+/// search/from_nominal.h's ladder), naming --xtol and `range`: where the range comes from ("from
+/// the nominal to --upper 1e+308"); before the work, not inside a unit.
+void check_resolution(double lower, double upper, const BoundaryFlags& flags,
+                      const std::string& param, const std::string& range);
 /// Records the budget in a result: xtol, max_evaluations, global_evaluations.
 void add_budget(nlohmann::json& out, const BoundaryFlags& flags);
 /// The boundary search options of `flags` (no range), stopped by the stop flag of cli/stop.h.
@@ -67,9 +76,11 @@ void check_result(const std::string& result);
 /// from them (docs/CLUSTER.md#resume); none without --result or off the root.
 class SearchJournal {
  public:
-  /// `study`: what determines the units (a resumed run's must equal the earlier's).
+  /// `study`: what determines the units (a resumed run's must equal the earlier's);
+  /// `check_unit`: the content check of a unit to adopt (io::RunFolder::Options::check_unit).
   SearchJournal(const LearningSearchFlags& flags, const std::string& program,
-                const std::vector<std::string>& arguments, const nlohmann::json& study);
+                const std::vector<std::string>& arguments, const nlohmann::json& study,
+                std::function<void(const std::string&, const std::string&)> check_unit = {});
   const run::Journal* get() const { return folder_ ? &journal_ : nullptr; }
   /// Records the search's end in the folder ("complete" or "interrupted").
   void finish(bool interrupted);

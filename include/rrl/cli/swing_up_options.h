@@ -60,12 +60,15 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
       ->check(CLI::IsMember(grids));
   cli::add_set_flag(app, o.set, "plant parameter NAME=VALUE to learn with (repeatable)");
   cli::add_setting_flag(app, o.setting);
-  app.add_option("--w-max", o.w_max,
-                 "the disturbances' w_j^max, comma-separated, one per disturbance (cart-pole: "
-                 "default 1,10; C.9: with the d_j they set the robustness, as γ does for the "
-                 "pendulum)")
-      ->delimiter(',')
-      ->check(cli::number_in(0.0, 1e6, true));
+  // Parsed as one list (cli::number_list), not by CLI11's delimiter, which drops an empty value.
+  app.add_option_function<std::string>(
+         "--w-max",
+         [&o](const std::string& text) {
+           o.w_max = cli::number_list(text, "--w-max", cli::number_in(0.0, 1e6, true));
+         },
+         "the disturbances' w_j^max, comma-separated, one per disturbance (cart-pole: default "
+         "1,10; C.9: with the d_j they set the robustness, as γ does for the pendulum)")
+      ->type_name("W1,W2,...");
   app.add_option("--out", o.out, "results folder (created; must not hold an earlier run)")
       ->required()
       ->check(cli::non_empty());
@@ -105,6 +108,7 @@ void set_robustness(const SwingUpOptions& o, learn::Scheme scheme, Task& task) {
                                   o.scheme + " learns without a disturber");
     if (!o.w_max.empty())
       throw std::invalid_argument(name + " has no --w-max: its robustness is set by --gamma");
+    if (o.gamma > 0) check_gamma(o.gamma, "--gamma");
     task.set_gamma(swing_up_gamma<Recipe>(o, scheme));
   } else {
     if (o.gamma > 0)

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace rrl::cli {
 
@@ -33,6 +35,16 @@ CLI::Validator seed();             ///< 0 to 2^64 - 1
 
 /// Non-empty strings (paths).
 CLI::Validator non_empty();
+
+/// The numbers of a comma-separated list, each by the rule of io/text.h and `each` (e.g.
+/// number_in); std::invalid_argument naming `what` for an empty list or an empty element
+/// ('1,,2', a leading or a trailing comma), which would otherwise be dropped or read as 0.
+std::vector<double> number_list(const std::string& text, const std::string& what,
+                                const CLI::Validator& each = CLI::Validator());
+
+/// Refuses a γ (given by `flag`) whose square, the disturbance cost's weight γ², underflows to
+/// 0 (γ = 1e-320 passes positive_number()).
+void check_gamma(double gamma, const std::string& flag);
 
 /// Throws std::invalid_argument unless seeds seed, ..., seed + count - 1 are all 64-bit.
 void check_seed_range(std::uint64_t seed, int count);

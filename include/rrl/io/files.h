@@ -35,4 +35,10 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
 /// checked before reading, a pipe's while reading.
 std::string read_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
+/// The whole content of the regular file `path` (a run layer's own file: a record, a unit) of at
+/// most `max_bytes`: opened without blocking (O_NONBLOCK) and checked on its descriptor (fstat),
+/// so that a FIFO, a device or a folder in its place is refused at once, never waited on;
+/// std::invalid_argument naming the path otherwise.
+std::string read_regular_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+
 }  // namespace rrl::io
