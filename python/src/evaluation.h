@@ -1,7 +1,9 @@
 #pragma once
 // What the `evaluate` program does with a controller, for Python: one greedy trial from rest at
 // theta0 on a changed plant (optionally with its trace), or N trials from the task's random
-// initial states; both on a copy of the learner through rrl::learn::run_greedy_trial.
+// initial states; both on a copy of the learner through rrl::learn::run_greedy_trial, with the
+// limits of evaluate's flags (limits.h), the memory checked up front, and Ctrl-C stopping them
+// (safety.h).
 
 #include <limits>
 
@@ -11,13 +13,16 @@
 namespace rrl::python {
 
 // The copy a greedy evaluation runs on: the environment's parameters changed by `plant`, the
-// trial length by `duration` (the messages of evaluate's --set and --duration).
+// trial length by `duration` (the rules and messages of evaluate's --set and --duration);
+// `extra` bytes beyond the copy (traces, results) are checked with it.
 template <class Recipe>
 typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& self,
-                                                    const py::object& plant,
+                                                    const char* call, const py::object& plant,
                                                     const py::object& duration) {
   using Plant = typename PyLearner<Recipe>::Plant;
-  outside_trial(self, "evaluate");
+  query(self, call);
+  outside_trial(self, call);
+  io::check_memory(learn::learner_memory_bytes(self.learner), std::string(call) + "()");
   auto learner = self.learner;
   if (!plant.is_none()) {
     if (!py::isinstance<py::dict>(plant))
@@ -25,8 +30,7 @@ typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& sel
     set_parameters<Plant>(&learner.environment(), plant.cast<py::dict>());
   }
   if (!duration.is_none()) {
-    const double d = to_finite(duration, "duration");
-    if (!(d > 0)) throw std::invalid_argument("duration must be > 0");
+    const double d = flag_number(duration, "duration", "evaluate", "--duration");
     learn::check_trial_steps(d, learner.settings().dt, "duration");
     learner.task().trial_duration = d;
   }
@@ -42,24 +46,41 @@ template <class Recipe>
 py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_arg,
                         const py::object& plant, const py::object& duration, bool with_trace) {
   using Learner = typename PyLearner<Recipe>::Learner;
-  Learner learner = evaluation_copy(self, plant, duration);
+  Learner learner = evaluation_copy(self, "evaluate", plant, duration);
   const auto& task = learner.task();
-  const double theta0 = theta0_arg.is_none() ? task.test_angle : to_finite(theta0_arg, "theta0");
+  const double theta0 = theta0_arg.is_none()
+                            ? task.test_angle
+                            : flag_number(theta0_arg, "theta0", "evaluate", "--theta0");
   const auto x0 = task.start_at(theta0);
   GreedyTrace trace;
+  if (with_trace) {  // the vectors here and the arrays they become, reserved at once
+    const double steps = std::ceil(task.trial_duration / learner.settings().dt) + 1;
+    const double per_step = sizeof(double) * (1 + x0.size() + Learner::m);
+    io::check_memory(learn::learner_memory_bytes(learner) + 2 * per_step * steps,
+                     "evaluate(trace=True)");
+    trace.t.reserve(static_cast<size_t>(steps));
+    trace.x.reserve(static_cast<size_t>(steps) * x0.size());
+    trace.u.reserve(static_cast<size_t>(steps) * Learner::m);
+  }
   trace.t.push_back(0.0);
   trace.x.insert(trace.x.end(), x0.data(), x0.data() + x0.size());
-  typename Learner::Observer observer;
-  if (with_trace)
-    observer = [&](double t, const auto& x, const auto& u, const auto&) {
-      trace.t.push_back(t);
-      trace.x.insert(trace.x.end(), x.data(), x.data() + x.size());
-      trace.u.insert(trace.u.end(), u.data(), u.data() + u.size());
-    };
+  // Called after every step (which it does not change): Ctrl-C ends the trial there, the copy
+  // is dropped.
+  SignalPoll signals;
+  const typename Learner::Observer observer = [&](double t, const auto& x, const auto& u,
+                                                  const auto&) {
+    signals.poll();
+    if (!with_trace) return;
+    trace.t.push_back(t);
+    trace.x.insert(trace.x.end(), x.data(), x.data() + x.size());
+    trace.u.insert(trace.u.end(), u.data(), u.data() + u.size());
+  };
   learn::GreedyTrial r;
-  {
+  try {
     py::gil_scoped_release release;
     r = learn::run_greedy_trial(learner, x0, observer);
+  } catch (const Interrupted&) {
+    signals.raise();
   }
   py::dict out;
   out["theta0"] = theta0;
@@ -81,16 +102,19 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
 
 // evaluate --tests N [--seed S] [--stop-at-success]: the success rate from random starts.
 template <class Recipe>
-py::dict evaluate_tests(const PyLearner<Recipe>& self, int tests, std::uint64_t seed,
-                        bool stop_at_success, const py::object& plant,
+py::dict evaluate_tests(const PyLearner<Recipe>& self, const py::handle& tests_arg,
+                        const py::handle& seed_arg, bool stop_at_success, const py::object& plant,
                         const py::object& duration) {
-  if (tests < 1) throw std::invalid_argument("tests must be >= 1");
-  auto learner = evaluation_copy(self, plant, duration);
-  learn::GreedyTests g;
-  {
-    py::gil_scoped_release release;
-    g = learn::run_greedy_tests(learner, tests, seed, stop_at_success);
-  }
+  const int tests = flag_int(tests_arg, "tests", "evaluate", "--tests");
+  const std::uint64_t seed = flag_whole(seed_arg, "seed", "evaluate", "--seed");
+  auto learner = evaluation_copy(self, "evaluate_tests", plant, duration);
+  // theta0 and t_up of every test, here and in the arrays returned.
+  io::check_memory(learn::learner_memory_bytes(learner) + 4.0 * sizeof(double) * tests,
+                   "evaluate_tests(tests=" + std::to_string(tests) + ")");
+  std::atomic<bool> stop{false};
+  const learn::GreedyTests g = interruptible(stop, [&] {
+    return learn::run_greedy_tests(learner, tests, seed, stop_at_success, &stop);
+  });
   py::dict out;
   out["tests"] = tests;
   out["seed"] = seed;

@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "common.h"
+#include "limits.h"
 #include "plant_binding.h"
 #include "rrl/io/controller.h"
 #include "rrl/learn/controllers.h"
 #include "rrl/cli/swing_up_options.h"
+#include "safety.h"
 
 namespace rrl::python {
 
@@ -28,7 +30,20 @@ struct PyLearner {
   std::uint64_t seed = 0;
   bool in_trial = false;  // begin_trial called, end_trial not yet
   bool acted = false;     // act() called, observe() not yet
+  CallGuard guard;        // refuses calls while learn() runs (safety.h)
+  static inline std::string kind;  // the Python class: "PendulumLearner", "CartPoleLearner"
 };
+
+// Every call on a learner asks its guard first: a query reads it (and may run from learn()'s
+// progress callback), a mutation changes it.
+template <class Recipe>
+void query(const PyLearner<Recipe>& self, const char* call) {
+  self.guard.check(PyLearner<Recipe>::kind, call, false);
+}
+template <class Recipe>
+void mutation(const PyLearner<Recipe>& self, const char* call) {
+  self.guard.check(PyLearner<Recipe>::kind, call, true);
+}
 
 // "name=value" as the programs' --set and --setting read it: numbers with 17 digits (exact),
 // true/false, or a word.
@@ -62,12 +77,8 @@ inline cli::SwingUpOptions swing_up_options(const std::string& scheme,
                                                  const py::object& plant) {
   cli::SwingUpOptions o;
   o.scheme = scheme;
-  if (!gamma.is_none()) {
-    o.gamma = to_finite(gamma, "gamma");
-    if (!(o.gamma > 0)) throw std::invalid_argument("gamma must be > 0");
-  }
-  if (!w_max.is_none())
-    for (const auto& v : w_max) o.w_max.push_back(to_finite(v, "w_max"));
+  if (!gamma.is_none()) o.gamma = flag_number(gamma, "gamma", "swing_up", "--gamma");
+  if (!w_max.is_none()) o.w_max = flag_numbers(w_max, "w_max", "swing_up", "--w-max");
   if (!input_gain.empty() && input_gain != "model" && input_gain != "exact")
     throw std::invalid_argument("input_gain must be \"model\" or \"exact\"");
   o.input_gain = input_gain;
@@ -78,7 +89,7 @@ inline cli::SwingUpOptions swing_up_options(const std::string& scheme,
 
 template <class Recipe>
 PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
-                               const cli::SwingUpOptions& o, std::uint64_t seed) {
+                               const cli::SwingUpOptions& o, const py::handle& seed_arg) {
   using Task = typename Recipe::Problem;
   bool known = false;
   std::string names;
@@ -89,21 +100,18 @@ PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
   if (!known)
     throw std::invalid_argument(std::string(Task::kName) + ": unknown scheme '" + o.scheme +
                                 "' (known: " + names + ")");
+  const std::uint64_t seed = flag_whole(seed_arg, "seed", "swing_up", "--seed");
   const learn::Scheme scheme = learn::parse_scheme(o.scheme);
   const Task task = cli::swing_up_task<Recipe>(o, scheme);
   const learn::LearnerSettings settings = cli::swing_up_settings<Recipe>(o, scheme, task);
-  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed), seed};
+  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed), seed, false,
+          false, {}};
 }
 
 template <class Recipe>
 PyLearner<Recipe> load_learner(const nlohmann::json& file, const std::string& path) {
   auto learner = io::controller_from_json<typename Recipe::Problem>(file, path);
-  return {std::move(learner), file["seed"].get<std::uint64_t>()};
-}
-
-template <class Recipe>
-std::string controller_text(const PyLearner<Recipe>& self) {
-  return io::controller_to_json(self.learner, self.seed).dump() + "\n";
+  return {std::move(learner), file["seed"].get<std::uint64_t>(), false, false, {}};
 }
 
 template <class Recipe>
@@ -112,12 +120,36 @@ void outside_trial(const PyLearner<Recipe>& self, const char* what) {
     throw std::runtime_error(std::string(what) + ": a trial is under way (call end_trial first)");
 }
 
-// The learning trials of the program's learn_controllers for this learner, in C++ with the GIL
-// released; progress(trial, t_up) after each one, Ctrl-C stops after the trial under way.
+// The controller file's text, its memory checked first: a JSON document that cannot be built
+// must not be started (freeing a half-built one needs memory too).
 template <class Recipe>
-py::dict learn_trials(PyLearner<Recipe>& self, int trials, const py::object& progress) {
+std::string controller_text(const PyLearner<Recipe>& self, const char* call) {
+  query(self, call);
+  io::check_memory(serialised_memory_bytes(learn::learner_memory_bytes(self.learner)),
+                   std::string(call) + "()");
+  return io::controller_to_json(self.learner, self.seed).dump() + "\n";
+}
+
+// A copy of the learner (copy(), and the start of every evaluation), its memory checked first.
+template <class Recipe>
+PyLearner<Recipe> learner_copy(const PyLearner<Recipe>& self, const char* call) {
+  query(self, call);
+  io::check_memory(learn::learner_memory_bytes(self.learner), std::string(call) + "()");
+  return self;
+}
+
+// The learning trials of the program's learn_controllers for this learner, in C++ with the GIL
+// released and the learner's guard held; progress(trial, t_up) after each one; Ctrl-C stops
+// after the trial under way (KeyboardInterrupt: the learner keeps the trials done).
+template <class Recipe>
+py::dict learn_trials(PyLearner<Recipe>& self, const py::handle& trials_arg,
+                      const py::object& progress) {
+  mutation(self, "learn");
   outside_trial(self, "learn");
-  if (trials < 1) throw std::invalid_argument("trials must be >= 1");
+  const int trials = flag_int(trials_arg, "trials", "swing_up", "--trials");
+  io::check_memory(learning_memory_bytes(learn::learner_memory_bytes(self.learner), trials),
+                   "learn(trials=" + std::to_string(trials) + ")");
+  CallGuard::Hold hold(self.guard, PyLearner<Recipe>::kind, "learn");
   learn::LearnedController<typename Recipe::Problem> record;
   record.t_up.reserve(trials);
   std::atomic<bool> stop{false};

@@ -21,12 +21,16 @@ template <class Recipe>
 void bind_step_api(Class<Recipe>& c) {
   using Self = PyLearner<Recipe>;
   using Plant = typename Self::Plant;
-  c.def("initial_state", [](Self& s) { return s.learner.task().initial_state(s.learner.rng()); },
+  c.def("initial_state", [](Self& s) {
+          mutation(s, "initial_state");
+          return s.learner.task().initial_state(s.learner.rng());
+        },
         "A start state drawn from the task's distribution with the learner's own random "
         "engine (what learn() draws each trial from).");
   c.def(
       "begin_trial",
       [](Self& s, const py::handle& x0, bool learn, int trial, double stop_after_t_up) {
+        mutation(s, "begin_trial");
         outside_trial(s, "begin_trial");
         learn::TrialOptions o{learn ? learn::Mode::kLearn : learn::Mode::kGreedy, trial,
                               stop_after_t_up};
@@ -40,6 +44,7 @@ void bind_step_api(Class<Recipe>& c) {
   c.def(
       "act",
       [](Self& s) {
+        mutation(s, "act");
         if (!s.in_trial || s.learner.trial_over())
           throw std::runtime_error("act: no trial under way (call begin_trial)");
         if (s.acted) throw std::runtime_error("act: observe the state reached first");
@@ -51,6 +56,7 @@ void bind_step_api(Class<Recipe>& c) {
   c.def(
       "observe",
       [](Self& s, const py::handle& x) {
+        mutation(s, "observe");
         if (!s.acted) throw std::runtime_error("observe: call act() first");
         const auto next = state_of<Plant>(x);
         s.acted = false;
@@ -58,12 +64,19 @@ void bind_step_api(Class<Recipe>& c) {
       },
       py::arg("x"), "Reports the state reached after dt; learns from it. Returns trial_over.");
   c.def("end_trial", [](Self& s) {
+    mutation(s, "end_trial");
     if (!s.in_trial) throw std::runtime_error("end_trial: no trial under way");
     s.in_trial = s.acted = false;
     return trial_dict(s.learner.end_trial());
   }, "Ends the trial; returns t_up, duration, failed and mean_abs_td.");
-  c.def_property_readonly("trial_over", [](const Self& s) { return s.learner.trial_over(); });
-  c.def_property_readonly("state", [](const Self& s) { return s.learner.state(); });
+  c.def_property_readonly("trial_over", [](const Self& s) {
+    query(s, "trial_over");
+    return s.learner.trial_over();
+  });
+  c.def_property_readonly("state", [](const Self& s) {
+    query(s, "state");
+    return s.learner.state();
+  });
 }
 
 // V, its gradient, the greedy action and the closed-loop Jacobian at a state.
@@ -72,22 +85,27 @@ void bind_learned_functions(Class<Recipe>& c) {
   using Self = PyLearner<Recipe>;
   using Plant = typename Self::Plant;
   c.def("greedy_action", [](Self& s, const py::handle& x) {
+    query(s, "greedy_action");
     outside_trial(s, "greedy_action");
     const auto [u, w] = s.learner.greedy_action(state_of<Plant>(x));
     return py::make_tuple(u, w);
   }, py::arg("x"), "The greedy control and the scheme's worst disturbance (u, w) at x.");
   c.def("value", [](Self& s, const py::handle& x) {
+    query(s, "value");
     outside_trial(s, "value");
     return s.learner.value(state_of<Plant>(x));
   }, py::arg("x"), "V(x).");
   c.def("value_gradient", [](Self& s, const py::handle& x) {
+    query(s, "value_gradient");
     outside_trial(s, "value_gradient");
     return s.learner.value_gradient(state_of<Plant>(x));
   }, py::arg("x"), "dV/dx at x.");
   c.def("input_gain", [](const Self& s, const py::handle& x) {
+    query(s, "input_gain");
     return s.learner.input_gain(state_of<Plant>(x));
   }, py::arg("x"), "df/du the value-gradient policy uses at x (the learned model's or exact).");
   c.def("closed_loop_jacobian", [](Self& s, const py::handle& x, double h) {
+    query(s, "closed_loop_jacobian");
     outside_trial(s, "closed_loop_jacobian");
     return s.learner.closed_loop_jacobian(state_of<Plant>(x), h);
   }, py::arg("x"), py::arg("h") = 1e-5,
@@ -108,12 +126,14 @@ void bind_evaluation(Class<Recipe>& c) {
         py::arg("duration") = py::none(),
         "evaluate --tests N: greedy trials from the task's random starts; the success rate.");
   c.def("save", [](const Self& s, const py::object& path) {
-    io::write_file_atomically(path_of(path), controller_text(s));
+    io::write_file_atomically(path_of(path), controller_text(s, "save"));
   }, py::arg("path"), "Writes the controller file (the programs' controller-<k>.json format).");
-  c.def("to_json", &controller_text<Recipe>, "The controller file's text.");
-  c.def("copy", [](const Self& s) { return s; });
-  c.def("__copy__", [](const Self& s) { return s; });
-  c.def("__deepcopy__", [](const Self& s, const py::dict&) { return s; });
+  c.def("to_json", [](const Self& s) { return controller_text(s, "to_json"); },
+        "The controller file's text.");
+  c.def("copy", [](const Self& s) { return learner_copy(s, "copy"); },
+        "A learner of its own with the same state (for another thread, say).");
+  c.def("__copy__", [](const Self& s) { return learner_copy(s, "copy"); });
+  c.def("__deepcopy__", [](const Self& s, const py::dict&) { return learner_copy(s, "copy"); });
 }
 
 // What the learner was made with, and the plant it is tested on.
@@ -136,6 +156,7 @@ void bind_properties(Class<Recipe>& c) {
   c.def_property(
       "environment", [](const Self& s) { return s.learner.environment(); },
       [](Self& s, const Plant& p) {
+        mutation(s, "environment");
         outside_trial(s, "environment");
         plant::validate_parameters(p);
         s.learner.environment() = p;
@@ -151,17 +172,21 @@ void bind_properties(Class<Recipe>& c) {
     c.def_property_readonly("gamma", [](const Self& s) { return s.learner.task().gamma(); });
   c.def("start_at", [](const Self& s, double theta0) { return s.learner.task().start_at(theta0); },
         py::arg("theta0"), "The state at rest at angle theta0.");
-  c.def("memory_bytes", [](const Self& s) { return learn::learner_memory_bytes(s.learner); });
+  c.def("memory_bytes", [](const Self& s) {
+    query(s, "memory_bytes");
+    return learn::learner_memory_bytes(s.learner);
+  }, "About the heap memory the learner holds [bytes] (what the memory checks budget).");
 }
 
 template <class Recipe>
 void bind_learner(py::module_& m, const char* name, const char* program,
                   const std::vector<std::string>& schemes, const std::string& doc) {
+  PyLearner<Recipe>::kind = name;
   Class<Recipe> c(m, name, doc.c_str());
   c.def(py::init([schemes](const std::string& scheme, const py::object& gamma,
                            const py::object& w_max, const py::object& settings,
                            const std::string& input_gain, const py::object& plant,
-                           std::uint64_t seed) {
+                           const py::object& seed) {
           return make_learner<Recipe>(
               schemes, swing_up_options(scheme, gamma, w_max, settings, input_gain, plant), seed);
         }),
@@ -182,13 +207,17 @@ void bind_learner(py::module_& m, const char* name, const char* program,
   bind_evaluation(c);
 }
 
-// A controller file of either task into its learner class, through the programs' own dispatch
-// (rrl/cli/paper_recipes.h), with their message for a task none knows.
+// A controller file of either task into its learner class, through the programs' own reader
+// and dispatch (rrl/cli/controller_file.h, rrl/cli/paper_recipes.h): the bounded reader, the
+// memory of the text and of its JSON checked before it is parsed (a JSON document that cannot
+// be built must not be started: freeing a half-built one needs memory too), the programs'
+// message for a task none knows.
 py::object load_controller(const py::object& path_like) {
   const std::string path = path_of(path_like);
-  return cli::with_controller_file<cli::PaperSwingUpRecipes>(path, [&](auto recipe, const nlohmann::json& file) {
-    return py::cast(load_learner<typename decltype(recipe)::type>(file, path));
-  });
+  return cli::with_controller_file<cli::PaperSwingUpRecipes>(
+      path, [&](auto recipe, const nlohmann::json& file) {
+        return py::cast(load_learner<typename decltype(recipe)::type>(file, path));
+      });
 }
 
 }  // namespace

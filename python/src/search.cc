@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "learner_binding.h"
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/learn_flags.h"
+#include "rrl/cli/min_gamma_search.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 #include "rrl/search/robustness.h"
@@ -28,11 +30,16 @@ py::dict result_dict(const search::BoundarySearchResult& r) {
   return d;
 }
 
-search::BoundarySearchOptions budget(double xtol, int max_evaluations, int global_evaluations) {
+// The budget of robustness_search's --xtol, --max-evaluations and --global-evaluations (of
+// subcommand `program`), checked by their validators.
+search::BoundarySearchOptions budget(const std::string& program, const py::handle& xtol,
+                                     const py::handle& max_evaluations,
+                                     const py::handle& global_evaluations) {
   search::BoundarySearchOptions o;
-  o.xtol = xtol;
-  o.max_evaluations = max_evaluations;
-  o.global_evaluations = global_evaluations;
+  o.xtol = flag_number(xtol, "xtol", program, "--xtol");
+  o.max_evaluations = flag_int(max_evaluations, "max_evaluations", program, "--max-evaluations");
+  o.global_evaluations =
+      flag_int(global_evaluations, "global_evaluations", program, "--global-evaluations");
   return o;
 }
 
@@ -56,27 +63,36 @@ py::dict nominal_dict(const search::NominalSearchResult& r) {
 }
 
 // robustness_search max-param / min-param: from the controller's nominal value up to `bound`
-// (default 10 times it) or down to it (default a tenth), checked as a value of the parameter.
+// (default 10 times it) or down to it (default a tenth), checked as a value of the parameter;
+// on a copy of the controller, without the GIL, stopped by Ctrl-C between its tests.
 template <class Recipe>
 py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
                       const py::object& theta0_arg, search::Direction direction,
-                      const py::object& bound_arg, double xtol, int max_evaluations,
-                      int global_evaluations) {
+                      const py::object& bound_arg, const py::handle& xtol,
+                      const py::handle& max_evaluations, const py::handle& global_evaluations) {
   const bool max = direction == search::Direction::kLargest;
-  outside_trial(self, max ? "max_param" : "min_param");
+  const char* call = max ? "max_param" : "min_param";
+  const std::string program = max ? "max-param" : "min-param";
+  search::BoundarySearchOptions s = budget(program, xtol, max_evaluations, global_evaluations);
+  const double bound = bound_arg.is_none()
+                           ? std::nan("")
+                           : flag_number(bound_arg, max ? "upper" : "lower", program,
+                                         max ? "--upper" : "--lower");
+  const std::optional<double> theta0_given =
+      theta0_arg.is_none() ? std::nullopt
+                           : std::optional(flag_number(theta0_arg, "theta0", program, "--theta0"));
+  query(self, call);
+  outside_trial(self, call);
+  // The copy here and the one each test makes of it.
+  io::check_memory(2 * learn::learner_memory_bytes(self.learner), std::string(call) + "()");
   auto controller = self.learner;
-  const double bound = bound_arg.is_none() ? std::nan("")
-                                            : to_finite(bound_arg, max ? "upper" : "lower");
-  search::BoundarySearchOptions s = budget(xtol, max_evaluations, global_evaluations);
   search::set_range_from_nominal(controller.environment(), param, direction, bound,
                                  max ? "upper" : "lower", &s);
-  const double theta0 =
-      theta0_arg.is_none() ? controller.task().test_angle : to_finite(theta0_arg, "theta0");
-  search::NominalSearchResult r;
-  {
-    py::gil_scoped_release release;
-    r = search::parameter_search(controller, param, theta0, direction, s);
-  }
+  const double theta0 = theta0_given ? *theta0_given : controller.task().test_angle;
+  std::atomic<bool> stop{false};
+  s.stop = &stop;
+  const search::NominalSearchResult r = interruptible(
+      stop, [&] { return search::parameter_search(controller, param, theta0, direction, s); });
   py::dict out = nominal_dict(r);
   out["param"] = param;
   out["direction"] = max ? "max" : "min";
@@ -91,7 +107,8 @@ void def_param_searches(py::module_& m) {
   m.def(
       "max_param",
       [](const PyLearner<Recipe>& c, const std::string& param, const py::object& theta0,
-         const py::object& upper, double xtol, int max_evaluations, int global_evaluations) {
+         const py::object& upper, const py::object& xtol, const py::object& max_evaluations,
+         const py::object& global_evaluations) {
         return param_search(c, param, theta0, search::Direction::kLargest, upper, xtol,
                             max_evaluations, global_evaluations);
       },
@@ -106,7 +123,8 @@ void def_param_searches(py::module_& m) {
   m.def(
       "min_param",
       [](const PyLearner<Recipe>& c, const std::string& param, const py::object& theta0,
-         const py::object& lower, double xtol, int max_evaluations, int global_evaluations) {
+         const py::object& lower, const py::object& xtol, const py::object& max_evaluations,
+         const py::object& global_evaluations) {
         return param_search(c, param, theta0, search::Direction::kSmallest, lower, xtol,
                             max_evaluations, global_evaluations);
       },
@@ -120,48 +138,55 @@ void def_param_searches(py::module_& m) {
 
 using PendulumRecipe = recipes::PendulumSwingUpRecipe;
 
-search::AcquisitionTest acquisition(const std::string& scheme, const py::object& settings,
-                                    const problem::PendulumSwingUp& task, int threads) {
+// robustness_search min-gamma: its flags' rules, its checks before the work (the acquisition
+// test with the learners' memory for the threads: cli/min_gamma_search.h), without the GIL,
+// stopped by Ctrl-C between learning trials.
+py::dict min_gamma(const std::string& scheme, const py::object& trials, const py::object& controllers,
+                   const py::object& required, const py::object& seed, const py::object& threads,
+                   const py::object& gamma_lo, const py::object& gamma_hi,
+                   const std::string& method, const py::object& xtol,
+                   const py::object& max_evaluations, const py::object& global_evaluations,
+                   const py::object& settings, const py::object& plant) {
   if (scheme != "adc" && scheme != "vg-robust")
     throw std::invalid_argument("min_gamma: scheme must be adc or vg-robust, not '" + scheme +
                                 "'");
-  search::AcquisitionTest a;
-  a.scheme = learn::parse_scheme(scheme);
-  a.architecture = PendulumRecipe::architecture();
-  a.settings = cli::apply_settings(PendulumRecipe::default_settings(a.scheme),
-                                   assignments(settings, true, "settings"));
-  learn::check_step_counts(task, a.settings, "--setting");
-  a.threads = cli::thread_count(threads);
-  a.theta0 = task.test_angle;
-  return a;
-}
-
-py::dict min_gamma(const std::string& scheme, int trials, int controllers, int required,
-                   std::uint64_t seed, int threads, double gamma_lo, double gamma_hi,
-                   const std::string& method, double xtol, int max_evaluations,
-                   int global_evaluations, const py::object& settings, const py::object& plant) {
-  if (trials < 1 || controllers < 1) throw std::invalid_argument("trials and controllers must be >= 1");
-  if (required < 1 || required > controllers)
-    throw std::invalid_argument("required must be between 1 and controllers");
-  if (!(gamma_lo > 0 && gamma_hi > gamma_lo && std::isfinite(gamma_hi)))
-    throw std::invalid_argument("need 0 < gamma_lo < gamma_hi < inf");
   if (method != "nlopt" && method != "sweep")
     throw std::invalid_argument("method must be \"nlopt\" or \"sweep\"");
+  cli::internal::MinGammaOptions o;
+  o.scheme = scheme;
+  o.method = method;
+  o.learn.trials = flag_int(trials, "trials", "min-gamma", "--trials");
+  o.learn.controllers = flag_int(controllers, "controllers", "min-gamma", "--controllers");
+  o.required = flag_int(required, "required", "min-gamma", "--required");
+  o.learn.seed = flag_whole(seed, "seed", "min-gamma", "--seed");
+  o.learn.threads = flag_int(threads, "threads", "min-gamma", "--threads");
+  o.gamma_lo = flag_number(gamma_lo, "gamma_lo", "min-gamma", "--gamma-lo");
+  o.gamma_hi = flag_number(gamma_hi, "gamma_hi", "min-gamma", "--gamma-hi");
+  o.boundary.xtol = flag_number(xtol, "xtol", "min-gamma", "--xtol");
+  o.boundary.max_evaluations =
+      flag_int(max_evaluations, "max_evaluations", "min-gamma", "--max-evaluations");
+  o.boundary.global_evaluations =
+      flag_int(global_evaluations, "global_evaluations", "min-gamma", "--global-evaluations");
+  if (o.required > o.learn.controllers)
+    throw std::invalid_argument("required must be between 1 and controllers");
+  if (method == "nlopt" && !(o.gamma_hi > o.gamma_lo))
+    throw std::invalid_argument("need gamma_lo < gamma_hi");
+  cli::check_seed_range(o.learn.seed, o.learn.controllers);
+  o.setting = assignments(settings, true, "settings");
   problem::PendulumSwingUp task;
   cli::apply_sets(task.plant, assignments(plant, false, "plant"));
-  search::AcquisitionTest a = acquisition(scheme, settings, task, threads);
-  a.trials = trials;
-  a.controllers = controllers;
-  a.required = required;
-  a.seed = seed;
+  search::AcquisitionTest a = cli::internal::acquisition_test<PendulumRecipe>(o, task);
+  std::atomic<bool> stop{false};
+  a.stop = &stop;
   int runs = 0;
-  search::BoundarySearchResult r;
-  {
-    py::gil_scoped_release release;
-    r = method == "sweep" ? search::min_gamma_sweep(task, a, 1.0, 0.05, gamma_lo, &runs)
-                          : search::min_gamma(task, a, gamma_lo, gamma_hi, xtol,
-                                              global_evaluations, max_evaluations, &runs);
-  }
+  const search::BoundarySearchResult r = interruptible(stop, [&] {
+    return method == "sweep"
+               ? search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs)
+               : search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
+                                   o.boundary.global_evaluations, o.boundary.max_evaluations,
+                                   &runs);
+  });
+  if (r.interrupted) throw Interrupted();  // only a stop interrupts; interruptible raised first
   py::dict out = result_dict(r);
   out["learner_runs"] = runs;
   out["method"] = method;

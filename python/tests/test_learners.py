@@ -75,7 +75,7 @@ def test_settings_are_those_of_the_setting_flag():
         rrl.PendulumLearner(settings={"charge_noise": "maybe"})
     with pytest.raises(ValueError, match=r"unknown scheme 'robust'"):
         rrl.PendulumLearner("robust")
-    with pytest.raises(ValueError, match=r"^gamma must be > 0$"):
+    with pytest.raises(ValueError, match=r"^gamma: '-1' is out of range: must be > 0 and "):
         rrl.PendulumLearner(gamma=-1)
     with pytest.raises(ValueError, match=r"^--gamma is for the robust schemes"):
         rrl.PendulumLearner("vg-standard", gamma=0.5)
