@@ -128,7 +128,7 @@ finish() {
       head -n 4 "$c_err" | cut -c1-300 | sed 's/^/    stderr: /'
     fi
     if [ "$c_out" != /dev/null ] && [ -f "$c_out" ] && [ -s "$c_out" ]; then
-      head -c 300 "$c_out" | head -n 2 | sed 's/^/    stdout: /'
+      head -c 300 "$c_out" | head -n 2 | awk '{print "    stdout: " $0}'
     fi
   fi
 }

@@ -28,6 +28,7 @@
 #include "rrl/plant/jacobian_check.h"
 #include "rrl/problem/problem.h"
 #include "rrl/random.h"
+#include "rrl/run/cluster.h"
 #include "rrl/search/robustness.h"
 
 namespace own {
@@ -203,6 +204,7 @@ int main(int argc, char** argv) {
       ->check(rrl::cli::non_empty());
   const std::vector<std::string> command_line = rrl::cli::arguments(argc, argv);
   return rrl::cli::run(app, command_line, [&] {
+    rrl::run::refuse_several_processes("own_plant");  // one process: its work is not in units
     if (!o.record.empty()) rrl::io::check_result_file(o.record, {}, "--record");  // before work
     own::LinkageSwingUp task;
     rrl::cli::apply_sets(task.plant, o.set);
