@@ -136,12 +136,19 @@ PY
     "$bin/robustness_search" "${t1_args[@]}" --trials 400 --threads 2 --result t1.json > /dev/null
     mkdir -p t1k
     kill_case() {  # kill_case NAME UNITS_DIR TOTAL COMMAND...
-      local name=$1 units=$2 total=$3 kept=0
+      local name=$1 units=$2 total=$3 kept=0 attempt
       shift 3
-      start_ranks 2 /dev/null "$name.killed.err" "$@"
-      wait_for_units "$units"
-      kill_all
-      kept=$(ls "$units" | grep -c '^unit-')
+      # A machine loaded by other tests can starve this script until every unit is done: then
+      # the kill came too late to test anything, and the case is tried once more.
+      for attempt in 1 2; do
+        rm -rf "$units"
+        start_ranks 2 /dev/null "$name.killed.err" "$@"
+        wait_for_units "$units"
+        kill_all
+        kept=$(ls "$units" | grep -c '^unit-')
+        [ "$kept" -ge "$total" ] || break
+        echo "note: $name: every unit finished before the kill (attempt $attempt)"
+      done
       if [ "$kept" -lt 1 ] || [ "$kept" -ge "$total" ]; then
         fail "$name: $kept of $total units kept when killed (expected some, not all)"
       else
