@@ -170,12 +170,17 @@ PY
   stop)
     long=(--scheme vg-robust --controllers 6 --trials 800 --quiet)
     "$bin/pendulum_swingup" "${long[@]}" --threads 2 --out whole > /dev/null
-    start_ranks 2 /dev/null stop.err "$bin/pendulum_swingup" "${long[@]}" --threads 1 --out stopped
-    wait_for_units stopped
-    kill -TERM "$launcher"  # mpirun forwards it to every rank
-    wait "$launcher"
-    state=$(/usr/bin/python3 -c 'import json; print(json.load(open("stopped/.rrl-run.json"))["state"])')
-    kept=$(ls stopped | grep -c '^unit-')
+    for attempt in 1 2; do  # once more if this script was starved until the study ended
+      rm -rf stopped
+      start_ranks 2 /dev/null stop.err "$bin/pendulum_swingup" "${long[@]}" --threads 1 --out stopped
+      wait_for_units stopped
+      kill -TERM "$launcher"  # mpirun forwards it to every rank
+      wait "$launcher"
+      state=$(/usr/bin/python3 -c 'import json; print(json.load(open("stopped/.rrl-run.json"))["state"])')
+      kept=$(ls stopped | grep -c '^unit-')
+      [ "$state" = complete ] || break
+      echo "note: stop: the study ended before SIGTERM (attempt $attempt)"
+    done
     if [ "$state" = interrupted ] && [ "$kept" -ge 1 ] && grep -q "interrupted: kept the" stop.err; then
       echo "ok: SIGTERM to mpirun: every rank stopped, $kept units kept, state $state"
     else
