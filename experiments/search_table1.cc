@@ -95,8 +95,8 @@ run::Result table1_unit(const Table1Options& o, double gamma,
 // Checks a unit before a resumed Table 1 adopts it: one of the table's (γ, seed) units holding
 // that seed's controller, its heaviest mass in [0, 10 m] and the search's status.
 void check_table1_unit(const std::string& id, const std::string& text,
-                       const std::vector<std::string>& ids) {
-  cli::unit_check::known(id, std::set<std::string>(ids.begin(), ids.end()));
+                       const std::set<std::string>& ids) {
+  cli::unit_check::known(id, ids);
   const json unit = cli::unit_check::object(text);
   const std::string seed = id.substr(id.rfind('-') + 1);
   if (cli::unit_check::member(unit, "seed", "number").dump() != seed)
@@ -164,9 +164,10 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
   study["settings"] = json::array();
   for (const auto& s : settings) study["settings"].push_back(io::to_json(s));
   const run::Batch batch = table1_batch(o, settings, progress);
+  const std::set<std::string> ids(batch.ids.begin(), batch.ids.end());
   SearchJournal journal(o, "robustness_search table1", command_line, study,
                         [&](const std::string& id, const std::string& text) {
-                          check_table1_unit(id, text, batch.ids);
+                          check_table1_unit(id, text, ids);
                         });
   cli::install_stop_handlers();
   run::BatchOptions options;

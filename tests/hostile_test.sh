@@ -172,14 +172,22 @@ run() {
   c_prog=$1
   shift
   c_out=${out:-$c_dir/$name.stdout} c_err=$c_dir/$name.stderr
-  local start
+  run_command "$t" "$pre" "$bin/$c_prog" "$@"
+}
+
+# run_command SECONDS SHELL_CODE COMMAND ARG...: what `run` does once c_prog, c_out and c_err are
+# set: COMMAND in $c_dir/cwd under timeout, SHELL_CODE first; sets rc and c_ms, then the checks
+# of every run.
+run_command() {
+  local t=$1 pre=$2 start
+  shift 2
   start=$(now_us)
   # (The outer subshell keeps bash's "Killed" notice, when timeout had to kill, off the output.)
   (
     (
       cd "$c_dir/cwd" || exit 99
       eval "$pre" || exit 98
-      exec timeout -k 5 "$t" "$bin/$c_prog" "$@"
+      exec timeout -k 5 "$t" "$@"
     ) > "$c_out" 2> "$c_err" < /dev/null
     exit $?
   ) 2> /dev/null
@@ -845,17 +853,30 @@ class_early() {
 # ---------------------------------------------------------------- silent
 
 # refused DESCRIPTION PATTERN PROGRAM ARG...: exit 2 naming PATTERN; @C@ stands for a controller
+# placeholders ARG...: ARG with @C@ a fresh controller copy (controller_copy), @G@ the folder of
+# the real controller (a map's group) and @D@ the case's folder $c_dir/D, into the array $args;
+# fails when the copy cannot be made.
+placeholders() {
+  local a group=""
+  if [[ "$*" == *@C@* || "$*" == *@G@* ]]; then
+    controller_copy || return
+    group=$(dirname "$CTRL")
+  fi
+  args=()
+  for a in "$@"; do
+    a=${a//@C@/${C:-}}
+    a=${a//@G@/$group}
+    args+=("${a//@D@/$c_dir/D}")
+  done
+}
+
 # copy, @D@ for a fresh folder (which must not be left behind).
 refused() {
   local pattern=$2
   begin "$1"
   shift 2
-  if [[ "$*" == *@C@* ]]; then controller_copy || return; fi
-  local args=() a
-  for a in "$@"; do
-    a=${a//@C@/${C:-}}
-    args+=("${a//@D@/$c_dir/D}")
-  done
+  local args
+  placeholders "$@" || return
   run -t $fast_timeout "${args[@]}"
   expect_refusal "$pattern"
   expect_absent "$c_dir/D"

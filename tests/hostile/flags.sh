@@ -19,13 +19,8 @@ named() {
   local pattern=$2
   begin "$1"
   shift 2
-  if [[ "$*" == *@C@* || "$*" == *@G@* ]]; then controller_copy || return; fi
-  local args=() a
-  for a in "$@"; do
-    a=${a//@C@/${C:-}}
-    a=${a//@G@/$(dirname "$CTRL")}
-    args+=("${a//@D@/$c_dir/D}")
-  done
+  local args
+  placeholders "$@" || return
   run -t $fast_timeout "${args[@]}"
   expect_refusal "$pattern" "error: unit |^[^-]*: error: [a-z]+: parameter"
   expect_fast

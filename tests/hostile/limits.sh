@@ -46,15 +46,9 @@ limited() {
     skip_case "AddressSanitizer build: ulimit -v does not apply"
     return
   fi
-  if [[ "$*" == *@C@* || "$*" == *@G@* ]]; then controller_copy || return; fi
   if [[ "$*" == *@B@* ]]; then big_controller || { abort "could not write the 100 MB controller"; return; }; fi
-  local args=() a
-  for a in "$@"; do
-    a=${a//@C@/${C:-}}
-    a=${a//@B@/$scratch/big.json}
-    a=${a//@G@/$(dirname "$CTRL")}
-    args+=("${a//@D@/$c_dir/D}")
-  done
+  local args
+  placeholders "${@//@B@/$scratch/big.json}" || return
   run -t $fast_timeout -p "ulimit -v $kb" "${args[@]}"
   expect_refusal "(memory|[0-9] *[GMk]B).*($pattern)|($pattern).*(memory|[0-9] *[GMk]B)"
   expect_fast

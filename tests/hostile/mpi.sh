@@ -73,12 +73,8 @@ mpi_refused() {
     skip_case "no mpirun, or rrl built without MPI"
     return
   fi
-  if [[ "$*" == *@C@* ]]; then controller_copy || return; fi
-  local args=() a
-  for a in "$@"; do
-    a=${a//@C@/${C:-}}
-    args+=("${a//@D@/$c_dir/D}")
-  done
+  local args
+  placeholders "$@" || return
   run_ranks 2 "${args[@]}"
   expect_rc 2
   expect_rank0_error "$pattern"
@@ -97,13 +93,8 @@ mpi_runs() {
     skip_case "no mpirun, or rrl built without MPI"
     return
   fi
-  if [[ "$*" == *@C@* || "$*" == *@G@* ]]; then controller_copy || return; fi
-  local args=() a
-  for a in "$@"; do
-    a=${a//@C@/${C:-}}
-    a=${a//@G@/$(dirname "$CTRL")}
-    args+=("${a//@D@/$c_dir/D}")
-  done
+  local args
+  placeholders "$@" || return
   mkdir -p "$c_dir/D"
   run_ranks 2 "${args[@]}"
   expect_rc 0

@@ -27,25 +27,11 @@ run_py() {
     esac
   done
   c_prog=python3 c_out=$c_dir/run.stdout c_err=$c_dir/run.stderr
-  local start
-  start=$(now_us)
-  (
-    (
-      cd "$c_dir/cwd" || exit 99
-      eval "$pre" || exit 98
-      PYTHONPATH=$py_path exec timeout -k 5 "$t" "$python" -c "$1"
-    ) > "$c_out" 2> "$c_err" < /dev/null
-    exit $?
-  ) 2> /dev/null
-  rc=$?
-  c_ms=$((($(now_us) - start) / 1000))
+  run_command "$t" "$pre" env "PYTHONPATH=$py_path" "$python" -c "$1"
   case $rc in
-    124 | 137) problem "python3 did not end within $t s (killed)" ;;
-    98) problem "could not set up the run ($pre)" ;;
     134) problem "aborted (SIGABRT): $(head -c 120 "$c_err" | tr '\n' ' ')" ;;
     139) problem "crashed (SIGSEGV)" ;;
   esac
-  after_run
 }
 
 # expect_stdout PATTERN: stdout matches the extended regex PATTERN.
