@@ -243,10 +243,12 @@ void RunFolder::adopt_units(const nlohmann::json& earlier) {
     refuse(flag, path_,
            "--resume: the folder holds a run of another study (other flags or settings); give "
            "--replace to start it again, or choose another folder");
-  // Every unit file there, listed or not (a run killed between writing a unit and its record
-  // leaves one unlisted), each a claim verified before anything is adopted.
+  // Every unit file there (among the earlier run's files: unit-*.json is an output of every
+  // program that keeps units), listed or not (a run killed between writing a unit and its
+  // record leaves one unlisted), each a claim verified before anything is adopted.
   const std::string prefix = "unit-", suffix = ".json";
-  for (const std::string& name : entries_of(path_)) {
+  const std::set<std::string> files = earlier_;
+  for (const std::string& name : files) {
     if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) != 0) continue;
     const std::string path = path_ + "/" + name;
     const std::string id =
