@@ -208,7 +208,7 @@ def draw_summary(ax, record):
     lines = [f"{record['task']}, {record['scheme']}, input gain: {gain['source']}",
              f"critic: eta = {rate['eta']:g} ({rate['eta_rule']}), normalised "
              f"{rate['normalized']:.2f} (band {rate['band'][0]:g}-{rate['band'][1]:g})",
-             f"learning trials ended: " + ", ".join(f"{k} {v}" for k, v in
+             "learning trials ended: " + ", ".join(f"{k} {v}" for k, v in
                                                     record["learn"]["ended"].items()),
              "", "hints:" if record["hints"] else "hints: none"]
     for h in record["hints"]:

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Reproduce the experiments of Morimoto & Doya (2005), "Robust Reinforcement Learning".
 
-    /usr/bin/python3 analysis/reproduce.py --out results [--quick] [--only NAME[,NAME...]] [--list]
+    /usr/bin/python3 analysis/reproduce.py --out results [--quick] [--only NAME[,NAME...]]
+        [--with NAME[,NAME...]] [--list]
 
 Run from anywhere after the build (programs in build/bin/, or in the folder $RRL_BIN names).
 For every experiment of EXPERIMENTS it runs the experiment's steps (the learning programs, the
@@ -12,10 +13,11 @@ stops the run with a one-line error naming the command and its exit code (exit s
 Every file is written atomically.
 
 The experiments are the modules of rrl_analysis/ (fig3, pendulum, table1, gamma_search,
-cartpole, maps), each holding its Experiment: adding one is writing such a module and appending
-its EXPERIMENT below (analysis/README.md, "Adding an experiment"). maps reuses the controllers
-of pendulum and cartpole: run alone (--only maps), it needs them in the same --out folder and
-refuses to start without them.
+cartpole, maps; opt-in: zoo), each holding its Experiment: adding one is writing such a module
+and appending its EXPERIMENT below (analysis/README.md, "Adding an experiment"). maps reuses the
+controllers of pendulum and cartpole: run alone (--only maps), it needs them in the same --out
+folder and refuses to start without them. The opt-in experiments (OPT_IN) run only when named,
+by --with (added to the selection) or --only; the default run is EXPERIMENTS.
 """
 
 import argparse
@@ -25,7 +27,7 @@ import shlex
 import sys
 import time
 
-from rrl_analysis import REPO, cartpole, fig3, gamma_search, maps, pendulum, table1
+from rrl_analysis import REPO, cartpole, fig3, gamma_search, maps, pendulum, table1, zoo
 from rrl_analysis.files import InputError, write_text
 from rrl_analysis.registry import Context
 from rrl_analysis.report import md_table
@@ -35,6 +37,10 @@ from rrl_analysis.runner import (Failure, Log, command_text, format_seconds, git
 # In this order: an experiment comes after those it `needs` (maps: pendulum and cartpole).
 EXPERIMENTS = [fig3.EXPERIMENT, pendulum.EXPERIMENT, table1.EXPERIMENT, gamma_search.EXPERIMENT,
                cartpole.EXPERIMENT, maps.EXPERIMENT]
+# Not run by default (beyond the paper and long): only when named by --with or --only; after
+# EXPERIMENTS in a run.
+OPT_IN = [zoo.EXPERIMENT]
+ALL = EXPERIMENTS + OPT_IN
 
 
 def check_needs(selected, ctx):
@@ -82,6 +88,8 @@ def section(exp, ctx, duration):
     exp_dir = os.path.join(ctx.out, exp.name)
     lines = [f"## {exp.title}", ""]
     for image in exp.images:
+        if not os.path.isfile(os.path.join(exp_dir, image)):
+            continue  # a figure this run did not make (the zoo's maps: none in its quick size)
         rel_path = os.path.relpath(os.path.join(exp_dir, image), ctx.out)
         lines += [f"![{exp.name}: {image}]({rel_path.replace(os.sep, '/')})", ""]
     lines += [md_table(exp.columns, exp.rows(ctx, exp_dir)), ""]
@@ -105,15 +113,27 @@ def write_report(ctx, selected, durations, invocation, started):
     write_text(os.path.join(ctx.out, "report.md"), "\n".join(lines))
 
 
+def names(texts):
+    """The experiment names of comma-separated lists (None: none)."""
+    return [n.strip() for t in texts or [] for n in t.split(",") if n.strip()]
+
+
 def parse(argv):
+    opt_in = ", ".join(f"{e.name} ({e.title})" for e in OPT_IN)
     parser = argparse.ArgumentParser(
-        description="Reproduce the experiments of Morimoto & Doya (2005) and write a report.")
+        description="Reproduce the experiments of Morimoto & Doya (2005) and write a report.",
+        epilog=f"Opt-in experiments, not run by default (add them with --with NAME): {opt_in}.")
     parser.add_argument("--out", metavar="DIR",
                         help="results folder (required; created; one subfolder per experiment)")
     parser.add_argument("--quick", action="store_true",
                         help="smoke version: fewer trials, minutes instead of hours")
     parser.add_argument("--only", metavar="NAMES",
-                        help="comma-separated experiment names (see --list); default all")
+                        help="comma-separated experiment names (see --list); default all but "
+                             "the opt-in ones")
+    parser.add_argument("--with", dest="with_", metavar="NAMES", action="append",
+                        help="add these experiments to the selection (repeatable or "
+                             "comma-separated), e.g. the opt-in ones: "
+                             + ", ".join(e.name for e in OPT_IN))
     parser.add_argument("--list", action="store_true", help="list the experiments and exit")
     args = parser.parse_args(argv)
     if not args.list and not args.out:
@@ -121,17 +141,17 @@ def parse(argv):
     return args
 
 
-def select(only):
-    """The experiments named in --only (all without it); None after an error message."""
-    if not only:
-        return EXPERIMENTS
-    names = [n.strip() for n in only.split(",") if n.strip()]
-    unknown = [n for n in names if n not in {e.name for e in EXPERIMENTS}]
+def select(only, added=()):
+    """The experiments named in --only (without it: EXPERIMENTS, not the opt-in ones) and those
+    `added` (--with), in the order of ALL; None after an error message."""
+    chosen = set(names([only]) if only else [e.name for e in EXPERIMENTS]) | set(names(added))
+    unknown = sorted(chosen - {e.name for e in ALL})
     if unknown:
         print(f"reproduce.py: error: unknown experiment(s) {', '.join(unknown)} "
-              f"(known: {', '.join(e.name for e in EXPERIMENTS)})", file=sys.stderr)
+              f"(known: {', '.join(e.name for e in EXPERIMENTS)}; opt-in: "
+              f"{', '.join(e.name for e in OPT_IN)})", file=sys.stderr)
         return None
-    return [e for e in EXPERIMENTS if e.name in names]
+    return [e for e in ALL if e.name in chosen]
 
 
 def invocation(args, ctx):
@@ -139,16 +159,18 @@ def invocation(args, ctx):
     env = f"RRL_BIN={shlex.quote(os.environ['RRL_BIN'])} " if os.environ.get("RRL_BIN") else ""
     return env + command_text(["/usr/bin/python3", "analysis/reproduce.py", "--out",
                                shown(ctx.out)] + (["--quick"] if args.quick else [])
-                              + (["--only", args.only] if args.only else []))
+                              + (["--only", args.only] if args.only else [])
+                              + (["--with", ",".join(names(args.with_))]
+                                 if names(args.with_) else []))
 
 
 def main(argv=None):
     args = parse(argv)
     if args.list:
-        for exp in EXPERIMENTS:
-            print(f"{exp.name}\t{exp.title}")
+        for exp in ALL:
+            print(f"{exp.name}\t{exp.title}" + ("\t(opt-in: --with)" if exp in OPT_IN else ""))
         return 0
-    selected = select(args.only)
+    selected = select(args.only, args.with_)
     if selected is None:
         return 2
     ctx = Context(out=os.path.abspath(args.out), quick=args.quick)

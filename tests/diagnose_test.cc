@@ -26,6 +26,8 @@ namespace {
 using Recipe = recipes::PendulumSwingUpRecipe;
 using Pendulum = learn::NGnetLearner<problem::PendulumSwingUp>;
 constexpr double kPi = reward::kPi;
+/// A greedy swing-up that holds the top settles within 18 degrees of it: cos(0.32) - 1 > -0.05.
+constexpr double kNearGoal = 0.05;
 
 // A pendulum controller of `scheme` learned for `trials` trials from seed 1.
 Pendulum Learned(learn::Scheme scheme, int trials,
@@ -158,10 +160,15 @@ TEST(DiagnoseSaturation, TinyTrialsShareEqualsAHandCount) {
   const auto x0 = task.start_at(2.0);
   const DiagnosedTrial d = diagnosed_trial(learner, x0, learn::Mode::kLearn, 0);
   long steps = 0, u = 0, w[2] = {0, 0};
-  double u_sum = 0;
+  double u_sum = 0, settled = 0;
+  long last_quarter = 0;
   twin.run_trial(x0, {learn::Mode::kLearn, 0},
-                 [&](double, const auto&, const auto& a, const auto& b) {
+                 [&](double t, const auto& x, const auto& a, const auto& b) {
                    ++steps;
+                   if (t >= kSettledFrom * task.trial_duration) {  // the last quarter
+                     settled += task.state_reward(x);
+                     ++last_quarter;
+                   }
                    u += std::abs(a[0]) >= 0.95 * 0.1;
                    u_sum += std::abs(a[0]);
                    for (int j = 0; j < 2; ++j) w[j] += std::abs(b[j]) >= 0.95 * 0.05;
@@ -182,6 +189,9 @@ TEST(DiagnoseSaturation, TinyTrialsShareEqualsAHandCount) {
   EXPECT_LT(u, 100) << "the noise starts at 0";
   EXPECT_GT(w[0] + w[1], 0);
   EXPECT_EQ(d.ended, "time");
+  EXPECT_NEAR(last_quarter, 25, 1);  // of 100 steps, up to where t = 0.75 falls in rounding
+  EXPECT_DOUBLE_EQ(d.settled_reward, settled / last_quarter);
+  EXPECT_TRUE(d.stalled());  // 1 s: too short to hold the goal 5 s, and it did not fail
 }
 
 TEST(DiagnoseTrials, LearnOnACopyThenGreedyFromEvaluatesStarts) {
@@ -205,6 +215,13 @@ TEST(DiagnoseTrials, LearnOnACopyThenGreedyFromEvaluatesStarts) {
   EXPECT_EQ(greedy.trials, 4);
   EXPECT_TRUE(std::isnan(greedy.mean_abs_td));
   EXPECT_EQ(greedy.ended.at("time") + greedy.ended.at("failure"), 4);
+  // A trial stalls when it ends by time without success; a successful swing-up settles up.
+  EXPECT_EQ(greedy.stalled, 4 - g.successes - greedy.ended.at("failure"));
+  EXPECT_EQ(std::isnan(greedy.mean_settled_reward), greedy.stalled == 0);
+  for (int t = 4; t < 8; ++t) {
+    if (!trials[t].success) continue;
+    EXPECT_GT(trials[t].settled_reward, -kNearGoal);
+  }
 }
 
 TEST(DiagnoseTrials, ADivergingCopyIsAResultAndIsReplaced) {
@@ -341,12 +358,31 @@ TEST_F(DiagnoseProgram, WritesItsFilesAndRefusesAUsedFolder) {
   std::getline(slice, header);
   EXPECT_EQ(header, "theta,theta_dot,value,u0,w0,model_gain_u0,exact_gain_u0,gain_error");
   std::getline(trials, header);
-  EXPECT_EQ(header, "trial,mode,theta0,t_up,success,mean_abs_td,u0_at_bound,w0_at_bound,ended");
+  EXPECT_EQ(header, "trial,mode,theta0,t_up,success,mean_abs_td,u0_at_bound,w0_at_bound,settled_reward,ended");
   EXPECT_THROW(run_diagnose<Recipes>(o), std::invalid_argument);  // an earlier run is there
   o.replace = true;
   ::testing::internal::CaptureStdout();
   EXPECT_EQ(run_diagnose<Recipes>(o), 0);
   ::testing::internal::GetCapturedStdout();
+}
+
+// Hint (i): greedy trials that stall, each condition at its threshold.
+TEST(DiagnoseHints, StallShortOfTheGoalOnlyWhenMostStallFarFromIt) {
+  ModeSummary greedy;
+  greedy.trials = 10;
+  greedy.stalled = 6;
+  greedy.mean_settled_reward = -1.31;  // a swing of 72 degrees about the bottom
+  const auto h = stall_hint(greedy, 0.0, 2.0);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->rfind("6 of 10 greedy trials stall short of the goal", 0), 0u) << *h;
+  EXPECT_NE(h->find("is -1.31 on average against the goal's 0"), std::string::npos) << *h;
+  greedy.stalled = 5;  // half, not most
+  EXPECT_FALSE(stall_hint(greedy, 0.0, 2.0));
+  greedy.stalled = 6;
+  greedy.mean_settled_reward = -0.19;  // within a tenth of the spread 2
+  EXPECT_FALSE(stall_hint(greedy, 0.0, 2.0));
+  greedy.trials = 0;
+  EXPECT_FALSE(stall_hint(greedy, 0.0, 2.0));
 }
 
 // Hint (h): the Furuta pendulum's σ_u = 2 N·m against its 0.05 N·m motor (docs/ZOO.md) fires,

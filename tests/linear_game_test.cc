@@ -42,6 +42,7 @@ TEST(LinearGame, MatchedChannelsGiveTheClosedFormGammaStar) {
   // The torque is unbounded: any constant push is held, and the disturbance is unbounded too.
   EXPECT_TRUE(std::isinf(r.w_hold[0]));
   EXPECT_EQ(r.push_over_hold[0], 0.0);
+  EXPECT_TRUE(std::isnan(r.w_max[0]));
 }
 
 TEST(LinearGame, SolverAgreesOnEitherSideOfGammaStar) {
@@ -65,6 +66,8 @@ TEST(LinearGame, CartPoleReportsItsPriceFactorAndNoExactHold) {
   EXPECT_EQ(r.gamma_star, 0.0);    // no γ
   ASSERT_EQ(r.w_hold.size(), 2u);
   for (double h : r.w_hold) EXPECT_EQ(h, 0.0);
+  for (double w : r.w_max) EXPECT_TRUE(std::isnan(w)) << "no hold, no bound by the rule";
+  for (double p : r.push_over_hold) EXPECT_TRUE(std::isnan(p));
 }
 
 }  // namespace

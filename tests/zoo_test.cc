@@ -109,6 +109,26 @@ void expect_recipe_and_problem_valid() {
   EXPECT_GE(rule.gamma, rule.gamma_price);
 }
 
+// The hold rule of problem/linear_game.h bounds w only where a bounded control holds a finite
+// constant push: the compliant link's torque (the motor holds it through the spring); not the
+// Furuta's push on its unactuated joint (held only by moving the arm: w_hold 0) nor the force
+// on the ball (held by tilting the beam, no torque needed: w_hold +∞). The zoo bounds those by
+// rules.h's authority instead, and robust-rule prints no bound for them.
+TEST(Zoo, HoldRuleBoundsOnlyWhatABoundedControlHolds) {
+  const auto compliant = rrl::problem::robust_rule(zoo::CompliantSwingUp{}, 1.5);
+  EXPECT_GT(compliant.w_hold[0], 0.0);
+  EXPECT_TRUE(std::isfinite(compliant.w_hold[0]));
+  EXPECT_NEAR(compliant.w_max[0], rrl::problem::kHoldFraction * compliant.w_hold[0], kExact);
+  const auto furuta = rrl::problem::robust_rule(zoo::FurutaSwingUp{}, 1.5);
+  EXPECT_EQ(furuta.w_hold[0], 0.0);
+  EXPECT_TRUE(std::isnan(furuta.w_max[0]));
+  EXPECT_TRUE(std::isnan(furuta.push_over_hold[0]));
+  const auto ball = rrl::problem::robust_rule(zoo::BallBeamRegulation{}, 1.5);
+  EXPECT_TRUE(std::isinf(ball.w_hold[0]));
+  EXPECT_TRUE(std::isnan(ball.w_max[0]));
+  EXPECT_EQ(ball.push_over_hold[0], 0.0);
+}
+
 TEST(Zoo, JacobiansThroughJetsMatchCentralDifferences) {
   for (const rrl::plant::JacobianCheck& check :
        {zoo::check_plant(zoo::FurutaPendulum{}), zoo::check_plant(zoo::CompliantPendulum{}),

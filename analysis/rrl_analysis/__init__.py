@@ -6,7 +6,7 @@ registry   Context, Step and Experiment: what an experiment runs
 report     markdown helpers and the settings table (paper vs ours) of the report
 paper      the numbers the paper prints; tasks: the task constants the outputs do not carry
 swingup    readers and statistics of pendulum_swingup / cartpole_swingup folders
-fig3, pendulum, table1, gamma_search, cartpole, maps
+fig3, pendulum, table1, gamma_search, cartpole, maps, zoo (opt-in)
            one module per experiment: its registry entry (steps) and its report section
 """
 

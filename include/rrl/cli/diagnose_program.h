@@ -21,12 +21,13 @@
 ///                   trial, mode, theta0, t_up, success, mean_abs_td (empty for a greedy or a
 ///                   diverged trial),
 ///                   u<i>_at_bound, w<j>_at_bound (the share of the trial's steps with |a| >=
-///                   0.95 maximum; empty for a cost without a bound), ended (time, failure,
-///                   diverged);
+///                   0.95 maximum; empty for a cost without a bound), settled_reward (the mean
+///                   state reward over its last quarter; empty for one that ended before), ended (time,
+///                   failure, diverged);
 ///   diagnosis.json  format "rrl-diagnosis", version 1: the controller, task, scheme, settings,
 ///                   state names, the slice's axes, the summaries per mode, the input gain's
 ///                   median and largest relative error, the critic's rate, and the hints.
-/// Prints the hints (cli/diagnosis_hints.h, (a)-(h)), one per line, then "diagnose: wrote DIR2 (N
+/// Prints the hints (cli/diagnosis_hints.h, (a)-(i)), one per line, then "diagnose: wrote DIR2 (N
 /// hints)"; nothing else on stdout. analysis/plot_diagnose.py draws the folder. Python:
 /// rrl._rrl.diagnose (python/src/diagnose.h) runs diagnose_controller for the paper's tasks.
 
@@ -115,7 +116,7 @@ std::string trials_csv(const std::vector<DiagnosedTrial>& trials) {
   std::string csv = "trial,mode,theta0,t_up,success,mean_abs_td";
   for (int i = 0; i < m; ++i) csv += ",u" + std::to_string(i) + "_at_bound";
   for (int j = 0; j < l; ++j) csv += ",w" + std::to_string(j) + "_at_bound";
-  csv += ",ended\n";
+  csv += ",settled_reward,ended\n";
   int index[2] = {0, 0};
   for (const DiagnosedTrial& d : trials) {
     const bool learning = d.mode == learn::Mode::kLearn;
@@ -125,7 +126,7 @@ std::string trials_csv(const std::vector<DiagnosedTrial>& trials) {
                        (learning ? cell(d.result.mean_abs_td) : std::string());
     add_cells(&line, d.saturation.u_fractions(), m);
     add_cells(&line, d.saturation.w_fractions(), l);
-    csv += line + "," + d.ended + "\n";
+    csv += line + "," + cell(d.settled_reward) + "," + d.ended + "\n";
   }
   return csv;
 }
@@ -134,6 +135,8 @@ inline json mode_json(const ModeSummary& s) {
   return {{"trials", s.trials},
           {"successes", s.successes},
           {"mean_t_up", number_or_null(s.mean_t_up)},
+          {"stalled", s.stalled},
+          {"mean_settled_reward", number_or_null(s.mean_settled_reward)},
           {"mean_abs_td", number_or_null(s.mean_abs_td)},
           {"steps", s.saturation.steps},
           {"control_at_bound", numbers_or_null(s.saturation.u_fractions())},

@@ -43,6 +43,10 @@ inline constexpr double kSaturatedShare = 0.5, kFailedShare = 0.5, kGainErrorLim
 /// Hint (g): learning trials up less than this share of the greedy trials' t_up, with greedy
 /// trials up more than kGreedyUpShare of the success time.
 inline constexpr double kLearningGapShare = 0.25, kGreedyUpShare = 0.5;
+/// Hint (i): more than kStalledShare of the greedy trials stalled, settled (their last quarter,
+/// from kSettledFrom of the trial) short of the goal's state reward by more than kStallGap of the
+/// state reward's spread over the slice.
+inline constexpr double kStalledShare = 0.5, kStallGap = 0.1, kSettledFrom = 0.75;
 
 /// Steps at the bound of each control and disturbance channel, and the sums of |a|.
 struct Saturation {
@@ -132,6 +136,11 @@ struct DiagnosedTrial {
   bool success = false;       ///< learn::test_succeeded
   std::string ended;          ///< "time", "failure" or "diverged"
   Saturation saturation;      ///< its steps at the bounds
+  /// The mean state reward over its last quarter (t >= kSettledFrom × trial_duration): where it
+  /// settled; NaN for a trial that ended before.
+  double settled_reward = std::nan("");
+  /// Ended by time without success: neither failed nor held the goal (hint (i)).
+  bool stalled() const { return ended == "time" && !success; }
 };
 
 /// One trial of `learner` from x0 in `mode` (trial number `index`), every step counted. A trial
@@ -145,8 +154,17 @@ DiagnosedTrial diagnosed_trial(Learner& learner, const typename Learner::State& 
   d.mode = mode;
   d.theta0 = x0[Task::kAngle];
   d.saturation = Saturation::of(learner.task());
-  const typename Learner::Observer observer = [&d](double, const auto&, const auto& u,
-                                                   const auto& w) { d.saturation.count(u, w); };
+  const Task& task = learner.task();
+  const double settled_from = kSettledFrom * task.trial_duration;
+  double settled_sum = 0.0;
+  long settled_steps = 0;
+  const typename Learner::Observer observer = [&](double t, const auto& x, const auto& u,
+                                                  const auto& w) {
+    d.saturation.count(u, w);
+    if (t < settled_from) return;
+    settled_sum += task.state_reward(x);
+    ++settled_steps;
+  };
   bool diverged = false;
   if (mode == learn::Mode::kGreedy) {
     const learn::GreedyTrial g = learn::run_greedy_trial(learner, x0, observer);
@@ -162,6 +180,7 @@ DiagnosedTrial diagnosed_trial(Learner& learner, const typename Learner::State& 
     }
   }
   d.ended = diverged ? "diverged" : d.result.failed ? "failure" : "time";
+  if (settled_steps > 0) d.settled_reward = settled_sum / static_cast<double>(settled_steps);
   d.success = !diverged && learn::test_succeeded(learner.task(), d.result);
   return d;
 }
@@ -199,7 +218,10 @@ std::vector<DiagnosedTrial> diagnosis_trials(const Learner& controller, int tria
 /// The trials of one mode, summed up.
 struct ModeSummary {
   int trials = 0, successes = 0;
+  int stalled = 0;  ///< ended by time without success (DiagnosedTrial::stalled)
   double mean_t_up = std::nan(""), mean_abs_td = std::nan("");  ///< NaN: no trials, no learning
+  /// The mean settled_reward of the stalled trials (NaN: none stalled).
+  double mean_settled_reward = std::nan("");
   std::map<std::string, int> ended{{"time", 0}, {"failure", 0}, {"diverged", 0}};
   Saturation saturation;  ///< over all their steps
 };
@@ -209,12 +231,16 @@ ModeSummary mode_summary(const Task& task, const std::vector<DiagnosedTrial>& tr
                          learn::Mode mode) {
   ModeSummary s;
   s.saturation = Saturation::of(task);
-  double t_up = 0.0, td = 0.0;
+  double t_up = 0.0, td = 0.0, settled = 0.0;
   int learned = 0;  // trials with a mean |δ| (not diverged)
   for (const DiagnosedTrial& d : trials) {
     if (d.mode != mode) continue;
     ++s.trials;
     s.successes += d.success;
+    if (d.stalled()) {
+      ++s.stalled;
+      settled += d.settled_reward;
+    }
     ++s.ended[d.ended];
     t_up += d.result.t_up;
     if (std::isfinite(d.result.mean_abs_td)) {
@@ -224,6 +250,7 @@ ModeSummary mode_summary(const Task& task, const std::vector<DiagnosedTrial>& tr
     s.saturation.add(d.saturation);
   }
   if (s.trials > 0) s.mean_t_up = t_up / s.trials;
+  if (s.stalled > 0) s.mean_settled_reward = settled / s.stalled;
   if (learned > 0 && mode == learn::Mode::kLearn) s.mean_abs_td = td / learned;
   return s;
 }

@@ -5,7 +5,8 @@
 /// steps, (b) the controls at theirs in most greedy steps, (c) a control cost that outweighs the
 /// state reward, (d) a critic rate outside the band that learned, (e) a learned input gain far
 /// from the exact one, (f) most learning trials failing, (g) learning trials that stay far from
-/// the goal the greedy ones reach, (h) exploration noise larger than half a channel's bound.
+/// the goal the greedy ones reach, (h) exploration noise larger than half a channel's bound,
+/// (i) greedy trials that neither fail nor reach the goal (a local optimum short of it).
 
 #include <cmath>
 #include <optional>
@@ -83,6 +84,23 @@ inline std::optional<std::string> learning_gap_hint(const ModeSummary& learning,
          what;
 }
 
+/// Hint (i): most greedy trials stall (end by time without success) and settle short of the
+/// goal: the greedy policy keeps to a local optimum of V (a swing that never goes over, a ball
+/// held off the centre) that no bound, noise or rate above explains.
+inline std::optional<std::string> stall_hint(const ModeSummary& greedy, double goal_reward,
+                                             double spread) {
+  const double gap = goal_reward - greedy.mean_settled_reward;
+  if (!(greedy.trials > 0 && greedy.stalled > kStalledShare * greedy.trials &&
+        gap > kStallGap * spread))
+    return std::nullopt;
+  return formatted(
+      "%d of %d greedy trials stall short of the goal (no failure, no success): over their last "
+      "quarter the state reward is %.3g on average against the goal's %.3g (a spread of %.3g), "
+      "a local optimum of V; learn longer or with a finer value grid where they settle "
+      "(docs/TUTORIAL.md#13-reading-the-diagnostics)",
+      greedy.stalled, greedy.trials, greedy.mean_settled_reward, goal_reward + 0.0, spread);
+}
+
 /// Hint (c): a control whose cost at half its bound outweighs the state reward's spread.
 inline std::vector<std::string> control_cost_hints(const std::vector<double>& half_bound_costs,
                                                    double spread) {
@@ -130,13 +148,17 @@ std::vector<double> channel_bounds(const Costs& costs) {
 }
 
 /// Every hint of the file comment for `learner` (the controller), its slice and its trials, in
-/// the order (a), (b), (f), (g), (c), (d), (e), (h).
+/// the order (a), (b), (f), (g), (i), (c), (d), (e), (h).
 template <class Learner>
 std::vector<std::string> diagnosis_hints(const Learner& learner, const DiagnosisSlice& slice,
                                          const ModeSummary& learning, const ModeSummary& greedy) {
   std::vector<std::string> hints = trial_hints(learning, greedy);
   if (auto h = learning_gap_hint(learning, greedy, learner.task().success_time,
                                  learn::is_robust(learner.settings().scheme)))
+    hints.push_back(*h);
+  const auto& task = learner.task();
+  if (auto h = stall_hint(greedy, task.state_reward(problem::goal_state(task)),
+                          reward_spread(slice)))
     hints.push_back(*h);
   for (std::string& h : control_cost_hints(half_bound_costs(learner.task()), reward_spread(slice)))
     hints.push_back(std::move(h));

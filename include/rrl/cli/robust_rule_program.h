@@ -59,7 +59,14 @@ nlohmann::json robust_hints(const Task& task, double gamma, const problem::Robus
                               gamma, r.gamma_star));
   for (size_t j = 0; j < r.w_hold.size(); ++j) {
     const double bound = problem::cost_bound(task.disturbance_cost[j]);
-    if (std::isinf(bound) && std::isfinite(r.w_hold[j]))
+    if (std::isnan(r.w_max[j])) {  // the hold rule gives no bound here
+      if (std::isinf(bound) && r.w_hold[j] == 0)
+        hints.push_back(formatted(
+            "disturbance %zu is unbounded and no bounded control holds a constant push of it at "
+            "the goal: bound it (reward::ChannelCost) by a share of the actuator's authority on "
+            "the state it acts on (examples/zoo/rules.h)",
+            j));
+    } else if (std::isinf(bound))
       hints.push_back(formatted(
           "disturbance %zu is unbounded while the controls saturate: where |dV/dx| is large it "
           "outpushes them (the controls hold %.4g at the goal); bound it (reward::ChannelCost, "
@@ -105,7 +112,8 @@ int run_robust_rule(const RobustRuleOptions& o) {
   for (size_t j = 0; j < r.w_hold.size(); ++j) {
     w_max.push_back(io::inf_or_number(problem::cost_bound(task.disturbance_cost[j])));
     hold.push_back(io::inf_or_number(r.w_hold[j]));
-    rule.push_back(io::inf_or_number(r.w_max[j]));
+    rule.push_back(std::isnan(r.w_max[j]) ? nlohmann::json(nullptr)
+                                          : io::inf_or_number(r.w_max[j]));
   }
   out["w_max"] = w_max;
   out["w_hold"] = hold;

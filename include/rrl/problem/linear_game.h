@@ -127,11 +127,13 @@ struct RobustRule {
   /// holds it.
   std::vector<double> control_per_unit;
   /// Per disturbance: the largest constant push the bounded controls can hold at the goal
-  /// (+∞ when they are unbounded, 0 when no control holds it); w_max = kHoldFraction · it.
+  /// (+∞ when they are unbounded or the hold needs none, 0 when no static hold exists).
   std::vector<double> w_hold;
-  std::vector<double> w_max;  ///< kHoldFraction · w_hold
+  /// kHoldFraction · w_hold where w_hold is finite and positive; NaN where the rule gives no
+  /// bound (w_hold 0 or +∞).
+  std::vector<double> w_max;
   /// Per disturbance: its bound now over w_hold (> 1: the disturber can push the plant off the
-  /// goal; +∞ for an unbounded disturbance, 0 when the controls are unbounded).
+  /// goal; +∞ for an unbounded disturbance; 0 when w_hold is +∞, NaN when it is 0).
   std::vector<double> push_over_hold;
 };
 
@@ -199,10 +201,15 @@ RobustRule robust_rule(const Task& task, double tau) {
     for (int i = 0; i < u.size(); ++i)
       per_unit = std::max(per_unit, std::abs(u[i]) / cost_bound(task.control_cost[i]));
     const double hold = per_unit > 0 ? 1.0 / per_unit : std::numeric_limits<double>::infinity();
+    // The rule bounds w only where a bounded control holds a finite push: none where no static
+    // hold exists (an unactuated joint's push, held only by moving the arm) or where the hold
+    // takes no control (the free states absorb it, as a beam tilting under a ball).
+    const bool rule = hold > 0 && std::isfinite(hold);
     r.control_per_unit.push_back(per_unit);
     r.w_hold.push_back(hold);
-    r.w_max.push_back(kHoldFraction * hold);
-    r.push_over_hold.push_back(std::isinf(hold) ? 0.0 : cost_bound(task.disturbance_cost[j]) / hold);
+    r.w_max.push_back(rule ? kHoldFraction * hold : std::nan(""));
+    r.push_over_hold.push_back(rule ? cost_bound(task.disturbance_cost[j]) / hold
+                               : hold > 0 ? 0.0 : std::nan(""));
   }
   return r;
 }
