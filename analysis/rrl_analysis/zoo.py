@@ -137,8 +137,10 @@ def notes(ctx, exp_dir):
              "scheme's γ and w_max by the rules of include/rrl/problem/linear_game.h, unless a "
              "line \"robust flags\" below names flags that set them); greedy successes: the "
              "controllers that swing up greedily from the task's test start (learn's greedy "
-             "test); learning t_up: the mean over the last 100 trials; limit: how far the "
-             "plant's parameter can go from its nominal value, up (max) or down (min), with the "
+             "test); learning t_up: the mean over the last 100 trials; limit: how far a "
+             "parameter (a row each: the plant's named one, then, where the model has one, the "
+             "friction at the joint the disturbance pushes) can go from its nominal value, up "
+             "(max) or down (min), with the "
              "controller still succeeding (`zoo P max-param|min-param`), mean ± sd over the "
              "controllers that succeed at the nominal plant; failing at nominal: those that do "
              f"not. The numbers are those of `{os.path.basename(exp_dir)}/{STUDY_FILE}`.", ""]

@@ -159,8 +159,10 @@ struct FurutaSwingUp {
 /// only the scheme set. With them neither value-gradient scheme learns the swing-up in 1000
 /// trials (seeds 1 and 2): every learning trial ends within about 1 s by the arm leaving its
 /// range, the policy at its bound most of the time. The QUBE-Servo 2 is fast for the paper's
-/// Δt = 0.01 s and time constants: full torque takes the arm across its range in 0.17 s, the
-/// upright's unstable pole is 16 s⁻¹, the pendulum's period 0.59 s.
+/// Δt = 0.01 s and time constants: full torque takes the arm from the middle of its range to an
+/// end in about 0.11 s (∂θ̈/∂u = 9,946 rad/s² per N·m at the goal, the pendulum's coupling
+/// included: `zoo furuta robust-rule`'s B1), the upright's unstable pole is 16 s⁻¹, the
+/// pendulum's period 0.59 s (docs/ZOO.md#where-a-plant-misses-and-what-diagnose-shows).
 struct FurutaRecipe {
   using Problem = FurutaSwingUp;
   static rrl::learn::NGnetArchitecture architecture() {
