@@ -210,14 +210,14 @@ def argument_error(args, plants):
     if unknown or args.controllers < 2 or args.trials < 1:
         return (f"unknown plant {unknown} (known: {', '.join(PLANTS)}) or --controllers < 2 "
                 "or --trials < 1")
-    program = os.path.join(REPO, zoo())
-    if not args.table_only and not os.access(program, os.X_OK):
-        return (f"{zoo()} is missing: build it first (cmake --build build --target zoo; "
-                "reproduce.sh builds only the paper's programs)")
     owned = [a for a in args.robust_arg if owned_flag(a)]
     if owned:
         return (f"--robust-arg {owned[0]}: the study sets {owned_flag(owned[0])} itself "
                 f"(it owns {', '.join(OWNED)})")
+    program = os.path.join(REPO, zoo())
+    if not args.table_only and not os.access(program, os.X_OK):
+        return (f"{zoo()} is missing: build it first (cmake --build build --target zoo; "
+                "reproduce.sh builds only the paper's programs)")
     return None
 
 

@@ -36,6 +36,23 @@ class ZooStudy(unittest.TestCase):
                                                  r"itself[^\n]*\n$")  # one line
                 self.assertFalse(os.path.exists(out))  # refused before anything ran
 
+    def test_a_missing_program_is_refused_before_anything_runs(self):
+        import zoo_study
+        out = os.path.join(self.dir.name, "out")
+        old = os.environ.get("RRL_BIN")
+        os.environ["RRL_BIN"] = self.dir.name  # a folder without `zoo`
+        try:
+            with contextlib.redirect_stderr(io.StringIO()) as err:
+                self.assertEqual(zoo_study.main(["--out", out]), 2)
+        finally:
+            if old is None:
+                os.environ.pop("RRL_BIN")
+            else:
+                os.environ["RRL_BIN"] = old
+        self.assertRegex(err.getvalue(), r"^zoo_study.py: error: \S*zoo is missing: build it "
+                                         r"first[^\n]*\n$")
+        self.assertFalse(os.path.exists(out))
+
     def test_a_folder_learned_with_other_robust_flags_is_not_kept(self):
         import zoo_study
         args = zoo_study.parse(["--out", "o", "--controllers", "2", "--trials", "30"]
