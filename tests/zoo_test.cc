@@ -158,8 +158,8 @@ TEST(Zoo, FurutaConservesEnergyWithoutDamping) {
 
 // The largest swing from the bottom [rad] in 20 s from hanging (α = π - 0.01, at rest) under
 // the energy pump u = -u_max sign(α̇ cos α) - k_arm θ, clipped to ±u_max (k_arm centres the arm).
-double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach) {
-  const zoo::FurutaPendulum p;
+double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach,
+                           const zoo::FurutaPendulum& p = {}) {
   Eigen::Vector4d x(0.0, 0.0, kPi - 0.01, 0.0);
   double swing = 0.0, arm = 0.0;
   for (int k = 0; k < 2000; ++k) {
@@ -176,8 +176,8 @@ double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach) {
 // Why the Furuta misses (docs/ZOO.md): at its bound, 0.05 N·m, a bang-bang energy pump levels
 // off below the top within 20 s, where the energy it feeds in per swing meets what the arm's
 // damping D_r θ̇ takes (uncentred, the arm ends turning at about 20 rad/s), centred or not;
-// the same pump at twice the torque goes over the top. A property of the plant as written, not of
-// the learner.
+// the same pump goes over the top at twice the torque, or at the torque bound with a fifth of the
+// arm's damping. A property of the plant as written, not of the learner.
 TEST(Zoo, FurutaPumpAtItsBoundLevelsOffBelowTheTop) {
   constexpr double kBelowTop = 3 * kPi / 4;  // 135 degrees from the bottom
   const double u_max = zoo::FurutaSwingUp::kTorqueBound;
@@ -186,6 +186,9 @@ TEST(Zoo, FurutaPumpAtItsBoundLevelsOffBelowTheTop) {
     EXPECT_LT(furuta_pumped_swing(u_max, k_arm, &arm), kBelowTop) << "k_arm " << k_arm;
   }
   EXPECT_GT(furuta_pumped_swing(2 * u_max, 0.0, &arm), kPi - 0.05) << "twice the torque: over";
+  zoo::FurutaPendulum less_damped;
+  less_damped.D_r /= 5;
+  EXPECT_GT(furuta_pumped_swing(u_max, 0.02, &arm, less_damped), kPi - 0.05) << "D_r / 5: over";
 }
 
 TEST(Zoo, CompliantPendulumConservesEnergyWithoutFriction) {
