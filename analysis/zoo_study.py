@@ -22,8 +22,8 @@ For every zoo plant P (`build/bin/zoo P ...`, examples/zoo/main.cc), from the re
              on a budget), then plot_maps.py -> DIR/P/map.png
 Then it writes DIR/zoo_table.md (and prints it) and DIR/zoo_study.json: per plant and scheme
 the greedy successes from the test start (learn's, learn/success.h), the learning t_up of the
-last 100 trials, and the parameter limit's mean ± standard deviation over the controllers that
-pass at the nominal plant (the others counted); zoo_study.json records under the robust scheme
+last 100 trials, and each limit's mean ± standard deviation over the controllers that pass at
+the nominal plant (the others counted); zoo_study.json records under the robust scheme
 the extra flags its folder was learned with ("robust_args", read from its summary.json), and the
 table names them in a line below it. A folder whose summary.json is a complete run of the same
 size, seed and extra flags (its recorded command line) is kept (delete it to learn again).
@@ -33,14 +33,13 @@ Exit status: 0 success, 2 bad input, 1 a command failed.
 """
 
 import argparse
-import json
 import math
 import os
 import statistics
 import sys
 
 from rrl_analysis import REPO
-from rrl_analysis.files import write_json, write_text
+from rrl_analysis.files import InputError, load_object, write_json, write_text
 from rrl_analysis.registry import bin_folder
 from rrl_analysis.report import md_table
 from rrl_analysis.runner import Failure, Log, run_batch, run_command, shown
@@ -58,8 +57,8 @@ def zoo():
 
 
 def load(path):
-    with open(os.path.join(REPO, path), encoding="utf-8") as f:
-        return json.load(f)
+    """The JSON object of `path` (relative to the repository root), by files.load_object."""
+    return load_object(os.path.join(REPO, path))
 
 
 def owned_flag(arg):
@@ -96,7 +95,7 @@ def learned(folder, args, extra):
     `extra` (another list, or none recorded: learn again)."""
     try:
         s = load(os.path.join(folder, "summary.json"))
-    except (OSError, ValueError):
+    except InputError:
         return False
     return (s.get("controllers") == args.controllers and s.get("trials") == args.trials
             and s.get("seed") == args.seed and not s.get("interrupted")
@@ -247,7 +246,7 @@ def main(argv=None):
     except Failure as e:
         print(f"{PROGRAM}: error: {e}", file=sys.stderr)
         return 1
-    except (OSError, ValueError, KeyError) as e:
+    except (InputError, OSError, ValueError, KeyError) as e:
         print(f"{PROGRAM}: error: a run's files are missing or unreadable ({e}); run the study "
               f"without --table-only first", file=sys.stderr)
         return 2

@@ -358,7 +358,9 @@ TEST_F(DiagnoseProgram, WritesItsFilesAndRefusesAUsedFolder) {
   std::getline(slice, header);
   EXPECT_EQ(header, "theta,theta_dot,value,u0,w0,model_gain_u0,exact_gain_u0,gain_error");
   std::getline(trials, header);
-  EXPECT_EQ(header, "trial,mode,theta0,t_up,success,mean_abs_td,u0_at_bound,w0_at_bound,settled_reward,ended");
+  EXPECT_EQ(header,
+            "trial,mode,theta0,t_up,success,mean_abs_td,u0_at_bound,w0_at_bound,settled_reward,"
+            "ended");
   EXPECT_THROW(run_diagnose<Recipes>(o), std::invalid_argument);  // an earlier run is there
   o.replace = true;
   ::testing::internal::CaptureStdout();

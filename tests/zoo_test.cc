@@ -156,13 +156,16 @@ TEST(Zoo, FurutaConservesEnergyWithoutDamping) {
             kEnergyDriftTolerance);
 }
 
-// The largest swing from the bottom [rad] in 20 s from hanging (α = π - 0.01, at rest) under
-// the energy pump u = -u_max sign(α̇ cos α) - k_arm θ, clipped to ±u_max (k_arm centres the arm).
+// The largest swing from the bottom [rad] over one trial (20 s) from hanging (α = π - 0.01, at
+// rest) under the energy pump u = -u_max sign(α̇ cos α) - k_arm θ, clipped to ±u_max (k_arm
+// centres the arm).
 double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach,
                            const zoo::FurutaPendulum& p = {}) {
+  const long steps =
+      std::lround(zoo::FurutaSwingUp{}.trial_duration / rrl::plant::kPaperTimeStep);
   Eigen::Vector4d x(0.0, 0.0, kPi - 0.01, 0.0);
   double swing = 0.0, arm = 0.0;
-  for (int k = 0; k < 2000; ++k) {
+  for (long k = 0; k < steps; ++k) {
     const double pump = -u_max * std::copysign(1.0, x[3] * std::cos(x[2])) - k_arm * x[0];
     x = rrl::plant::rk4_step(p, x, Vec1(std::clamp(pump, -u_max, u_max)), Vec1(0.0),
                              rrl::plant::kPaperTimeStep);

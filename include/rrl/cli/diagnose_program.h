@@ -22,8 +22,8 @@
 ///                   diverged trial),
 ///                   u<i>_at_bound, w<j>_at_bound (the share of the trial's steps with |a| >=
 ///                   0.95 maximum; empty for a cost without a bound), settled_reward (the mean
-///                   state reward over its last quarter; empty for one that ended before), ended (time,
-///                   failure, diverged);
+///                   state reward over its last quarter; empty for one that ended before),
+///                   ended (time, failure, diverged);
 ///   diagnosis.json  format "rrl-diagnosis", version 1: the controller, task, scheme, settings,
 ///                   state names, the slice's axes, the summaries per mode, the input gain's
 ///                   median and largest relative error, the critic's rate, and the hints.

@@ -153,8 +153,8 @@ DiagnosedTrial diagnosed_trial(Learner& learner, const typename Learner::State& 
   DiagnosedTrial d;
   d.mode = mode;
   d.theta0 = x0[Task::kAngle];
-  d.saturation = Saturation::of(learner.task());
   const Task& task = learner.task();
+  d.saturation = Saturation::of(task);
   const double settled_from = kSettledFrom * task.trial_duration;
   double settled_sum = 0.0;
   long settled_steps = 0;
@@ -181,7 +181,7 @@ DiagnosedTrial diagnosed_trial(Learner& learner, const typename Learner::State& 
   }
   d.ended = diverged ? "diverged" : d.result.failed ? "failure" : "time";
   if (settled_steps > 0) d.settled_reward = settled_sum / static_cast<double>(settled_steps);
-  d.success = !diverged && learn::test_succeeded(learner.task(), d.result);
+  d.success = !diverged && learn::test_succeeded(task, d.result);
   return d;
 }
 

@@ -152,25 +152,25 @@ std::vector<double> channel_bounds(const Costs& costs) {
 template <class Learner>
 std::vector<std::string> diagnosis_hints(const Learner& learner, const DiagnosisSlice& slice,
                                          const ModeSummary& learning, const ModeSummary& greedy) {
+  const auto& task = learner.task();
   std::vector<std::string> hints = trial_hints(learning, greedy);
-  if (auto h = learning_gap_hint(learning, greedy, learner.task().success_time,
+  if (auto h = learning_gap_hint(learning, greedy, task.success_time,
                                  learn::is_robust(learner.settings().scheme)))
     hints.push_back(*h);
-  const auto& task = learner.task();
-  if (auto h = stall_hint(greedy, task.state_reward(problem::goal_state(task)),
-                          reward_spread(slice)))
+  const double spread = reward_spread(slice);
+  if (auto h = stall_hint(greedy, task.state_reward(problem::goal_state(task)), spread))
     hints.push_back(*h);
-  for (std::string& h : control_cost_hints(half_bound_costs(learner.task()), reward_spread(slice)))
+  for (std::string& h : control_cost_hints(half_bound_costs(task), spread))
     hints.push_back(std::move(h));
   if (auto h = critic_rate_hint(learner.settings(), approx::mean_feature_energy(learner.critic())))
     hints.push_back(*h);
   if (auto h = gain_hint(gain_comparison(slice))) hints.push_back(*h);
   const learn::LearnerSettings& st = learner.settings();
-  for (std::string& h : noise_hints(st.sigma_u, channel_bounds(learner.task().control_cost), "u",
+  for (std::string& h : noise_hints(st.sigma_u, channel_bounds(task.control_cost), "u",
                                     "sigma_u"))
     hints.push_back(std::move(h));
   if (learn::is_robust(st.scheme))
-    for (std::string& h : noise_hints(st.sigma_w, channel_bounds(learner.task().disturbance_cost),
+    for (std::string& h : noise_hints(st.sigma_w, channel_bounds(task.disturbance_cost),
                                       "w", "sigma_w"))
       hints.push_back(std::move(h));
   return hints;
