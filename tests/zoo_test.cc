@@ -176,22 +176,25 @@ double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach,
   return swing;
 }
 
-// Why the Furuta misses (docs/ZOO.md): at its bound, 0.05 N·m, a bang-bang energy pump levels
-// off below the top within 20 s, where the energy it feeds in per swing meets what the arm's
-// damping D_r θ̇ takes (uncentred, the arm ends turning at about 20 rad/s), centred or not;
-// the same pump goes over the top at twice the torque, or at the torque bound with a fifth of the
-// arm's damping. A property of the plant as written, not of the learner.
-TEST(Zoo, FurutaPumpAtItsBoundLevelsOffBelowTheTop) {
+// Why the Furuta takes its damping from the simulator (furuta.h, docs/ZOO.md): with the
+// workbook's D_r = 0.0015 and D_p = 0.0005 N·m·s/rad a bang-bang energy pump at the bound,
+// 0.05 N·m, levels off below the top within 20 s, centred or not, where the energy it feeds in
+// per swing meets what the arm's damping D_r θ̇ takes; at twice the torque it goes over. With the
+// plant's own damping (the simulator's, back-EMF included) the centred pump goes over the top at
+// the bound with the arm inside its range: the swing-up is possible, the learners' miss is theirs.
+TEST(Zoo, FurutaPumpGoesOverTheTopOnlyWithTheSimulatorsDamping) {
   constexpr double kBelowTop = 3 * kPi / 4;  // 135 degrees from the bottom
   const double u_max = zoo::FurutaSwingUp::kTorqueBound;
+  zoo::FurutaPendulum workbook;
+  workbook.D_r = 0.0015;
+  workbook.D_p = 0.0005;
   double arm = 0.0;
   for (double k_arm : {0.0, 0.005, 0.02}) {
-    EXPECT_LT(furuta_pumped_swing(u_max, k_arm, &arm), kBelowTop) << "k_arm " << k_arm;
+    EXPECT_LT(furuta_pumped_swing(u_max, k_arm, &arm, workbook), kBelowTop) << "k_arm " << k_arm;
   }
-  EXPECT_GT(furuta_pumped_swing(2 * u_max, 0.0, &arm), kPi - 0.05) << "twice the torque: over";
-  zoo::FurutaPendulum less_damped;
-  less_damped.D_r /= 5;
-  EXPECT_GT(furuta_pumped_swing(u_max, 0.02, &arm, less_damped), kPi - 0.05) << "D_r / 5: over";
+  EXPECT_GT(furuta_pumped_swing(2 * u_max, 0.0, &arm, workbook), kPi - 0.05) << "twice: over";
+  EXPECT_GT(furuta_pumped_swing(u_max, 0.02, &arm), kPi - 0.05) << "the plant's damping: over";
+  EXPECT_LT(arm, zoo::FurutaSwingUp{}.arm_range) << "the arm stays in its range";
 }
 
 TEST(Zoo, CompliantPendulumConservesEnergyWithoutFriction) {

@@ -35,15 +35,20 @@ using rrl::reward::kPi;
 /// solved with det M = M₁₁ M₂₂ - M₁₂² > 0. The energy ½ q̇'M q̇ + m_p g ℓ cos α is conserved
 /// when D_r = D_p = 0 and u = w = 0. Input-affine in u and w; no angle is wrapped.
 /// Parameters: the QUBE-Servo 2's (Quanser, qube2_rotpen_param.m of the workbook): arm m_r =
-/// 0.095 kg, L_r = 0.085 m, D_r = 0.0015 N·m·s/rad; pendulum m_p = 0.024 kg, L_p = 0.129 m,
-/// D_p = 0.0005 N·m·s/rad; g = 9.81 m/s². The motor's torque bound is the workbook's "maximum
-/// torque for 10 V", k_t · 10 V / R_m = 0.042 · 10 / 8.4 = 0.05 N·m (FurutaSwingUp). The
-/// parameter to vary: the pendulum's mass m_p (`--param m_p`).
+/// 0.095 kg, L_r = 0.085 m; pendulum m_p = 0.024 kg, L_p = 0.129 m; g = 9.81 m/s². The motor's
+/// torque bound is the workbook's "maximum torque for 10 V", k_t · 10 V / R_m = 0.042 · 10 / 8.4
+/// = 0.05 N·m (FurutaSwingUp). The damping is that of Blue River Technology's simulator of the
+/// same hardware (quanser-openai-driver, gym_brt/quanser/qube_simulator.py), D_r = 0.00027 and
+/// D_p = 0.00005 N·m·s/rad, with the motor's back-EMF k_m²/R_m = 0.00021 N·m·s/rad added to
+/// D_r, since u is the torque at zero speed (τ = k_t (V - k_m θ̇)/R_m): D_r = 0.00048. The
+/// workbook's own D_r = 0.0015 and D_p = 0.0005 leave no swing-up at the bound: an energy pump
+/// levels off below 135° (tests/zoo_test.cc, docs/ZOO.md). The parameter to vary: the pendulum's
+/// mass m_p (`--param m_p`).
 struct FurutaPendulum {
   static constexpr int kStates = 4, kControls = 1, kDisturbances = 1;
   static constexpr const char* kName = "furuta_pendulum";
-  double m_r = 0.095, L_r = 0.085, D_r = 0.0015;  // arm
-  double m_p = 0.024, L_p = 0.129, D_p = 0.0005;  // pendulum
+  double m_r = 0.095, L_r = 0.085, D_r = 0.00048;  // arm, back-EMF included
+  double m_p = 0.024, L_p = 0.129, D_p = 0.00005;  // pendulum
   double g = 9.81;
 
   static std::array<bool, 4> periodic() { return {false, false, true, false}; }
@@ -151,18 +156,18 @@ struct FurutaSwingUp {
 };
 
 /// How it is learned: a 7×7×21×21 value grid (21,609 bases, the cart-pole's size) over
-/// (θ, θ̇, α, α̇): θ over the arm's range ±π; θ̇ over ±10π ≈ ±31 rad/s (the arm's speed at full
-/// torque against its damping, u_max/D_r = 33 rad/s; learning trials reach 26-31 rad/s, beyond
-/// the ±6π of this recipe's first version); α periodic, 21 centres; α̇ over ±10π (passing the
-/// bottom with the upright's energy: 21.4 rad/s with the arm held, 32 rad/s with the arm free).
-/// The model's 2×2×4×2×2 grid over (θ, θ̇, α, α̇, u), u over ±0.05 N·m. LearnerSettings{} with
-/// only the scheme set. With them neither value-gradient scheme learns the swing-up in 1000
-/// trials (seeds 1 and 2): every learning trial ends within about 1 s by the arm leaving its
-/// range, the policy at its bound most of the time. The QUBE-Servo 2 is fast for the paper's
-/// Δt = 0.01 s and time constants: full torque takes the arm from the middle of its range to an
-/// end in about 0.11 s (∂θ̈/∂u = 9,946 rad/s² per N·m at the goal, the pendulum's coupling
-/// included: `zoo furuta robust-rule`'s B1), the upright's unstable pole is 16 s⁻¹, the
-/// pendulum's period 0.59 s (docs/ZOO.md#where-a-plant-misses-and-what-diagnose-shows).
+/// (θ, θ̇, α, α̇): θ over the arm's range ±π; θ̇ over ±10π ≈ ±31 rad/s (the greedy tests' arm
+/// reaches 32-40 rad/s before it leaves its range); α periodic, 21 centres; α̇ over ±10π
+/// (passing the bottom with the upright's energy: 21.4 rad/s with the arm held, 32 rad/s with
+/// the arm free). The model's 2×2×4×2×2 grid over (θ, θ̇, α, α̇, u), u over ±0.05 N·m.
+/// LearnerSettings{} with only the scheme set. With them neither value-gradient scheme learns
+/// the swing-up in 1000 trials (seeds 1-10): the greedy tests bring the pendulum up within
+/// 0.2-0.6 s and do not catch it, the arm leaving its range within about a second. The
+/// QUBE-Servo 2 is fast for the paper's Δt = 0.01 s and time constants: full torque takes the
+/// arm from the middle of its range to an end in about 0.11 s (∂θ̈/∂u = 9,946 rad/s² per N·m at
+/// the goal, the pendulum's coupling included: `zoo furuta robust-rule`'s B1), the upright's
+/// unstable pole is 14.6 s⁻¹, the pendulum's period 0.59 s
+/// (docs/ZOO.md#where-a-plant-misses-and-what-diagnose-shows).
 struct FurutaRecipe {
   using Problem = FurutaSwingUp;
   static rrl::learn::NGnetArchitecture architecture() {
