@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   task.trial_duration = 0.2;
   try {
     learner->run_trial(task.start_at(task.test_angle), {rrl::learn::Mode::kGreedy});
-  } catch (const rrl::learn::DivergenceError&) {
+  } catch (const rrl::DivergenceError&) {
     // A valid file may hold a controller that blows the plant up (huge weights): the documented
     // outcome of a run (evaluate exits with code 3), not a reader bug.
   }

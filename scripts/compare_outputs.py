@@ -41,6 +41,12 @@ RUN_KEYS = {
     "command", "commands", "arguments",                     # command lines (contain paths)
     "elapsed", "seconds", "started", "generated",           # wall-clock time
 }
+# Unit files (io/unit_file.h): their "study" is a digest of the study's arguments, which hold
+# the output folder's and the controllers' paths, and their "checksum" covers it, so both differ
+# between OLD and NEW whenever a study names a path (the grids and maps); the unit's "result",
+# what the unit computed, is compared as every JSON value is.
+UNIT_FILES = ["unit-*.json"]
+UNIT_DIGEST_KEYS = ("study", "checksum")
 # CSV files: compared cell by cell. A number OLD wrote with 10 significant digits (the programs
 # before round-trip precision) equals NEW's when NEW's rounds to it ("%.10g"); listed as "same
 # at OLD's precision", not a difference. Any other cell must be identical.
@@ -267,6 +273,9 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths, tolerance=0.0, k
             if old_bytes == new_bytes:
                 return "same", "same", []
             return "differs", f"DIFFERS: not comparable as JSON ({e})", []
+        if matches(name, UNIT_FILES) and isinstance(a, dict) and isinstance(b, dict):
+            for key in UNIT_DIGEST_KEYS:
+                a.pop(key, None), b.pop(key, None)
         diff = JsonDiff(tolerance, keyed)
         compare_json(a, b, "", matches(name, LEARNED_FILES), diff, old_paths, new_paths)
         if diff.differences or diff.learned_added:

@@ -15,6 +15,7 @@ rrl_add_test(angle_grid_test)
 rrl_add_test(costs_test)
 rrl_add_test(hinf_test)
 rrl_add_test(linear_game_test)
+rrl_add_test(recipes_test)
 
 # An outside project built against an installed copy of rrl (find_package(rrl CONFIG)).
 add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage

@@ -102,7 +102,7 @@ TEST(Batch, TheFirstFailureByIndexIsRethrownWithItsIdentityAndKind) {
   Batch b = squares(5);
   b.compute = [](int i, const std::atomic<bool>&) -> Result {
     if (i == 3) throw std::invalid_argument("bad value");
-    if (i == 4) throw learn::DivergenceError("blew up");
+    if (i == 4) throw rrl::DivergenceError("blew up");
     return std::to_string(i);
   };
   BatchOptions o;
@@ -114,10 +114,10 @@ TEST(Batch, TheFirstFailureByIndexIsRethrownWithItsIdentityAndKind) {
     EXPECT_STREQ(e.what(), "unit unit-3: bad value");
   }
   b.compute = [](int i, const std::atomic<bool>&) -> Result {
-    if (i == 1) throw learn::DivergenceError("blew up");
+    if (i == 1) throw rrl::DivergenceError("blew up");
     return std::to_string(i);
   };
-  EXPECT_THROW(run_batch(b, o), learn::DivergenceError);
+  EXPECT_THROW(run_batch(b, o), rrl::DivergenceError);
 }
 
 TEST(Batch, AStopLeavesTheRestUnfinishedAndSaysSo) {

@@ -140,7 +140,7 @@ TEST(LoadedController, HugeWeightsEndTheTrialWithoutUndefinedBehaviour) {
     const learn::TrialResult r =
         loaded.run_trial(loaded.task().start_at(loaded.task().test_angle), {learn::Mode::kGreedy});
     EXPECT_TRUE(r.failed);
-  } catch (const learn::DivergenceError&) {
+  } catch (const rrl::DivergenceError&) {
   }
 }
 

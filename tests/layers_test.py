@@ -3,7 +3,8 @@ own folder and of the layers below it, never one above. The order (README, "Layo
 
     plant, hinf, autodiff.h,  the plant concept and plants; the game Riccati solver; Jets;
     detect.h, random.h,       the concept checks' detection idiom; rrl's own random numbers;
-    version.h                 the version and what built the library
+    constants.h, parallel.h,  π; jobs over threads; the error of a diverged run (below both
+    divergence.h, version.h   the learners and the work units); the version and the build
     approx                    function approximators (NGnet, quadratic form, linear map)
     reward                    costs and output functions
     problem                   plant + reward + trial protocol, knowing no learner
@@ -17,7 +18,7 @@ own folder and of the layers below it, never one above. The order (README, "Layo
 Each folder is one namespace: a file under include/rrl/FOLDER/ or src/FOLDER/ opens only
 namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::internal), a .cc
 file also anonymous ones; the files directly under include/rrl/ and src/ (autodiff.h,
-detect.h, random.h, version.h, version.cc) open only rrl.
+detect.h, random.h, constants.h, parallel.h, divergence.h, version.h, version.cc) open only rrl.
 
 Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
                                    and every namespace outside a file's folder)
@@ -29,7 +30,8 @@ import re
 import sys
 import tempfile
 
-LAYERS = [["plant", "hinf", "autodiff.h", "detect.h", "random.h", "version.h", "version.cc"],
+LAYERS = [["plant", "hinf", "autodiff.h", "detect.h", "random.h", "constants.h", "parallel.h",
+           "divergence.h", "version.h", "version.cc"],
           ["approx"],
           ["reward"], ["problem"], ["learn"], ["io"], ["run"],
           ["recipes"], ["search"], ["cli"]]

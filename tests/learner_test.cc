@@ -305,7 +305,7 @@ TEST(Learner, StateBeyondTheBoundIsDivergence) {
   s.state_bound = 1.0;
   auto learner = PendulumLearner(task, s, 1);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.9, 0.0), {learn::Mode::kLearn}),
-               learn::DivergenceError);
+               rrl::DivergenceError);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(0.0, 1.5), {learn::Mode::kGreedy}),
                std::invalid_argument);
   EXPECT_THROW(learner.run_trial(Eigen::Vector2d(std::nan(""), 0.0), {learn::Mode::kGreedy}),
@@ -324,7 +324,7 @@ TEST(Learner, DivergenceStopsWithTrialAndStep) {
     for (int t = 0; t < 20; ++t)
       learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, t});
     FAIL() << "no divergence detected";
-  } catch (const learn::DivergenceError& e) {
+  } catch (const rrl::DivergenceError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("trial "), std::string::npos) << what;
     EXPECT_NE(what.find("step "), std::string::npos) << what;

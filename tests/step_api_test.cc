@@ -96,7 +96,7 @@ TEST(StepInterface, ObserveRefusesAStateBeyondTheBound) {
       learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, 1);
   learner.begin_trial(Eigen::Vector2d(1.0, 0.0), {learn::Mode::kGreedy});
   learner.act();
-  EXPECT_THROW(learner.observe(Eigen::Vector2d(2e6, 0.0)), learn::DivergenceError);
+  EXPECT_THROW(learner.observe(Eigen::Vector2d(2e6, 0.0)), rrl::DivergenceError);
 }
 
 }  // namespace

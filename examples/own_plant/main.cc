@@ -162,7 +162,7 @@ double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamm
   std::vector<double> max_m(learned.size(), 0.0);
   std::vector<std::string> rows(learned.size());
   const int threads = rrl::cli::thread_count(o.learn.threads);
-  rrl::learn::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
+  rrl::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
     const int k = report.finished()[i];
     const auto& learner = *learned[k].learner;
     // The heaviest m up to which it swings up without a gap, from the nominal m up to 20 m;

@@ -222,7 +222,7 @@ py::object load_controller(const py::object& path_like) {
 }  // namespace
 
 void bind_learners(py::module_& m) {
-  py::register_exception<learn::DivergenceError>(m, "DivergenceError", PyExc_RuntimeError);
+  py::register_exception<rrl::DivergenceError>(m, "DivergenceError", PyExc_RuntimeError);
   bind_learner<recipes::PendulumSwingUpRecipe>(
       m, "PendulumLearner", "pendulum_swingup", {"adc", "ac", "vg-robust", "vg-standard"},
       "A learner (and learned controller) of the pendulum swing-up of section 4.2.");

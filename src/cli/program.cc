@@ -143,7 +143,7 @@ int run_body(CLI::App& app, const std::vector<std::string>& argv,
   } catch (const std::invalid_argument& e) {
     print_error(name, e.what());
     return kBadInput;
-  } catch (const learn::DivergenceError& e) {
+  } catch (const rrl::DivergenceError& e) {
     print_error(name, e.what());
     return kDiverged;
   } catch (const std::bad_alloc&) {

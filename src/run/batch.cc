@@ -13,9 +13,9 @@
 #include <stdexcept>
 
 #include "batch_state.h"
+#include "rrl/divergence.h"
 #include "rrl/io/text.h"
-#include "rrl/learn/parallel.h"
-#include "rrl/learn/trial.h"
+#include "rrl/parallel.h"
 #include "rrl/run/cluster.h"
 
 namespace rrl::run {
@@ -37,7 +37,7 @@ Outcome compute_unit(const Batch& batch, int index, const std::atomic<bool>& can
     return r ? Outcome{Ending::kFinished, std::move(*r)} : Outcome{};
   } catch (const std::invalid_argument& e) {
     return {Ending::kBadInput, e.what()};
-  } catch (const learn::DivergenceError& e) {
+  } catch (const rrl::DivergenceError& e) {
     return {Ending::kDiverged, e.what()};
   } catch (const std::bad_alloc&) {
     return {Ending::kMemory, "out of memory"};
@@ -65,7 +65,7 @@ void rethrow(const std::string& id, const Outcome& failure) {
   const std::string what = "unit " + id + ": " + failure.text;
   switch (failure.ending) {
     case Ending::kBadInput: throw std::invalid_argument(what);
-    case Ending::kDiverged: throw learn::DivergenceError(what);
+    case Ending::kDiverged: throw rrl::DivergenceError(what);
     case Ending::kMemory: throw std::bad_alloc();
     default: throw std::runtime_error(what);
   }
@@ -75,7 +75,7 @@ void compute_threads(const Batch& batch, int threads, const std::atomic<bool>& c
                      const std::function<int()>& take,
                      const std::function<void(int, Outcome)>& deliver) {
   // One worker per thread, each taking units until none is left (compute_unit throws nothing).
-  learn::parallel_for(threads, threads, [&](int) {
+  rrl::parallel_for(threads, threads, [&](int) {
     for (int i = take(); i >= 0; i = take()) deliver(i, compute_unit(batch, i, cancel));
   });
 }

@@ -173,7 +173,7 @@ DiagnosedTrial diagnosed_trial(Learner& learner, const typename Learner::State& 
   } else {
     try {
       d.result = learner.run_trial(x0, {mode, index}, observer);
-    } catch (const learn::DivergenceError&) {
+    } catch (const rrl::DivergenceError&) {
       d.result = learner.trial_result();
       d.result.failed = diverged = true;
       d.result.mean_abs_td = std::nan("");  // end_trial() never ran

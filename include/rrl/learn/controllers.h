@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "rrl/learn/ngnet_learner.h"
-#include "rrl/learn/parallel.h"
+#include "rrl/parallel.h"
 #include "rrl/learn/success.h"
 
 namespace rrl::learn {

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "rrl/learn/trial.h"
 #include "rrl/plant/rk4.h"
 
 namespace rrl::learn {
@@ -274,10 +275,6 @@ inline void LearnerSettings::validate() const {
   if (!(kappa > dt)) throw std::invalid_argument("setting kappa must be > dt");
   if (modulate_noise && !(v1 > v0)) throw std::invalid_argument("setting v1 must be > v0");
 }
-
-/// The most steps one trial may take (the learner counts them in an int): 10 million, 1e5 s at
-/// the paper's dt = 0.01 s.
-inline constexpr long kMaxTrialSteps = 10'000'000;
 
 /// The longest eligibility trace, in steps: κ ≤ 1e6 dt (the paper's is κ = 0.1 s = 10 steps).
 /// The trace decays by λ = 1 - dt/κ per step (trace.h): for κ/dt beyond ~1e15 λ rounds to 1,

@@ -10,13 +10,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "rrl/divergence.h"
+
 namespace rrl::learn {
 
-/// A learning run produced NaN or Inf, or a state that blew up.
-class DivergenceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using rrl::DivergenceError;  // rrl/divergence.h; the name learn::DivergenceError stays
 
 /// How a trial runs.
 enum class Mode {
@@ -40,15 +38,19 @@ struct TrialResult {
   double mean_abs_td = 0.0;  ///< mean |δ| over the learning steps (0 when not learning)
 };
 
+/// The most steps one trial may take (the learner counts them in an int): 10 million, 1e5 s at
+/// the paper's dt = 0.01 s. The one limit: the learner's settings check (settings.h) and
+/// step_count below both apply it.
+inline constexpr long kMaxTrialSteps = 10'000'000;
+
 /// round(duration / dt) steps; throws std::invalid_argument when the duration is negative, not
-/// finite, or more steps than an int counts.
+/// finite, or more than kMaxTrialSteps steps.
 inline int step_count(double duration, double dt, const char* name) {
-  constexpr int kMaxSteps = 1000000000;
   const double steps = std::round(duration / dt);
-  if (!(std::isfinite(duration) && duration >= 0.0 && steps <= kMaxSteps))
+  if (!(std::isfinite(duration) && duration >= 0.0 && steps <= kMaxTrialSteps))
     throw std::invalid_argument(std::string("task ") + name +
-                                " must be finite, >= 0 and at most " + std::to_string(kMaxSteps) +
-                                " steps of dt");
+                                " must be finite, >= 0 and at most " +
+                                std::to_string(kMaxTrialSteps) + " steps of dt");
   return static_cast<int>(steps);
 }
 

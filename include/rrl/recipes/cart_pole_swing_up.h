@@ -30,12 +30,17 @@ struct CartPoleSwingUpRecipe {
 
   /// 4.3 (value-gradient schemes only): η = 20, τ = 1, κ = 0.3, η_M = 10, τ_n = 0.2, σ_u = 2 and
   /// σ_w = 2 modulated between V0 = -1 and V1 = 0; Δt = 0.01 s; u = s(z + n) (D.5). Not printed:
-  /// the initial V (rrl: 0 as in 4.2.1) and the model-free schemes' η_u, η_w.
+  /// the initial V (rrl: 0 as in 4.2.1) and the model-free schemes' η_u, η_w (rrl: 5, 4.2.1's).
+  /// Every learned field is spelled out, so that a change of the library's defaults leaves them
+  /// (state_bound, a safety limit of the simulation, is the library's).
   static PrintedSettings printed_settings(learn::Scheme scheme) {
     PrintedSettings p;
     learn::LearnerSettings& s = p.values;
     s.scheme = scheme;
+    s.input_gain = learn::InputGain::kLearnedModel;  // D.9: the gain from the learned model
+    s.actor_output = learn::ActorOutput::kGreedyInverse;
     s.noise = learn::NoisePlacement::kInsideOutput;
+    s.dt = 0.01;
     s.eta_rule = learn::EtaRule::kFixed;  // η = 20 as printed, on this grid
     s.eta = 20.0;
     s.tau = 1.0;
@@ -44,9 +49,13 @@ struct CartPoleSwingUpRecipe {
     s.tau_n = 0.2;
     s.sigma_u = 2.0;
     s.sigma_w = 2.0;
+    s.modulate_noise = true;
     s.charge_noise = true;  // q charges the actions taken, noise included (3.3)
     s.v0 = -1.0;
     s.v1 = 0.0;
+    s.initial_value = 0.0;  // not printed: rrl's choice, 4.2.1's
+    s.eta_u = 5.0;          // not printed: rrl's choice, 4.2.1's
+    s.eta_w = 5.0;
     p.not_printed = {"initial_value", "eta_u", "eta_w"};
     return p;
   }

@@ -38,6 +38,7 @@ inline PrintedSettings linear_case_printed_settings(learn::Scheme scheme) {
   s.input_gain = learn::InputGain::kLearnedModel;
   s.actor_output = learn::ActorOutput::kIdentity;
   s.noise = learn::NoisePlacement::kInsideOutput;
+  s.dt = 0.01;
   s.tau = 1.0;
   s.kappa = 0.1;
   s.eta_rule = learn::EtaRule::kFixed;  // linear features are unbounded: no feature energy
@@ -50,6 +51,9 @@ inline PrintedSettings linear_case_printed_settings(learn::Scheme scheme) {
   s.sigma_w = 2.0;
   s.charge_noise = true;  // q charges the actions taken, noise included (3.3)
   s.modulate_noise = false;
+  s.v0 = -2.0;  // not printed, and unused: without modulation and for a quadratic critic
+  s.v1 = 0.0;
+  s.initial_value = 0.0;
   p.not_printed = {"v0", "v1", "initial_value"};
   return p;
 }

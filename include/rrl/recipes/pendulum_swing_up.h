@@ -31,15 +31,32 @@ struct PendulumSwingUpRecipe {
 
   /// 4.2.1: η = 10, η_u = η_w = 5, τ = 1.5, κ = 0.1, τ_n = 0.2 (printed as τ_u), σ_u = 2 and
   /// σ_w = 1.5 modulated between V0 = -2 and V1 = 0, v = 0; η_M = 10 (D.8, "for all
-  /// simulations"); Δt = 0.01 s (section 4, "Simulation setup"); u = s_u(z + n) (3.11).
+  /// simulations"); Δt = 0.01 s (section 4, "Simulation setup"); u = s_u(z + n) (3.11). Every
+  /// learned field is spelled out, so that a change of the library's defaults leaves them as
+  /// printed (state_bound, a safety limit of the simulation, is the library's).
   static PrintedSettings printed_settings(learn::Scheme scheme) {
     PrintedSettings p;
-    p.values.scheme = scheme;
-    p.values.noise = learn::NoisePlacement::kInsideOutput;
-    p.values.eta_rule = learn::EtaRule::kFixed;  // η = 10 as printed, on this grid
-    p.values.eta = 10.0;
-    p.values.sigma_w = 1.5;
-    p.values.charge_noise = true;  // q charges the actions taken, noise included (3.3)
+    learn::LearnerSettings& s = p.values;
+    s.scheme = scheme;
+    s.input_gain = learn::InputGain::kLearnedModel;  // D.9: the gain from the learned model
+    s.actor_output = learn::ActorOutput::kGreedyInverse;
+    s.noise = learn::NoisePlacement::kInsideOutput;
+    s.dt = 0.01;
+    s.tau = 1.5;
+    s.kappa = 0.1;
+    s.eta_rule = learn::EtaRule::kFixed;  // η = 10 as printed, on this grid
+    s.eta = 10.0;
+    s.eta_u = 5.0;
+    s.eta_w = 5.0;
+    s.eta_model = 10.0;
+    s.tau_n = 0.2;
+    s.sigma_u = 2.0;
+    s.sigma_w = 1.5;
+    s.modulate_noise = true;
+    s.charge_noise = true;  // q charges the actions taken, noise included (3.3)
+    s.v0 = -2.0;
+    s.v1 = 0.0;
+    s.initial_value = 0.0;
     return p;
   }
 

@@ -11,9 +11,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rrl/constants.h"
+
 namespace rrl::reward {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using rrl::kPi;  // rrl/constants.h; the name reward::kPi stays
 
 /// The saturating sigmoid s(x) = (2/π) atan(πx/2): s(0) = 0, s'(0) = 1, range (-1, 1).
 /// (The printed C.10 swaps 2/π and π/2: docs/PAPER_NOTES.md#sigmoid.)

@@ -100,7 +100,7 @@ struct BatchResult {
 
 /// Runs the batch over the study's processes and options.threads threads each. On the root,
 /// units kept in the journal are read rather than computed. The first unit that failed (by
-/// index) is rethrown on every process: std::invalid_argument, learn::DivergenceError,
+/// index) is rethrown on every process: std::invalid_argument, rrl::DivergenceError,
 /// std::bad_alloc or std::runtime_error as the unit threw it, its message prefixed "unit ID: ".
 BatchResult run_batch(const Batch& batch, const BatchOptions& options);
 

@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rrl/constants.h"
 #include "rrl/learn/controllers.h"
 #include "rrl/run/batch.h"
 #include "rrl/plant/parameters.h"
@@ -162,7 +163,7 @@ struct AcquisitionTest {
   int required = 8;
   std::uint64_t seed = 1;
   int threads = 1;
-  double theta0 = 5 * 3.14159265358979323846 / 6;
+  double theta0 = 5 * kPi / 6;
   /// Progress hooks (may be empty): on_test(γ) before each test's learners start, on_trial()
   /// after every learning trial, from the learning threads.
   std::function<void(double)> on_test;
