@@ -34,15 +34,15 @@
 
 #include "rrl/approx/ngnet.h"
 #include "rrl/autodiff.h"
-#include "rrl/learn/learner.h"
-#include "rrl/recipes/linear_case.h"
 #include "rrl/learn/controllers.h"
+#include "rrl/learn/learner.h"
 #include "rrl/plant/cart_pole.h"
 #include "rrl/plant/jacobian.h"
 #include "rrl/plant/pendulum.h"
 #include "rrl/plant/rk4.h"
-#include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/problem/linear_balance.h"
+#include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/linear_case.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
 namespace {

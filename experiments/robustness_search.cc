@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   using Recipes = rrl::cli::PaperSwingUpRecipes;
   const std::vector<rrl::cli::Search> searches = {
       rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
-      rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app), rrl::programs::add_table1(app),
-      rrl::cli::add_map<Recipes>(app)};
+      rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app),
+      rrl::programs::add_table1(app), rrl::cli::add_map<Recipes>(app)};
   std::vector<std::string> names;
   for (const auto& s : searches) names.push_back(s.command->get_name());
   rrl::cli::add_subcommand_alias(app, "--search", names);

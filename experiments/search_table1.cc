@@ -14,15 +14,15 @@
 
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/learn_flags.h"
+#include "rrl/cli/search_flags.h"
 #include "rrl/cli/stop.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/settings.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 #include "rrl/run/batch.h"
 #include "rrl/search/robustness.h"
-#include "rrl/cli/search_flags.h"
-#include "rrl/cli/unit_journal.h"
 #include "searches.h"
 
 namespace rrl::programs {
@@ -129,14 +129,13 @@ json table1_row(const Table1Options& o, double gamma, const learn::LearnerSettin
 }
 
 // Every row's units: (γ, seed) for each γ and the K seeds, row by row.
-run::Batch table1_batch(const Table1Options& o,
-                        const std::vector<learn::LearnerSettings>& settings,
+run::Batch table1_batch(const Table1Options& o, const std::vector<learn::LearnerSettings>& settings,
                         cli::Progress& progress) {
   run::Batch batch;
   for (double gamma : kGammas)
     for (int k = 0; k < o.learn.controllers; ++k)
-      batch.ids.push_back(run::unit_id({"gamma", run::number_part(gamma), "seed",
-                                        std::to_string(o.learn.seed + k)}));
+      batch.ids.push_back(run::unit_id(
+          {"gamma", run::number_part(gamma), "seed", std::to_string(o.learn.seed + k)}));
   batch.compute = [&o, &settings, &progress](int i, const std::atomic<bool>&) {
     const int row = i / o.learn.controllers, k = i % o.learn.controllers;
     return table1_unit(o, kGammas[row], settings[row], o.learn.seed + k, progress);
@@ -165,10 +164,9 @@ int table1(const Table1Options& o, const std::vector<std::string>& command_line)
   for (const auto& s : settings) study["settings"].push_back(io::to_json(s));
   const run::Batch batch = table1_batch(o, settings, progress);
   const std::set<std::string> ids(batch.ids.begin(), batch.ids.end());
-  SearchJournal journal(o, "robustness_search table1", command_line, study,
-                        [&](const std::string& id, const std::string& text) {
-                          check_table1_unit(id, text, ids);
-                        });
+  SearchJournal journal(
+      o, "robustness_search table1", command_line, study,
+      [&](const std::string& id, const std::string& text) { check_table1_unit(id, text, ids); });
   cli::install_stop_handlers();
   run::BatchOptions options;
   options.threads = cli::thread_count(o.learn.threads);

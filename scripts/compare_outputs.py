@@ -45,6 +45,9 @@ RUN_KEYS = {
 # the output folder's and the controllers' paths, and their "checksum" covers it, so both differ
 # between OLD and NEW whenever a study names a path (the grids and maps); the unit's "result",
 # what the unit computed, is compared as every JSON value is.
+# Which units a batch computed before its verdict was decided (the gamma search's acquisition
+# test, run/batch.h `decided`) depends on the threads' timing, so a unit file on one side only
+# is listed, not counted; a unit on both sides must agree.
 UNIT_FILES = ["unit-*.json"]
 UNIT_DIGEST_KEYS = ("study", "checksum")
 # CSV files: compared cell by cell. A number OLD wrote with 10 significant digits (the programs
@@ -260,6 +263,8 @@ def compare_file(rel, old_root, new_root, old_paths, new_paths, tolerance=0.0, k
     `tolerance`: relative, for the numbers of DERIVED_FILES (0: exact)."""
     old, new = os.path.join(old_root, rel), os.path.join(new_root, rel)
     if not os.path.isfile(new):
+        if matches(os.path.basename(rel), UNIT_FILES):
+            return "text", "missing in NEW (a unit file: not counted)", []
         return "differs", "DIFFERS: missing in NEW", []
     with open(old, "rb") as f:
         old_bytes = f.read()

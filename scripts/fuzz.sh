@@ -10,17 +10,8 @@ cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
 
 # clang with libFuzzer's runtime, from Debian's packages when missing (as scripts/setup.sh does).
-missing=()
-for p in clang libclang-rt-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "rrl: fuzz: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" = 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+source scripts/lib/packages.sh
+install_missing "rrl: fuzz" clang libclang-rt-dev
 clangxx=$(command -v clang++) || { echo "rrl: fuzz: no clang++" >&2; exit 1; }
 if [ ! -x build/bin/pendulum_swingup ]; then
   echo "rrl: fuzz: build/bin/pendulum_swingup is missing: run scripts/test.sh first" >&2

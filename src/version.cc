@@ -41,10 +41,9 @@ std::string trimmed(std::string s) {
 }  // namespace
 
 const BuildInfo& build_info() {
-  static const BuildInfo info{
-      RRL_STRINGIZE(RRL_VERSION_MAJOR) "." RRL_STRINGIZE(RRL_VERSION_MINOR) "." RRL_STRINGIZE(
-          RRL_VERSION_PATCH),
-      RRL_COMMIT, trimmed(compiler()), standard_library(), RRL_BUILD_TYPE};
+  static const BuildInfo info{RRL_STRINGIZE(RRL_VERSION_MAJOR) "." RRL_STRINGIZE(
+                                  RRL_VERSION_MINOR) "." RRL_STRINGIZE(RRL_VERSION_PATCH),
+                              RRL_COMMIT, trimmed(compiler()), standard_library(), RRL_BUILD_TYPE};
   return info;
 }
 

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "rrl/recipes/linear_case.h"
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/linear_case.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
 namespace {

@@ -1,12 +1,13 @@
 // Control and disturbance costs (3.15, 3.23, C.8-C.10) and the greedy inverses the policies use.
 
 #include "rrl/reward/costs.h"
-#include "rrl/reward/channel_cost.h"
-#include "rrl/io/json.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "rrl/io/json.h"
+#include "rrl/reward/channel_cost.h"
 
 namespace rrl {
 namespace {
@@ -49,8 +50,8 @@ TEST(SaturatingCost, DerivativeGreedyAndSmallSignalLimit) {
 // within the bound.
 TEST(ChannelCost, BothFormsShareTheSmallSignalPriceAndKeepTheBound) {
   constexpr double kSecondDifference = 1e-5, kInverse = 1e-10;
-  for (const auto c : {reward::ChannelCost::quadratic(0.3, 2.0),
-                       reward::ChannelCost::saturating(0.3, 2.0)}) {
+  for (const auto c :
+       {reward::ChannelCost::quadratic(0.3, 2.0), reward::ChannelCost::saturating(0.3, 2.0)}) {
     const double h = 1e-3;
     EXPECT_NEAR((c.cost(h) - 2 * c.cost(0.0) + c.cost(-h)) / (h * h), c.curvature(),
                 kSecondDifference);
@@ -65,7 +66,7 @@ TEST(ChannelCost, BothFormsShareTheSmallSignalPriceAndKeepTheBound) {
     EXPECT_TRUE(std::isinf(c.cost(2.5)));
     EXPECT_EQ(c.cost(0.0), 0.0);
   }
-  EXPECT_EQ(reward::ChannelCost::quadratic(0.3, 2.0).greedy(100.0), 2.0);  // clipped
+  EXPECT_EQ(reward::ChannelCost::quadratic(0.3, 2.0).greedy(100.0), 2.0);       // clipped
   EXPECT_EQ(reward::ChannelCost::saturating(0.3, 2.0).scale(), 2 * 0.3 * 2.0);  // d of (C.9)
 }
 
@@ -80,15 +81,16 @@ TEST(ChannelCost, SaturatingFormIsTheCartPolesCost) {
 }
 
 TEST(ChannelCost, StandardLimitAndUnboundedQuadratic) {
-  const auto standard = reward::ChannelCost::saturating(std::numeric_limits<double>::infinity(), 1.0);
+  const auto standard =
+      reward::ChannelCost::saturating(std::numeric_limits<double>::infinity(), 1.0);
   EXPECT_EQ(standard.greedy(5.0), 0.0);
   EXPECT_EQ(standard.cost(0.0), 0.0);
   const auto paper = reward::ChannelCost::quadratic(0.0625);  // γ = 0.25, no bound: (A.3)
   EXPECT_EQ(paper.greedy(1e6), 1e6 / 0.125);
   EXPECT_NO_THROW(paper.validate());
-  EXPECT_THROW(reward::ChannelCost::saturating(1.0, std::numeric_limits<double>::infinity())
-                   .validate(),
-               std::invalid_argument);
+  EXPECT_THROW(
+      reward::ChannelCost::saturating(1.0, std::numeric_limits<double>::infinity()).validate(),
+      std::invalid_argument);
   EXPECT_THROW(reward::ChannelCost::quadratic(0.0).validate(), std::invalid_argument);
 }
 
@@ -106,10 +108,11 @@ TEST(ChannelCost, JsonRoundTripAndRefusals) {
                    io::json{{"type", "channel"}, {"form", "cubic"}, {"weight", 1}, {"maximum", 1}},
                    &back, "test"),
                std::invalid_argument);
-  EXPECT_THROW(io::from_json_checked(io::json{{"type", "channel"}, {"form", "saturating"},
-                                               {"weight", 1}, {"maximum", "inf"}},
-                                     &back, "test"),
-               std::invalid_argument);
+  EXPECT_THROW(
+      io::from_json_checked(
+          io::json{{"type", "channel"}, {"form", "saturating"}, {"weight", 1}, {"maximum", "inf"}},
+          &back, "test"),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -10,8 +10,8 @@
 
 #include "rrl/approx/feature_energy.h"
 #include "rrl/cli/swing_up_options.h"
-#include "rrl/recipes/concept.h"
 #include "rrl/plant/plant.h"
+#include "rrl/recipes/concept.h"
 
 namespace {
 
@@ -86,17 +86,19 @@ TEST(DcMotor, ARobustSchemeWithoutAGammaTakesTheRule) {
   rrl::cli::SwingUpOptions o;
   o.scheme = "vg-robust";
   const double rule =
-      rrl::problem::robust_rule(dc::DcMotorSwingUp{}, dc::DcMotorRecipe::default_settings(
-                                                          rrl::learn::Scheme::kValueGradientRobust)
-                                                          .tau)
+      rrl::problem::robust_rule(
+          dc::DcMotorSwingUp{},
+          dc::DcMotorRecipe::default_settings(rrl::learn::Scheme::kValueGradientRobust).tau)
           .gamma;
-  EXPECT_EQ(rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
-            rule);
+  EXPECT_EQ(
+      rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
+      rule);
   EXPECT_NEAR(rule, std::sqrt(0.5 * (1 + std::sqrt(3.0) / 2) / 0.951900), 1e-5);
   EXPECT_GT(rule, rrl::problem::kGammaMargin * 0.184823);
   o.gamma = 0.3;
-  EXPECT_EQ(rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
-            0.3);
+  EXPECT_EQ(
+      rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
+      0.3);
   o.gamma = 0.0;
   EXPECT_TRUE(std::isinf(
       rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientStandard)));

@@ -394,8 +394,8 @@ TEST(DiagnoseHints, NoiseAboveHalfTheBoundIsNamed) {
   ASSERT_EQ(furuta.size(), 1u);
   EXPECT_NE(furuta[0].find("40 times the bound of u0"), std::string::npos) << furuta[0];
   EXPECT_TRUE(rrl::cli::noise_hints(2.0, {20.0}, "u", "sigma_u").empty());
-  EXPECT_TRUE(
-      rrl::cli::noise_hints(2.0, {std::numeric_limits<double>::infinity()}, "w", "sigma_w").empty());
+  EXPECT_TRUE(rrl::cli::noise_hints(2.0, {std::numeric_limits<double>::infinity()}, "w", "sigma_w")
+                  .empty());
 }
 
 }  // namespace

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "rrl/io/controller.h"
-#include "rrl/learn/controllers.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/io/provenance.h"
+#include "rrl/learn/controllers.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 #include "rrl/version.h"
 #include "test_util.h"

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "rrl/io/controller.h"
-#include "rrl/recipes/linear_case.h"
 #include "rrl/learn/controllers.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/linear_case.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
 namespace rrl {
@@ -26,8 +26,9 @@ learn::LearnerSettings ExactGainSettings(learn::Scheme scheme) {
 }
 
 // A pendulum learner on the recipe's networks.
-learn::NGnetLearner<problem::PendulumSwingUp> PendulumLearner(
-    const problem::PendulumSwingUp& task, const learn::LearnerSettings& s, std::uint64_t seed) {
+learn::NGnetLearner<problem::PendulumSwingUp> PendulumLearner(const problem::PendulumSwingUp& task,
+                                                              const learn::LearnerSettings& s,
+                                                              std::uint64_t seed) {
   return learn::make_ngnet_learner(task, recipes::PendulumSwingUpRecipe::architecture(), s, seed);
 }
 
@@ -359,7 +360,6 @@ TEST(LearnControllers, ReportsADivergingLearnerAndKeepsTheOthers) {
     EXPECT_EQ(c.t_up.size(), 3u);
   }
 }
-
 
 TEST(CriticRate, FeatureEnergyRuleScalesByTheCriticsEnergyAndNeedsBoundedFeatures) {
   // eta_rule = feature_energy: η = eta / E|φ|² of the learner's own critic (learn/critic.h);

@@ -20,7 +20,7 @@ constexpr double kTau = 1.5;  // the pendulum's τ (4.2.1)
 TEST(LinearGame, PendulumWeightsFromTheRewardAndCosts) {
   const problem::PendulumSwingUp task;
   const hinf::GameProblem g = problem::linear_game(task, kTau);
-  constexpr double kHessian = 1e-6;  // central second differences of cos θ - 1, h = 1e-4
+  constexpr double kHessian = 1e-6;       // central second differences of cos θ - 1, h = 1e-4
   EXPECT_NEAR(g.Q(0, 0), 0.5, kHessian);  // cos θ - 1 ≈ -θ²/2
   EXPECT_EQ(g.Q(1, 1), 0.0);
   EXPECT_EQ(g.R(0, 0), 0.05);  // R of (A.3)

@@ -3,11 +3,11 @@
 // t_up over all their starts; per group and y the boundary's mean and range over the controllers
 // that pass at their nominal x, the others counted.
 
-#include "rrl/cli/map_report.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "rrl/cli/map_report.h"
 
 namespace rrl::cli::internal {
 namespace {
@@ -21,9 +21,9 @@ json cell(int successes, std::vector<double> t_up) {
 TEST(MapReport, PointsSumOverTheGroupsControllersAndStarts) {
   // Two groups of two controllers, two conditions; cells controller-major.
   const std::vector<MapGroup> groups = {{"a", "A", {0, 1}}, {"b", "B", {2, 3}}};
-  const std::vector<json> cells = {cell(1, {10, 2}), cell(0, {1}),   // controller 0
-                                   cell(2, {8, 9}), cell(1, {7}),    // controller 1
-                                   cell(0, {0, 0}), cell(0, {0}),    // controller 2
+  const std::vector<json> cells = {cell(1, {10, 2}),  cell(0, {1}),   // controller 0
+                                   cell(2, {8, 9}),   cell(1, {7}),   // controller 1
+                                   cell(0, {0, 0}),   cell(0, {0}),   // controller 2
                                    cell(2, {20, 20}), cell(1, {4})};  // controller 3
   const json points = map_points(groups, cells, 2, {{1.0, 0.1}, {2.0, 0.1}});
   ASSERT_EQ(points.size(), 4u);
@@ -34,8 +34,8 @@ TEST(MapReport, PointsSumOverTheGroupsControllersAndStarts) {
   EXPECT_DOUBLE_EQ(points[0]["success_rate"].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(points[0]["mean_t_up"].get<double>(), (10 + 2 + 8 + 9) / 4.0);
   const double m = 29 / 4.0;
-  const double sd = std::sqrt(((10 - m) * (10 - m) + (2 - m) * (2 - m) + (8 - m) * (8 - m) +
-                               (9 - m) * (9 - m)) / 4);
+  const double sd = std::sqrt(
+      ((10 - m) * (10 - m) + (2 - m) * (2 - m) + (8 - m) * (8 - m) + (9 - m) * (9 - m)) / 4);
   EXPECT_NEAR(points[0]["sd_t_up"].get<double>(), sd, 1e-12);
   EXPECT_EQ(points[1]["successes"], 1);  // group a at x = 2: 0 + 1 of 2
   EXPECT_EQ(points[3]["group"], 1);
@@ -48,7 +48,10 @@ TEST(MapReport, CurvesAverageThePassingControllersAndCountTheOthers) {
   // per controller, per y (two y values)
   const std::vector<json> boundaries = {json{{"found", true}, {"value", 4.0}},
                                         json{{"found", true}, {"value", 3.0}},
-                                        json{{"found", true}, {"value", 6.0}}, fail, fail, fail};
+                                        json{{"found", true}, {"value", 6.0}},
+                                        fail,
+                                        fail,
+                                        fail};
   const json curves = map_curves(groups, boundaries, {0.0, 0.5});
   ASSERT_EQ(curves.size(), 4u);
   EXPECT_DOUBLE_EQ(curves[0]["mean"].get<double>(), 5.0);  // y = 0: 4 and 6

@@ -1,7 +1,6 @@
 // The normalized Gaussian network (appendix D): partition of unity, exact gradient, double/Jet
 // agreement, periodic seam, truncated windows against the dense network.
 
-#include "rrl/approx/feature_energy.h"
 #include "rrl/approx/ngnet.h"
 
 #include <gtest/gtest.h>
@@ -9,10 +8,11 @@
 #include <cmath>
 #include <random>
 
+#include "rrl/approx/feature_energy.h"
 #include "rrl/autodiff.h"
-#include "rrl/reward/costs.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/reward/costs.h"
 
 namespace rrl {
 namespace {
@@ -363,7 +363,8 @@ TEST(NGnet, MeanFeatureEnergyIsTheMeanOfTheFullNetworksPhiSquared) {
   };
   const auto pendulum = recipes::PendulumSwingUpRecipe::architecture().value_grid;
   const auto cart_pole = recipes::CartPoleSwingUpRecipe::architecture().value_grid;
-  const std::vector<approx::Axis> bounded = {{-3, 3, 21, false}, {-6, 6, 21, false}, {-2, 2, 7, false}};
+  const std::vector<approx::Axis> bounded = {
+      {-3, 3, 21, false}, {-6, 6, 21, false}, {-2, 2, 7, false}};
   for (const auto& axes : {pendulum, cart_pole, bounded})
     EXPECT_NEAR(approx::mean_feature_energy(axes, learn::kDefaultWindowRadius),
                 sampled_energy(axes), kSamplingTolerance);

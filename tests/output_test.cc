@@ -1,6 +1,8 @@
 // The output layer (rrl/io/output.h), the bounded reader and the number rule (rrl/io/text.h):
 // docs/RELIABILITY.md. FIFOs and symlinks are made in a scratch folder.
 
+#include "rrl/io/output.h"
+
 #include <gtest/gtest.h>
 #include <malloc.h>
 #include <sys/stat.h>
@@ -8,8 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <thread>
@@ -17,11 +19,10 @@
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/io/memory.h"
-#include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/sha256.h"
-#include "rrl/io/unit_file.h"
 #include "rrl/io/text.h"
+#include "rrl/io/unit_file.h"
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
@@ -75,22 +76,17 @@ TEST_F(Scratch, ResultFileRefusesAnInputOfTheRunByAnyName) {
   EXPECT_EQ(refusal([&] { check_result_file(at("other.csv"), inputs, "--trace"); }), "");
   put("old.csv", "old");
   EXPECT_EQ(refusal([&] { check_result_file(at("old.csv"), inputs, "--trace"); }), "");
-  EXPECT_TRUE(has(refusal([&] { check_result_file(at("missing/t.csv"), inputs, "--trace"); }),
-                  "missing"));
-  EXPECT_TRUE(has(refusal([&] { check_result_file("/proc/rrl/t.csv", inputs, "--trace"); }),
-                  "/proc/rrl"));
+  EXPECT_TRUE(
+      has(refusal([&] { check_result_file(at("missing/t.csv"), inputs, "--trace"); }), "missing"));
+  EXPECT_TRUE(
+      has(refusal([&] { check_result_file("/proc/rrl/t.csv", inputs, "--trace"); }), "/proc/rrl"));
 }
 
 TEST_F(Scratch, RunFolderRecordsTheRunAndRefusesASecondOne) {
   const std::string out = at("a/b/run");
-  RunFolder::Options o{"--out",
-                       "prog",
-                       {"prog", "--out", out},
-                       {"c-*.json", "summary.json"},
-                       false,
-                       {{"eta", 10.0}},
-                       false,
-                       nullptr};
+  RunFolder::Options o{
+      "--out", "prog", {"prog", "--out", out}, {"c-*.json", "summary.json"}, false, {{"eta", 10.0}},
+      false,   nullptr};
   {
     RunFolder folder(out, o);
     folder.write("c-0.json", "{}\n");
@@ -124,7 +120,8 @@ TEST_F(Scratch, RunFolderIsLockedForTheRunsLife) {
 }
 
 TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
-  const RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv"}, false, nullptr, false, nullptr};
+  const RunFolder::Options o{"--out", "prog",  {},    {"x.csv", "y.csv"},
+                             false,   nullptr, false, nullptr};
   { RunFolder nothing_written(at("fresh/run"), o); }  // e.g. refused after the claim
   EXPECT_FALSE(fs::exists(at("fresh")));              // the folders it made are gone
   {
@@ -136,8 +133,8 @@ TEST_F(Scratch, AFailedRunLeavesNoPartOfItself) {
 }
 
 TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
-  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "unit-*.json"}, false, nullptr, false,
-                       {{"trials", 5}}};
+  RunFolder::Options o{"--out", "prog",  {},    {"x.csv", "unit-*.json"},
+                       false,   nullptr, false, {{"trials", 5}}};
   const std::string digest = study_digest("prog", o.study);
   {
     RunFolder killed(at("run"), o);
@@ -190,8 +187,8 @@ TEST(UnitFile, IsVerifiedAsTheClaimItMakes) {
   const std::string other = study_digest("prog", {{"trials", 6}});
   EXPECT_NE(other, d);
   EXPECT_NE(study_digest("other", {{"trials", 5}}), d);
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text, "u", "seed-2", other); }),
-                  "another study"));
+  EXPECT_TRUE(
+      has(refusal([&] { verified_unit_result(text, "u", "seed-2", other); }), "another study"));
   std::string changed = text;
   changed.replace(changed.find("1.5"), 3, "2.5");
   EXPECT_TRUE(has(refusal([&] { verified_unit_result(changed, "u", "seed-2", d); }), "checksum"));
@@ -203,8 +200,8 @@ TEST(UnitFile, IsVerifiedAsTheClaimItMakes) {
 }
 
 TEST_F(Scratch, ARefusedResumeChangesNothingAndTheUnitIsNamed) {
-  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "unit-*.json"}, false, nullptr, false,
-                       {{"trials", 5}}};
+  RunFolder::Options o{"--out", "prog",  {},    {"x.csv", "unit-*.json"},
+                       false,   nullptr, false, {{"trials", 5}}};
   {
     RunFolder first(at("run"), o);
     first.keep("unit-a.json", unit_file_text("a", first.study_digest(), "{}"));
@@ -225,8 +222,8 @@ TEST_F(Scratch, ARefusedResumeChangesNothingAndTheUnitIsNamed) {
 }
 
 TEST_F(Scratch, AFailedReplacementPutsTheEarlierRunBack) {
-  RunFolder::Options o{"--out", "prog", {}, {"x.csv", "y.csv", "unit-*.json"}, false, nullptr,
-                       false, {{"trials", 5}}};
+  RunFolder::Options o{"--out", "prog",  {},    {"x.csv", "y.csv", "unit-*.json"},
+                       false,   nullptr, false, {{"trials", 5}}};
   {
     RunFolder first(at("run"), o);
     first.write("x.csv", "old x\n");
@@ -320,7 +317,8 @@ TEST_F(Scratch, ReaderIsBoundedAndNamesWhatItRefuses) {
   }
   // A pipe is read as it comes, and bounded the same way.
   ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
-  std::thread writer([&] { std::ofstream(at("fifo")) << std::string(5000, 'y'); });  // < a pipe's buffer
+  std::thread writer(
+      [&] { std::ofstream(at("fifo")) << std::string(5000, 'y'); });  // < a pipe's buffer
   EXPECT_TRUE(has(refusal([&] { read_file(at("fifo"), 4096); }), "larger than"));
   writer.join();
 }

@@ -55,8 +55,7 @@ TEST(JacobianCheck, CatchesAValueBranchAndAWrongDerivative) {
   const auto branch = plant::check_jacobians<ValueBranchPlant>({}, {{V(0.5), V(0.1), V(0.0)}});
   EXPECT_FALSE(branch.passed());
   EXPECT_EQ(branch.value_mismatches.size(), 1u);
-  const auto wrong =
-      plant::check_jacobians<WrongDerivativePlant>({}, {{V(0.5), V(0.1), V(0.0)}});
+  const auto wrong = plant::check_jacobians<WrongDerivativePlant>({}, {{V(0.5), V(0.1), V(0.0)}});
   EXPECT_TRUE(wrong.value_mismatches.empty());
   EXPECT_NEAR(wrong.worst_difference, 0.5, 1e-6);  // |1 - 2| / max(1, 2)
   EXPECT_EQ(wrong.worst_column, 0);
@@ -228,7 +227,7 @@ TEST(Parameters, ByNameWithValidation) {
   EXPECT_THROW(plant::set_parameter(p, "l", -1.0), std::invalid_argument);
   EXPECT_THROW(plant::set_parameter(p, "mu", std::nan("")), std::invalid_argument);
   EXPECT_THROW(plant::set_parameter(p, "mass", 1.0), std::invalid_argument);
-  EXPECT_EQ(p.m, 3.0);          // unchanged by the failed calls
+  EXPECT_EQ(p.m, 3.0);                 // unchanged by the failed calls
   plant::set_parameter(p, "mu", 0.0);  // zero friction is allowed
   plant::CartPole cp;
   plant::set_parameter(cp, "mp", 0.35);

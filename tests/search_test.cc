@@ -9,8 +9,8 @@
 #include <limits>
 
 #include "rrl/learn/controllers.h"
-#include "rrl/search/robustness.h"
 #include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/search/robustness.h"
 
 namespace rrl::search {
 namespace {
@@ -161,8 +161,7 @@ TEST(NominalSearch, TheSmallestValueMirrorsTheLargest) {
   // The islands example reflected about the nominal 3: passes down to 2.35, fails to 2.05,
   // passes again to 1.2. The search tries the mirror images of the same points.
   const auto up = search_from_nominal(islands, from(0.1, 5.0));
-  const auto down = search_from_nominal(
-      [](double x) { return islands(3.1 - x); }, from(3.0, -1.9));
+  const auto down = search_from_nominal([](double x) { return islands(3.1 - x); }, from(3.0, -1.9));
   EXPECT_EQ(down.status, NominalStatus::kBracketed);
   EXPECT_NEAR(down.value, 3.1 - up.value, 1e-9);
   EXPECT_NEAR(down.first_failure, 3.1 - up.first_failure, 1e-9);
@@ -176,13 +175,19 @@ TEST(NominalSearch, TheSmallestValueMirrorsTheLargest) {
 }
 
 TEST(NominalSearch, PassingEverywhereReachesTheBound) {
-  const auto r = search_from_nominal([](double) { return TestOutcome{true, 1.0}; },
-                                     from(1.0, 7.3, 0.02));
+  const auto r = search_from_nominal(
+      [](double) {
+        return TestOutcome{true, 1.0};
+      },
+      from(1.0, 7.3, 0.02));
   EXPECT_EQ(r.status, NominalStatus::kPassesToBound);
   EXPECT_EQ(r.value, 7.3);  // the bound itself was tested
   EXPECT_TRUE(std::isnan(r.first_failure));
-  const auto down = search_from_nominal([](double) { return TestOutcome{true, 1.0}; },
-                                        from(1.0, 0.25, 0.02));
+  const auto down = search_from_nominal(
+      [](double) {
+        return TestOutcome{true, 1.0};
+      },
+      from(1.0, 0.25, 0.02));
   EXPECT_EQ(down.status, NominalStatus::kPassesToBound);
   EXPECT_EQ(down.value, 0.25);
 }

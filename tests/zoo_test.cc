@@ -161,8 +161,7 @@ TEST(Zoo, FurutaConservesEnergyWithoutDamping) {
 // centres the arm).
 double furuta_pumped_swing(double u_max, double k_arm, double* arm_reach,
                            const zoo::FurutaPendulum& p = {}) {
-  const long steps =
-      std::lround(zoo::FurutaSwingUp{}.trial_duration / rrl::plant::kPaperTimeStep);
+  const long steps = std::lround(zoo::FurutaSwingUp{}.trial_duration / rrl::plant::kPaperTimeStep);
   Eigen::Vector4d x(0.0, 0.0, kPi - 0.01, 0.0);
   double swing = 0.0, arm = 0.0;
   for (long k = 0; k < steps; ++k) {

@@ -110,7 +110,8 @@ struct DcMotorRecipe {
   using Problem = DcMotorSwingUp;
   static rrl::learn::NGnetArchitecture architecture() {
     rrl::learn::NGnetArchitecture a;
-    a.value_grid = {{-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 31, false}, {-10.0, 10.0, 15, false}};
+    a.value_grid = {
+        {-kPi, kPi, 21, true}, {-2 * kPi, 2 * kPi, 31, false}, {-10.0, 10.0, 15, false}};
     a.model_grid = {{-kPi, kPi, 4, true},
                     {-2 * kPi, 2 * kPi, 4, false},
                     {-10.0, 10.0, 2, false},

@@ -216,8 +216,8 @@ int main(int argc, char** argv) {
                              {"controllers", o.learn.controllers},
                              {"seed", o.learn.seed}};
     const rrl::plant::JacobianCheck check = own::check_plant(task.plant);
-    rrl::cli::print_result("Jacobians through Jets against central differences: " +
-                           check.summary() + "\n\n");
+    rrl::cli::print_result(
+        "Jacobians through Jets against central differences: " + check.summary() + "\n\n");
     if (!check.passed()) return 4;
     const double robust =
         own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientRobust, o.gamma, o, &record);

@@ -16,8 +16,8 @@ namespace rrl::python {
 // trial length by `duration` (the rules and messages of evaluate's --set and --duration);
 // `extra` bytes beyond the copy (traces, results) are checked with it.
 template <class Recipe>
-typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& self,
-                                                    const char* call, const py::object& plant,
+typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& self, const char* call,
+                                                    const py::object& plant,
                                                     const py::object& duration) {
   using Plant = typename PyLearner<Recipe>::Plant;
   query(self, call);
@@ -112,9 +112,8 @@ py::dict evaluate_tests(const PyLearner<Recipe>& self, const py::handle& tests_a
   io::check_memory(learn::learner_memory_bytes(learner) + 4.0 * sizeof(double) * tests,
                    "evaluate_tests(tests=" + std::to_string(tests) + ")");
   std::atomic<bool> stop{false};
-  const learn::GreedyTests g = interruptible(stop, [&] {
-    return learn::run_greedy_tests(learner, tests, seed, &stop);
-  });
+  const learn::GreedyTests g =
+      interruptible(stop, [&] { return learn::run_greedy_tests(learner, tests, seed, &stop); });
   py::dict out;
   out["tests"] = tests;
   out["seed"] = seed;

@@ -28,8 +28,7 @@ Eigen::MatrixXd to_matrix(const py::handle& value, const std::string& what) {
 }
 
 hinf::GameProblem make_problem(const py::handle& A, const py::handle& B1, const py::handle& B2,
-                               const py::handle& Q, const py::handle& R, double gamma,
-                               double tau) {
+                               const py::handle& Q, const py::handle& R, double gamma, double tau) {
   hinf::GameProblem p;
   p.A = to_matrix(A, "A");
   p.B1 = to_matrix(B1, "B1");
@@ -57,11 +56,14 @@ void bind_game_problem(py::module_& m) {
       .def_readonly("R", &hinf::GameProblem::R)
       .def_readonly("gamma", &hinf::GameProblem::gamma)
       .def_readonly("tau", &hinf::GameProblem::tau)
-      .def("with_gamma", [](const hinf::GameProblem& p, double g) {
-        hinf::GameProblem q = p.with_gamma(g);
-        q.validate();
-        return q;
-      }, py::arg("gamma"))
+      .def(
+          "with_gamma",
+          [](const hinf::GameProblem& p, double g) {
+            hinf::GameProblem q = p.with_gamma(g);
+            q.validate();
+            return q;
+          },
+          py::arg("gamma"))
       .def("S", &hinf::GameProblem::S, "S = B1 R^-1 B1' - gamma^-2 B2 B2'.")
       .def("shifted_A", &hinf::GameProblem::shifted_A, "A - I / (2 tau).");
 }
@@ -87,7 +89,7 @@ void bind_game_solution(py::module_& m) {
 
 void bind_hinf(py::module_& m) {
   py::register_exception<hinf::NoStabilisingSolution>(m, "NoStabilisingSolution",
-                                                       PyExc_RuntimeError);
+                                                      PyExc_RuntimeError);
   bind_game_problem(m);
   bind_game_solution(m);
   m.def("solve_game_riccati", &hinf::solve_game_riccati, py::arg("problem"),

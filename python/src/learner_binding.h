@@ -14,9 +14,9 @@
 #include "common.h"
 #include "limits.h"
 #include "plant_binding.h"
+#include "rrl/cli/swing_up_options.h"
 #include "rrl/io/controller.h"
 #include "rrl/learn/controllers.h"
-#include "rrl/cli/swing_up_options.h"
 #include "safety.h"
 
 namespace rrl::python {
@@ -28,9 +28,9 @@ struct PyLearner {
   using Learner = learn::NGnetLearner<Task>;
   Learner learner;
   std::uint64_t seed = 0;
-  bool in_trial = false;  // begin_trial called, end_trial not yet
-  bool acted = false;     // act() called, observe() not yet
-  CallGuard guard;        // refuses calls while learn() runs (safety.h)
+  bool in_trial = false;           // begin_trial called, end_trial not yet
+  bool acted = false;              // act() called, observe() not yet
+  CallGuard guard;                 // refuses calls while learn() runs (safety.h)
   static inline std::string kind;  // the Python class: "PendulumLearner", "CartPoleLearner"
 };
 
@@ -47,8 +47,7 @@ void mutation(const PyLearner<Recipe>& self, const char* call) {
 
 // "name=value" as the programs' --set and --setting read it: numbers with 17 digits (exact),
 // true/false, or a word.
-inline std::string assignment_text(const std::string& name, const py::handle& value,
-                                   bool words) {
+inline std::string assignment_text(const std::string& name, const py::handle& value, bool words) {
   if (py::isinstance<py::bool_>(value) && words)
     return name + "=" + (value.cast<bool>() ? "true" : "false");
   if (py::isinstance<py::str>(value) && words) return name + "=" + value.cast<std::string>();
@@ -69,12 +68,10 @@ inline std::vector<std::string> assignments(const py::object& values, bool words
 }
 
 // The options of `pendulum_swingup` / `cartpole_swingup` with these values.
-inline cli::SwingUpOptions swing_up_options(const std::string& scheme,
-                                                 const py::object& gamma,
-                                                 const py::object& w_max,
-                                                 const py::object& settings,
-                                                 const std::string& input_gain,
-                                                 const py::object& plant) {
+inline cli::SwingUpOptions swing_up_options(const std::string& scheme, const py::object& gamma,
+                                            const py::object& w_max, const py::object& settings,
+                                            const std::string& input_gain,
+                                            const py::object& plant) {
   cli::SwingUpOptions o;
   o.scheme = scheme;
   if (!gamma.is_none()) o.gamma = flag_number(gamma, "gamma", "swing_up", "--gamma");
@@ -104,8 +101,11 @@ PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
   const learn::Scheme scheme = learn::parse_scheme(o.scheme);
   const Task task = cli::swing_up_task<Recipe>(o, scheme);
   const learn::LearnerSettings settings = cli::swing_up_settings<Recipe>(o, scheme, task);
-  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed), seed, false,
-          false, {}};
+  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed),
+          seed,
+          false,
+          false,
+          {}};
 }
 
 template <class Recipe>
@@ -176,7 +176,8 @@ py::dict learn_trials(PyLearner<Recipe>& self, const py::handle& trials_arg,
   std::vector<bool> failed = record.failed;
   out["failed"] = py::array(py::cast(failed)).attr("astype")("bool");
   out["complete"] = record.complete;
-  out["divergence"] = record.divergence.empty() ? py::object(py::none()) : py::str(record.divergence);
+  out["divergence"] =
+      record.divergence.empty() ? py::object(py::none()) : py::str(record.divergence);
   return out;
 }
 

@@ -12,7 +12,6 @@
 // (half of the Z of SOURCE)").
 
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>

@@ -3,8 +3,8 @@
 
 #include "common.h"
 #include "diagnose.h"
-#include "safety.h"
 #include "rrl/version.h"
+#include "safety.h"
 
 PYBIND11_MODULE(_rrl, m) {
   m.doc() =

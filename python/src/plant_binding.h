@@ -62,10 +62,10 @@ template <class Plant>
 py::class_<Plant> bind_plant(py::module_& m, const char* name, const std::string& what) {
   py::class_<Plant> c(m, name, plant_doc<Plant>(what).c_str());
   c.def(py::init([](const py::kwargs& kw) {
-          Plant p;
-          set_parameters(&p, kw);
-          return p;
-        }))
+     Plant p;
+     set_parameters(&p, kw);
+     return p;
+   }))
       .def("parameters", &parameters_dict<Plant>, "The parameters as a dict, name -> value.")
       .def(
           "set", [](Plant& p, const py::kwargs& kw) { set_parameters(&p, kw); },

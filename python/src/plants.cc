@@ -62,7 +62,8 @@ void bind_plants(py::module_& m) {
       .def_readonly("dfdw", &Jacobians::dfdw, "df/dw, the disturbance gain, shape (n, l)");
 
   auto pendulum = bind_plant<plant::Pendulum>(
-      m, "Pendulum", "The single pendulum of appendix A: x = (theta, theta_dot), theta from upright.");
+      m, "Pendulum",
+      "The single pendulum of appendix A: x = (theta, theta_dot), theta from upright.");
   plant_methods(pendulum);
   auto linear = bind_plant<plant::LinearPendulum>(
       m, "LinearPendulum", "The pendulum linearised about upright (appendix B).");

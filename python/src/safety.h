@@ -47,11 +47,13 @@ class CallGuard {
     if (!busy_) return;
     const std::string name = object + "." + call + ": refused: ";
     if (owner_ != std::this_thread::get_id())
-      throw std::runtime_error(name + "learn() is running on this learner in another thread (one "
+      throw std::runtime_error(name +
+                               "learn() is running on this learner in another thread (one "
                                "call at a time per learner: wait for it, or give each thread a "
                                "copy())");
     if (mutating)
-      throw std::runtime_error(name + "called from the progress callback of learn() (which may "
+      throw std::runtime_error(name +
+                               "called from the progress callback of learn() (which may "
                                "query the learner between trials, not change it)");
   }
 

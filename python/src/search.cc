@@ -1,6 +1,6 @@
 // The robustness searches (include/rrl/search/robustness.h): the largest and the smallest
-// plant parameter a controller copes with from its nominal value, and the smallest gamma with which a scheme still learns the
-// pendulum swing-up; both run in C++ with the GIL released.
+// plant parameter a controller copes with from its nominal value, and the smallest gamma with which
+// a scheme still learns the pendulum swing-up; both run in C++ with the GIL released.
 
 #include <algorithm>
 #include <cmath>
@@ -74,10 +74,9 @@ py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
   const char* call = max ? "max_param" : "min_param";
   const std::string program = max ? "max-param" : "min-param";
   search::BoundarySearchOptions s = budget(program, xtol, max_evaluations, global_evaluations);
-  const double bound = bound_arg.is_none()
-                           ? std::nan("")
-                           : flag_number(bound_arg, max ? "upper" : "lower", program,
-                                         max ? "--upper" : "--lower");
+  const double bound = bound_arg.is_none() ? std::nan("")
+                                           : flag_number(bound_arg, max ? "upper" : "lower",
+                                                         program, max ? "--upper" : "--lower");
   const std::optional<double> theta0_given =
       theta0_arg.is_none() ? std::nullopt
                            : std::optional(flag_number(theta0_arg, "theta0", program, "--theta0"));
@@ -141,15 +140,14 @@ using PendulumRecipe = recipes::PendulumSwingUpRecipe;
 // robustness_search min-gamma: its flags' rules, its checks before the work (the acquisition
 // test with the learners' memory for the threads: cli/min_gamma_search.h), without the GIL,
 // stopped by Ctrl-C between learning trials.
-py::dict min_gamma(const std::string& scheme, const py::object& trials, const py::object& controllers,
-                   const py::object& required, const py::object& seed, const py::object& threads,
-                   const py::object& gamma_lo, const py::object& gamma_hi,
-                   const std::string& method, const py::object& xtol,
+py::dict min_gamma(const std::string& scheme, const py::object& trials,
+                   const py::object& controllers, const py::object& required,
+                   const py::object& seed, const py::object& threads, const py::object& gamma_lo,
+                   const py::object& gamma_hi, const std::string& method, const py::object& xtol,
                    const py::object& max_evaluations, const py::object& global_evaluations,
                    const py::object& settings, const py::object& plant) {
   if (scheme != "adc" && scheme != "vg-robust")
-    throw std::invalid_argument("min_gamma: scheme must be adc or vg-robust, not '" + scheme +
-                                "'");
+    throw std::invalid_argument("min_gamma: scheme must be adc or vg-robust, not '" + scheme + "'");
   if (method != "nlopt" && method != "sweep")
     throw std::invalid_argument("method must be \"nlopt\" or \"sweep\"");
   cli::internal::MinGammaOptions o;
@@ -180,11 +178,10 @@ py::dict min_gamma(const std::string& scheme, const py::object& trials, const py
   a.stop = &stop;
   int runs = 0;
   const search::BoundarySearchResult r = interruptible(stop, [&] {
-    return method == "sweep"
-               ? search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs)
-               : search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
-                                   o.boundary.global_evaluations, o.boundary.max_evaluations,
-                                   &runs);
+    return method == "sweep" ? search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, &runs)
+                             : search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
+                                                 o.boundary.global_evaluations,
+                                                 o.boundary.max_evaluations, &runs);
   });
   if (r.interrupted) throw Interrupted();  // only a stop interrupts; interruptible raised first
   py::dict out = result_dict(r);

@@ -16,11 +16,13 @@ using StateOf = plant::StateOf<typename Task::Plant>;
 // q = L(x) - sum_i S_i(u_i) + sum_j Omega_j(w_j), the augmented reward of (3.15) the
 // learners use for the transition from x under (u, w).
 template <class Task>
-double reward(const Task& task, const StateOf<Task>& x, const plant::ControlOf<typename Task::Plant>& u,
+double reward(const Task& task, const StateOf<Task>& x,
+              const plant::ControlOf<typename Task::Plant>& u,
               const plant::DisturbanceOf<typename Task::Plant>& w) {
   double q = task.state_reward(x);
   for (size_t i = 0; i < task.control_cost.size(); ++i) q -= task.control_cost[i].cost(u[i]);
-  for (size_t j = 0; j < task.disturbance_cost.size(); ++j) q += task.disturbance_cost[j].cost(w[j]);
+  for (size_t j = 0; j < task.disturbance_cost.size(); ++j)
+    q += task.disturbance_cost[j].cost(w[j]);
   return q;
 }
 
@@ -48,12 +50,14 @@ py::class_<Task> bind_task(py::module_& m, const char* name, const char* doc) {
           Task t;
           if (!plant.is_none()) set_parameters<Plant>(&t.plant, plant.cast<py::dict>());
           return t;
-        }), py::arg("plant") = py::none())
-      .def_property("plant", [](const Task& t) { return t.plant; },
-                    [](Task& t, const Plant& p) {
-                      plant::validate_parameters(p);
-                      t.plant = p;
-                    })
+        }),
+        py::arg("plant") = py::none())
+      .def_property(
+          "plant", [](const Task& t) { return t.plant; },
+          [](Task& t, const Plant& p) {
+            plant::validate_parameters(p);
+            t.plant = p;
+          })
       .def_readonly("trial_duration", &Task::trial_duration)
       .def_readonly("up_angle", &Task::up_angle)
       .def_readonly("over_rotation", &Task::over_rotation)
@@ -61,13 +65,18 @@ py::class_<Task> bind_task(py::module_& m, const char* name, const char* doc) {
       .def_readonly("terminal_duration", &Task::terminal_duration)
       .def_readonly("success_time", &Task::success_time)
       .def_readonly("test_angle", &Task::test_angle)
-      .def("state_reward", [](const Task& t, const py::handle& x) {
-        return t.state_reward(state_of<Plant>(x));
-      }, py::arg("x"), "L(x)")
-      .def("reward", [](const Task& t, const py::handle& x, const py::handle& u, const py::handle& w) {
-        return reward(t, state_of<Plant>(x), control_of<Plant>(u), disturbance_of<Plant>(w));
-      }, py::arg("x"), py::arg("u"), py::arg("w"), "q = L(x) - S(u) + Omega(w) (3.15)")
-      .def("failed", [](const Task& t, const py::handle& x) { return t.failed(state_of<Plant>(x)); })
+      .def(
+          "state_reward",
+          [](const Task& t, const py::handle& x) { return t.state_reward(state_of<Plant>(x)); },
+          py::arg("x"), "L(x)")
+      .def(
+          "reward",
+          [](const Task& t, const py::handle& x, const py::handle& u, const py::handle& w) {
+            return reward(t, state_of<Plant>(x), control_of<Plant>(u), disturbance_of<Plant>(w));
+          },
+          py::arg("x"), py::arg("u"), py::arg("w"), "q = L(x) - S(u) + Omega(w) (3.15)")
+      .def("failed",
+           [](const Task& t, const py::handle& x) { return t.failed(state_of<Plant>(x)); })
       .def("up", [](const Task& t, const py::handle& x) { return t.up(state_of<Plant>(x)); })
       .def("start_at", &Task::start_at, py::arg("theta0"))
       .def("transition", &transition<Task>, py::arg("x"), py::arg("u"), py::arg("w"),
@@ -81,19 +90,23 @@ py::class_<Task> bind_task(py::module_& m, const char* name, const char* doc) {
 }  // namespace
 
 void bind_tasks(py::module_& m) {
-  auto pendulum = bind_task<problem::PendulumSwingUp>(m, "PendulumSwingUpTask",
-                                      "The pendulum swing-up of section 4.2: q = cos(theta) - 1 "
-                                      "- 0.05 u^2 + gamma^2 w^2, 20 s trials, |theta| > 5 pi fails.");
-  pendulum.def_property("gamma", &problem::PendulumSwingUp::gamma, [](problem::PendulumSwingUp& t, double g) {
-        if (!(g > 0)) throw std::invalid_argument("gamma must be > 0 (inf: no disturbance)");
-        t.set_gamma(g);
-      });
-  auto cart_pole = bind_task<problem::CartPoleSwingUp>(m, "CartPoleSwingUpTask",
-                                      "The cart-pole swing-up of section 4.3: saturating costs, "
-                                      "u_max = 20 N, w_max = (1, 10), the track ends fail.");
-  cart_pole.def_property_readonly("u_max", [](const problem::CartPoleSwingUp& t) {
-        return t.control_cost[0].maximum;
-      })
+  auto pendulum = bind_task<problem::PendulumSwingUp>(
+      m, "PendulumSwingUpTask",
+      "The pendulum swing-up of section 4.2: q = cos(theta) - 1 "
+      "- 0.05 u^2 + gamma^2 w^2, 20 s trials, |theta| > 5 pi fails.");
+  pendulum.def_property("gamma", &problem::PendulumSwingUp::gamma,
+                        [](problem::PendulumSwingUp& t, double g) {
+                          if (!(g > 0))
+                            throw std::invalid_argument("gamma must be > 0 (inf: no disturbance)");
+                          t.set_gamma(g);
+                        });
+  auto cart_pole = bind_task<problem::CartPoleSwingUp>(
+      m, "CartPoleSwingUpTask",
+      "The cart-pole swing-up of section 4.3: saturating costs, "
+      "u_max = 20 N, w_max = (1, 10), the track ends fail.");
+  cart_pole
+      .def_property_readonly(
+          "u_max", [](const problem::CartPoleSwingUp& t) { return t.control_cost[0].maximum; })
       .def_property_readonly("w_max", [](const problem::CartPoleSwingUp& t) {
         return std::vector<double>{t.disturbance_cost[0].maximum, t.disturbance_cost[1].maximum};
       });

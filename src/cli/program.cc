@@ -115,7 +115,6 @@ void on_allocation_failure() {
   std::abort();
 }
 
-
 // The frame of run(), before the study's processes end (run::finish). MPI starts when the work
 // first asks for the study's processes (run/cluster.h), so a program that cannot use them can
 // refuse before it (run::refuse_several_processes).
@@ -170,15 +169,13 @@ void guard_memory(const char* name) noexcept {
     const io::MemoryLimit limit = io::available_memory();
     std::snprintf(out_of_memory_line, sizeof out_of_memory_line,
                   "%s: error: out of memory (this process may use %s: %s)\n", name,
-                  io::format_bytes(static_cast<double>(limit.bytes)).c_str(),
-                  limit.source.c_str());
+                  io::format_bytes(static_cast<double>(limit.bytes)).c_str(), limit.source.c_str());
     const std::uint64_t bytes = std::min<std::uint64_t>(std::uint64_t{64} << 20, limit.bytes / 16);
     std::free(reserve.exchange(nullptr));
     reserve = static_cast<char*>(std::malloc(bytes));
   } catch (const std::bad_alloc&) {  // the line without the limit, and no reserve
   }
 }
-
 
 int run(CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body) {
   // A write beyond the file-size limit (ulimit -f) fails with EFBIG, as a full disk does, rather

@@ -7,7 +7,12 @@
 namespace rrl::cli {
 
 Progress::Progress(std::string name, long total, bool quiet, std::string what)
-    : name_(std::move(name)), what_(std::move(what)), total_(total), quiet_(quiet), start_(Clock::now()), last_(start_) {}
+    : name_(std::move(name)),
+      what_(std::move(what)),
+      total_(total),
+      quiet_(quiet),
+      start_(Clock::now()),
+      last_(start_) {}
 
 void Progress::tick() {
   const long done = ++done_;

@@ -8,12 +8,12 @@
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/stop.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/files.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/text.h"
-#include "rrl/cli/unit_journal.h"
 #include "rrl/run/cluster.h"
 
 namespace rrl::cli {
@@ -35,11 +35,11 @@ void check_budget(const CLI::App& command, const BoundaryFlags& flags) {
   if (command.count("--global-evaluations") == 0 ||
       flags.global_evaluations <= flags.max_evaluations)
     return;
-  throw std::invalid_argument(
-      "--global-evaluations " + std::to_string(flags.global_evaluations) +
-      " is more than --max-evaluations " + std::to_string(flags.max_evaluations) +
-      (command.count("--max-evaluations") == 0 ? " (the default)" : "") +
-      ", the budget of tests in all that the DIRECT-L phase is part of");
+  throw std::invalid_argument("--global-evaluations " + std::to_string(flags.global_evaluations) +
+                              " is more than --max-evaluations " +
+                              std::to_string(flags.max_evaluations) +
+                              (command.count("--max-evaluations") == 0 ? " (the default)" : "") +
+                              ", the budget of tests in all that the DIRECT-L phase is part of");
 }
 
 void check_resolution(double lower, double upper, const BoundaryFlags& flags,
@@ -83,14 +83,19 @@ void add_learning_search_flags(CLI::App& command, LearningSearchFlags& flags,
 }
 
 SearchJournal::SearchJournal(const LearningSearchFlags& flags, const std::string& program,
-                             const std::vector<std::string>& arguments,
-                             const nlohmann::json& study,
+                             const std::vector<std::string>& arguments, const nlohmann::json& study,
                              std::function<void(const std::string&, const std::string&)> check) {
   if (flags.result.empty() || !run::is_root()) return;
-  folder_.emplace(flags.result + ".units",
-                  io::RunFolder::Options{"--result", program, arguments, {kUnitFiles},
-                                         !flags.resume, nullptr, flags.resume, study, {},
-                                         std::move(check)});
+  folder_.emplace(flags.result + ".units", io::RunFolder::Options{"--result",
+                                                                  program,
+                                                                  arguments,
+                                                                  {kUnitFiles},
+                                                                  !flags.resume,
+                                                                  nullptr,
+                                                                  flags.resume,
+                                                                  study,
+                                                                  {},
+                                                                  std::move(check)});
   journal_ = folder_journal(*folder_);
 }
 

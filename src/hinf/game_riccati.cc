@@ -162,8 +162,8 @@ MatrixXd polish(const GameProblem& p, MatrixXd P) {
 /// fixed threshold on it. This one is never larger than GameSolution::residual.
 double normwise_residual(const GameProblem& p, const MatrixXd& P) {
   const double np = P.norm();
-  const double scale = p.Q.norm() + 2 * p.A.norm() * np + p.S().norm() * np * np +
-                       p.inverse_tau() * np;
+  const double scale =
+      p.Q.norm() + 2 * p.A.norm() * np + p.S().norm() * np * np + p.inverse_tau() * np;
   const double res = game_riccati_residual(p, P).norm();
   return scale > 0 ? res / scale : res;
 }

@@ -5,10 +5,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <cstdint>
 #include <stdexcept>
 
 namespace rrl::io {
@@ -86,7 +86,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   // Only a regular file or nothing is replaced: a rename over a symlink, a device node or a FIFO
   // would destroy what the path points at (rrl/io/output.h checks this before the work too).
   if (const std::string kind = non_regular_kind(path); !kind.empty())
-    throw std::invalid_argument(path + " is " + kind + ", not a regular file: refusing to replace it");
+    throw std::invalid_argument(path + " is " + kind +
+                                ", not a regular file: refusing to replace it");
   if (write_via_unnamed_file(path, content)) return;
   // Elsewhere: a hidden temporary name in the same folder, renamed over the target once complete.
   const std::string tmp = temporary_name(path);
@@ -123,14 +124,21 @@ std::string non_regular_kind(const std::string& path) {
   struct stat st;
   if (::lstat(path.c_str(), &st) != 0) return "";  // nothing there (or unreachable: said later)
   switch (st.st_mode & S_IFMT) {
-    case S_IFREG: return "";
-    case S_IFLNK: return "a symbolic link";
-    case S_IFDIR: return "a folder";
-    case S_IFIFO: return "a FIFO";
+    case S_IFREG:
+      return "";
+    case S_IFLNK:
+      return "a symbolic link";
+    case S_IFDIR:
+      return "a folder";
+    case S_IFIFO:
+      return "a FIFO";
     case S_IFCHR:
-    case S_IFBLK: return "a device";
-    case S_IFSOCK: return "a socket";
-    default: return "not a regular file";
+    case S_IFBLK:
+      return "a device";
+    case S_IFSOCK:
+      return "a socket";
+    default:
+      return "not a regular file";
   }
 }
 

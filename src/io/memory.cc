@@ -83,10 +83,16 @@ double json_memory_bytes(const std::string& text) {
   const char* const end = p + text.size();
   while (p < end) {
     switch (*p++) {
-      case ',': ++commas; break;
-      case ':': ++colons; break;
+      case ',':
+        ++commas;
+        break;
+      case ':':
+        ++colons;
+        break;
       case '[':
-      case '{': ++containers; break;
+      case '{':
+        ++containers;
+        break;
       case '"':  // a string or a key: to its closing quote, escapes skipped
         ++strings;
         while (p < end && *p != '"') {
@@ -95,7 +101,8 @@ double json_memory_bytes(const std::string& text) {
         }
         if (p < end) ++p;  // the closing quote
         break;
-      default: break;
+      default:
+        break;
     }
   }
   const double values = commas + containers + 1;

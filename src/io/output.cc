@@ -72,8 +72,9 @@ nlohmann::json earlier_record(const std::string& dir, const std::string& flag, s
   struct stat st;
   if (::lstat(path.c_str(), &st) != 0) return nullptr;
   auto refuse_record = [&](const std::string& why) {
-    refuse(flag, dir, std::string(RunFolder::kRecordName) + " " + why +
-                          ": not a record rrl writes; remove it by hand or choose another folder");
+    refuse(flag, dir,
+           std::string(RunFolder::kRecordName) + " " + why +
+               ": not a record rrl writes; remove it by hand or choose another folder");
   };
   try {
     *text = read_regular_file(path, std::size_t{1} << 24);
@@ -230,8 +231,8 @@ void RunFolder::check_replaceable(const std::string& name) const {
     struct stat in;
     if (::stat(input.c_str(), &in) == 0 && in.st_dev == st.st_dev && in.st_ino == st.st_ino)
       refuse(options_.flag, path_,
-             "replacing the earlier run would remove " + name + ", an input of this run (" +
-                 input + "); choose another folder");
+             "replacing the earlier run would remove " + name + ", an input of this run (" + input +
+                 "); choose another folder");
   }
 }
 
@@ -251,11 +252,9 @@ void RunFolder::adopt_units(const nlohmann::json& earlier) {
   for (const std::string& name : files) {
     if (::fnmatch(kUnitPattern, name.c_str(), FNM_PERIOD) != 0) continue;
     const std::string path = path_ + "/" + name;
-    const std::string id =
-        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const std::string id = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     try {
-      const std::string result =
-          verified_unit_result(read_regular_file(path), path, id, digest_);
+      const std::string result = verified_unit_result(read_regular_file(path), path, id, digest_);
       if (options_.check_unit) options_.check_unit(id, result);
       adopted_[id] = result;
     } catch (const std::invalid_argument& e) {
@@ -358,11 +357,14 @@ void RunFolder::record(const std::string& state) const {
   // Sets, so sorted: units finish in any order over threads and processes, the record does not.
   const std::vector<std::string> files(written_.begin(), written_.end()),
       units(kept_.begin(), kept_.end());
-  nlohmann::json j = {
-      {"format", "rrl-run"},         {"version", 1},
-      {"program", options_.program}, {"arguments", options_.arguments},
-      {"outputs", options_.outputs}, {"state", state},
-      {"files", files},              {"provenance", provenance(options_.arguments)}};
+  nlohmann::json j = {{"format", "rrl-run"},
+                      {"version", 1},
+                      {"program", options_.program},
+                      {"arguments", options_.arguments},
+                      {"outputs", options_.outputs},
+                      {"state", state},
+                      {"files", files},
+                      {"provenance", provenance(options_.arguments)}};
   if (!options_.settings.is_null()) j["settings"] = options_.settings;
   if (!options_.study.is_null()) j["study"] = options_.study, j["study_digest"] = digest_;
   if (!units.empty()) j["units"] = units;

@@ -21,8 +21,8 @@ bool is_hex_digest(const std::string& s) {
 }  // namespace
 
 std::string study_digest(const std::string& program, const nlohmann::json& study) {
-  return sha256_hex(std::string(kUnitFormat) + " " + std::to_string(kUnitVersion) + "\n" +
-                    program + "\n" + study.dump());
+  return sha256_hex(std::string(kUnitFormat) + " " + std::to_string(kUnitVersion) + "\n" + program +
+                    "\n" + study.dump());
 }
 
 std::string unit_file_text(const std::string& id, const std::string& digest,
@@ -44,10 +44,10 @@ std::string verified_unit_result(const std::string& text, const std::string& pat
   try {
     unit = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
-    throw refuse(text.empty() ? "empty, not a unit file" : "not JSON (truncated?), not a unit file");
+    throw refuse(text.empty() ? "empty, not a unit file"
+                              : "not JSON (truncated?), not a unit file");
   }
-  if (!unit.is_object() || unit.value("format", "") != kUnitFormat)
-    throw refuse("not a unit file");
+  if (!unit.is_object() || unit.value("format", "") != kUnitFormat) throw refuse("not a unit file");
   if (!unit.contains("version") || unit["version"] != kUnitVersion)
     throw refuse("a unit file of another format version (this rrl reads version " +
                  std::to_string(kUnitVersion) + "; start the study again with --replace)");

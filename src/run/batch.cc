@@ -64,10 +64,14 @@ void print_stats(const BatchResult& r, int ranks, int threads) {
 void rethrow(const std::string& id, const Outcome& failure) {
   const std::string what = "unit " + id + ": " + failure.text;
   switch (failure.ending) {
-    case Ending::kBadInput: throw std::invalid_argument(what);
-    case Ending::kDiverged: throw rrl::DivergenceError(what);
-    case Ending::kMemory: throw std::bad_alloc();
-    default: throw std::runtime_error(what);
+    case Ending::kBadInput:
+      throw std::invalid_argument(what);
+    case Ending::kDiverged:
+      throw rrl::DivergenceError(what);
+    case Ending::kMemory:
+      throw std::bad_alloc();
+    default:
+      throw std::runtime_error(what);
   }
 }
 
@@ -81,9 +85,12 @@ void compute_threads(const Batch& batch, int threads, const std::atomic<bool>& c
 }
 
 RootState::RootState(const Batch& batch, const BatchOptions& options)
-    : batch_(batch), options_(options), results_(batch.ids.size()),
+    : batch_(batch),
+      options_(options),
+      results_(batch.ids.size()),
       failures_(batch.ids.size(), Outcome{Ending::kFinished, ""}),
-      handed_out_(batch.ids.size(), 0), start_(std::chrono::steady_clock::now()) {
+      handed_out_(batch.ids.size(), 0),
+      start_(std::chrono::steady_clock::now()) {
   stats.units_by_rank.assign(cluster().size, 0);
   if (!options.journal) return;
   for (size_t i = 0; i < batch.ids.size(); ++i)

@@ -24,7 +24,8 @@ namespace {
 // The number of processes an MPI launcher said it started (0: none did).
 int launched_size() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_SIZE", "PMI_SIZE", "SLURM_NTASKS"}) {
-    if (std::string(name) == "SLURM_NTASKS" && !std::getenv("PMI_RANK") && !std::getenv("PMIX_RANK"))
+    if (std::string(name) == "SLURM_NTASKS" && !std::getenv("PMI_RANK") &&
+        !std::getenv("PMIX_RANK"))
       continue;  // inside a Slurm allocation but not started by srun's MPI support
     if (const char* v = std::getenv(name)) return std::atoi(v);
   }
@@ -91,10 +92,11 @@ void mute_other_ranks() {
 void refuse_several_processes(const std::string& program) {
   const int size = launched_size();
   if (size <= 1) return;
-  throw std::invalid_argument(
-      program + " runs as one process, but an MPI launcher (mpirun, srun) started " +
-      std::to_string(size) + " processes, each of which would run all of it on the same "
-      "outputs: run it without mpirun (docs/RELIABILITY.md#mpi)");
+  throw std::invalid_argument(program +
+                              " runs as one process, but an MPI launcher (mpirun, srun) started " +
+                              std::to_string(size) +
+                              " processes, each of which would run all of it on the same "
+                              "outputs: run it without mpirun (docs/RELIABILITY.md#mpi)");
 }
 
 int finish(int code) {

@@ -10,11 +10,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -182,9 +182,8 @@ End coordinate(const Batch& batch, const BatchOptions& options, int size) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   computing.join();
-  state.stats.idle_seconds =
-      std::max(0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - computed)
-                        .count());
+  state.stats.idle_seconds = std::max(
+      0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count());
   End e;
   if (const int f = state.first_failure(); f >= 0) {
     e.failed_id = batch.ids[f];

@@ -105,9 +105,9 @@ void direct_l_maximise(const std::function<double(double)>& f, double lower, dou
   opt.set_upper_bounds(std::vector<double>{upper});
   opt.set_xtol_abs(xtol);
   opt.set_maxeval(evaluations);
-  opt.set_max_objective([](unsigned, const double* x, double*, void* data) {
-    return (*static_cast<decltype(guarded)*>(data))(x[0]);
-  }, &guarded);
+  opt.set_max_objective([](unsigned, const double* x, double*,
+                           void* data) { return (*static_cast<decltype(guarded)*>(data))(x[0]); },
+                        &guarded);
   std::vector<double> x{0.5 * (lower + upper)};
   double best = 0.0;
   try {

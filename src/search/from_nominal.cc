@@ -11,10 +11,14 @@ namespace rrl::search {
 
 std::string status_name(NominalStatus status) {
   switch (status) {
-    case NominalStatus::kBracketed: return "bracketed";
-    case NominalStatus::kPassesToBound: return "passes_to_bound";
-    case NominalStatus::kFailsAtNominal: return "fails_at_nominal";
-    case NominalStatus::kUnresolved: break;
+    case NominalStatus::kBracketed:
+      return "bracketed";
+    case NominalStatus::kPassesToBound:
+      return "passes_to_bound";
+    case NominalStatus::kFailsAtNominal:
+      return "fails_at_nominal";
+    case NominalStatus::kUnresolved:
+      break;
   }
   return "unresolved";
 }
@@ -28,8 +32,7 @@ class Ladder {
   Ladder(double nominal, double bound, double step) : x0_(nominal), bound_(bound), step_(step) {
     if (!(std::isfinite(nominal) && std::isfinite(bound) && bound != nominal))
       throw std::invalid_argument("search: needs a finite nominal value and bound, not equal");
-    if (!(step > 0 && std::isfinite(step)))
-      throw std::invalid_argument("search: xtol must be > 0");
+    if (!(step > 0 && std::isfinite(step))) throw std::invalid_argument("search: xtol must be > 0");
     const double steps = std::abs(bound - nominal) / step;
     if (!(steps < 0x1p50)) throw std::invalid_argument("search: xtol too small for the range");
     full_ = static_cast<std::int64_t>(std::floor(steps));

@@ -28,7 +28,8 @@ struct Motor {
 #endif
   static std::array<const char*, 3> state_names() { return {"theta", "theta_dot", "i"}; }
   static auto parameters() {
-    return std::array<rrl::plant::Parameter<Motor>, 1>{{{"k", "N*m/A", "torque constant", &Motor::k, 0.0, false}}};
+    return std::array<rrl::plant::Parameter<Motor>, 1>{
+        {{"k", "N*m/A", "torque constant", &Motor::k, 0.0, false}}};
   }
   template <class T>
   void operator()(const T* x, const T* u, const T* w, T* xdot) const {

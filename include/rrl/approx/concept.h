@@ -28,8 +28,8 @@ using Weights = decltype(std::declval<A&>().weights());
 template <class A>
 using MakeFeatures = decltype(std::declval<const A&>().make_features());
 template <class A>
-using FeaturesOf = decltype(std::declval<const A&>().features(
-    std::declval<const double*>(), std::declval<Features*>(), true, 0));
+using FeaturesOf = decltype(std::declval<const A&>().features(std::declval<const double*>(),
+                                                              std::declval<Features*>(), true, 0));
 template <class A>
 using Value = decltype(std::declval<const A&>().value(std::declval<const Features&>(), 0));
 template <class A>

@@ -30,8 +30,7 @@ struct MemoryBeside {
 /// when its text and what parsing it takes (io::json_memory_bytes), each with `beside`, need more
 /// than the memory budget (io::check_memory). *parsed (if given) gets what parsing may take, a
 /// bound on what the parsed file holds.
-inline nlohmann::json read_controller_json(const std::string& path,
-                                           const MemoryBeside& beside = {},
+inline nlohmann::json read_controller_json(const std::string& path, const MemoryBeside& beside = {},
                                            double* parsed = nullptr) {
   struct stat st;
   if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode))

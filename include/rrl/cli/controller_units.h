@@ -77,12 +77,14 @@ void check_learned_unit(const std::string& id, const std::string& text, const Ta
     bad("unit " + id + " holds the controller of seed " + std::to_string(c.seed) +
         ", not one of this run's seeds at its place");
   const size_t n = c.t_up.size();
-  if (c.failed.size() != n) bad("its learning curve has " + std::to_string(n) + " t_up and " +
-                                std::to_string(c.failed.size()) + " failure flags");
+  if (c.failed.size() != n)
+    bad("its learning curve has " + std::to_string(n) + " t_up and " +
+        std::to_string(c.failed.size()) + " failure flags");
   if (c.complete ? n != static_cast<size_t>(trials)
                  : (c.divergence.empty() || n >= static_cast<size_t>(trials)))
     bad("its learning curve has " + std::to_string(n) + " trials, this run learns " +
-        std::to_string(trials) + (c.complete || !c.divergence.empty() ? "" : " (and it did not end)"));
+        std::to_string(trials) +
+        (c.complete || !c.divergence.empty() ? "" : " (and it did not end)"));
   for (double t : c.t_up)
     if (!(t >= 0 && t <= task.trial_duration))
       bad("its learning curve has t_up " + io::shown_number(t) + ", outside [0, " +

@@ -8,8 +8,8 @@
 ///     input_gain exact) against the plant's exact ∂f/∂u (plant/jacobian.h);
 ///   - trials: learning trials (Mode::kLearn: noise, disturber, learning) on a copy of the
 ///     controller, then greedy trials of the controller itself, each with the share of its steps
-///     at which a control or disturbance sits at its bound (|a| >= 0.95 maximum, Saturation::at_bound
-///     below; none for a cost without a bound, reward::QuadraticCost);
+///     at which a control or disturbance sits at its bound (|a| >= 0.95 maximum,
+///     Saturation::at_bound below; none for a cost without a bound, reward::QuadraticCost);
 ///   - the hints drawn from them: cli/diagnosis_hints.h.
 
 #include <algorithm>

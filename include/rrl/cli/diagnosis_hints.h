@@ -133,9 +133,10 @@ inline std::vector<std::string> noise_hints(double sigma, const std::vector<doub
   std::vector<std::string> hints;
   for (size_t i = 0; i < bounds.size(); ++i)
     if (std::isfinite(bounds[i]) && sigma > kSaturatedShare * bounds[i])
-      hints.push_back(formatted("the exploration noise %s = %g is %.3g times the bound of %s%zu "
-                                "(%g): scale it to the actuator (--setting %s=...)",
-                                setting, sigma, sigma / bounds[i], channel, i, bounds[i], setting));
+      hints.push_back(
+          formatted("the exploration noise %s = %g is %.3g times the bound of %s%zu "
+                    "(%g): scale it to the actuator (--setting %s=...)",
+                    setting, sigma, sigma / bounds[i], channel, i, bounds[i], setting));
   return hints;
 }
 
@@ -166,12 +167,11 @@ std::vector<std::string> diagnosis_hints(const Learner& learner, const Diagnosis
     hints.push_back(*h);
   if (auto h = gain_hint(gain_comparison(slice))) hints.push_back(*h);
   const learn::LearnerSettings& st = learner.settings();
-  for (std::string& h : noise_hints(st.sigma_u, channel_bounds(task.control_cost), "u",
-                                    "sigma_u"))
+  for (std::string& h : noise_hints(st.sigma_u, channel_bounds(task.control_cost), "u", "sigma_u"))
     hints.push_back(std::move(h));
   if (learn::is_robust(st.scheme))
-    for (std::string& h : noise_hints(st.sigma_w, channel_bounds(task.disturbance_cost),
-                                      "w", "sigma_w"))
+    for (std::string& h :
+         noise_hints(st.sigma_w, channel_bounds(task.disturbance_cost), "w", "sigma_w"))
       hints.push_back(std::move(h));
   return hints;
 }

@@ -30,8 +30,8 @@ struct RecipeList {
     const bool known =
         ((name == Recipes::Problem::kName && (result.emplace(f(Tag<Recipes>{})), true)) || ...);
     if (!known)
-      throw std::invalid_argument(where + ": unknown task " + io::quoted(name) + " (known: " +
-                                  names() + ")");
+      throw std::invalid_argument(where + ": unknown task " + io::quoted(name) +
+                                  " (known: " + names() + ")");
     return *std::move(result);
   }
   /// The tasks this list knows, "pendulum_swing_up, cart_pole_swing_up".

@@ -2,8 +2,9 @@
 /// \file
 /// The evaluate program for the controller files of any list of recipes (the shipped
 /// `evaluate`, and the `evaluate` of a user's task program: cli/task_program.h): runs a saved
-/// controller greedily (no exploration noise, no disturber, no learning) on its plant with parameters changed by --set, from rest at --theta0, and prints one JSON
-/// object: t_up, success (learn/success.h: t_up > the task's success time and no failure), and what was run, with the
+/// controller greedily (no exploration noise, no disturber, no learning) on its plant with
+/// parameters changed by --set, from rest at --theta0, and prints one JSON object: t_up, success
+/// (learn/success.h: t_up > the task's success time and no failure), and what was run, with the
 /// controller's settings and the provenance (docs/FORMATS.md#evaluate-result); it is also the
 /// record of the --trace CSV, which it names.
 /// With --tests N it runs N trials instead, from the task's random initial states (those of
@@ -144,20 +145,19 @@ int evaluate_trial(Learner& learner, const EvaluateOptions& o, json out) {
 template <class Learner>
 int evaluate_tests(Learner& learner, const EvaluateOptions& o, json out) {
   install_stop_handlers();
-  const learn::GreedyTests g =
-      learn::run_greedy_tests(learner, o.tests, o.seed, &stop_requested());
+  const learn::GreedyTests g = learn::run_greedy_tests(learner, o.tests, o.seed, &stop_requested());
   const bool interrupted = g.completed < o.tests;
-  out.update({{"tests", o.tests},
-              {"completed", g.completed},
-              {"interrupted", interrupted},
-              {"diverged", g.diverged},  // trials whose state blew up: failed, not an error
-              {"seed", o.seed},
-              {"successes", g.successes},
-              {"success_rate", g.completed > 0 ? static_cast<double>(g.successes) / g.completed
-                                               : 0.0},
-              {"failures", g.failures},  // ended by the task's failure (track end, over-rotation)
-              {"theta0", g.theta0},
-              {"t_up", g.t_up}});
+  out.update(
+      {{"tests", o.tests},
+       {"completed", g.completed},
+       {"interrupted", interrupted},
+       {"diverged", g.diverged},  // trials whose state blew up: failed, not an error
+       {"seed", o.seed},
+       {"successes", g.successes},
+       {"success_rate", g.completed > 0 ? static_cast<double>(g.successes) / g.completed : 0.0},
+       {"failures", g.failures},  // ended by the task's failure (track end, over-rotation)
+       {"theta0", g.theta0},
+       {"t_up", g.t_up}});
   print_result(out.dump() + "\n");
   if (interrupted)
     std::fprintf(stderr, "evaluate: interrupted after %d of %d tests\n", g.completed, o.tests);
@@ -175,8 +175,9 @@ int evaluate(const json& file, const EvaluateOptions& o) {
     learner.task().trial_duration = o.duration;
   }
   if (!o.trace.empty())  // a line of about 100 characters per step, in a string that doubles
-    io::check_memory(200.0 * learner.task().trial_duration / learner.settings().dt,
-                     "--trace of a trial of " + format_double(learner.task().trial_duration) + " s");
+    io::check_memory(
+        200.0 * learner.task().trial_duration / learner.settings().dt,
+        "--trace of a trial of " + format_double(learner.task().trial_duration) + " s");
   json out = {{"format", kEvaluationFormat},
               {"version", kEvaluationVersion},
               {"provenance", io::provenance(o.arguments)},
@@ -195,9 +196,9 @@ int evaluate(const json& file, const EvaluateOptions& o) {
 /// evaluate's flags, for the controller files of `Recipes` (a RecipeList).
 template <class Recipes>
 void add_evaluate_options(CLI::App& app, EvaluateOptions& o) {
-  app.add_option("--controller", o.controller,
-                 "controller file (controller-<k>.json) of a task this program knows: " +
-                     Recipes::names())
+  app.add_option(
+         "--controller", o.controller,
+         "controller file (controller-<k>.json) of a task this program knows: " + Recipes::names())
       ->required()
       ->check(non_empty());
   add_set_flag(app, o.set);

@@ -12,7 +12,8 @@ namespace rrl::cli {
 struct GridAxis {
   std::string name;            ///< a plant parameter
   std::vector<double> values;  ///< in the order given (LO:HI:N: increasing)
-  std::string flag = "--grid";  ///< the flag that gave it (--grid, a map's --x or --y), for messages
+  std::string flag =
+      "--grid";  ///< the flag that gave it (--grid, a map's --x or --y), for messages
 };
 
 /// The most conditions a grid may have (each is a unit of tests per controller).

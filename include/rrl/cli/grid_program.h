@@ -88,7 +88,8 @@ std::vector<GridController<Task>> grid_controllers(const GridOptions& o,
         read_controller_json(path, {work.bytes + held + threads * largest, work.what, reserved});
     if (const std::string task = io::controller_task(file, path); task != Task::kName)
       throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
-                                  ", not " + Task::kName + " as the first: a grid compares "
+                                  ", not " + Task::kName +
+                                  " as the first: a grid compares "
                                   "controllers of one plant");
     GridController<Task> c{path, io::controller_from_json<Task>(file, path),
                            file.at("seed").get<std::uint64_t>()};
@@ -153,15 +154,22 @@ run::Result grid_cell(const GridController<Task>& c, const std::vector<GridAxis>
   } else {
     const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
     const learn::GreedyTrial r = learn::run_greedy_trial(learner, task.start_at(theta0));
-    g = {1, learn::test_succeeded(task, r.trial), r.trial.failed, !r.divergence.empty(), {theta0},
+    g = {1,
+         learn::test_succeeded(task, r.trial),
+         r.trial.failed,
+         !r.divergence.empty(),
+         {theta0},
          {r.trial.t_up}};
   }
   double mean = 0;
   for (double t : g.t_up) mean += t / g.t_up.size();
-  return json{{"successes", g.successes}, {"tests", g.completed},
+  return json{{"successes", g.successes},
+              {"tests", g.completed},
               {"success_rate", static_cast<double>(g.successes) / g.completed},
-              {"failures", g.failures},   {"diverged", g.diverged},
-              {"mean_t_up", mean},        {"theta0", g.theta0},
+              {"failures", g.failures},
+              {"diverged", g.diverged},
+              {"mean_t_up", mean},
+              {"theta0", g.theta0},
               {"t_up", g.t_up}}
       .dump();
 }
@@ -186,8 +194,7 @@ inline void check_cell(const json& cell, long tests, double duration) {
   if (t_up.size() != static_cast<size_t>(tests) ||
       member(cell, "theta0", "array").size() != static_cast<size_t>(tests))
     throw std::invalid_argument("its result has not one start and one t_up per test");
-  for (const json& t : t_up)
-    number(json{{"t_up", t}}, "t_up", 0, duration);
+  for (const json& t : t_up) number(json{{"t_up", t}}, "t_up", 0, duration);
 }
 
 // The run folder of a grid: the study `grid`, the controllers its inputs, each kept cell checked
@@ -197,8 +204,15 @@ inline io::RunFolder::Options grid_folder_options(const GridOptions& o, const js
                                                   double duration) {
   const std::set<std::string> known(ids.begin(), ids.end());
   const long tests = cell_tests(o);
-  return {"--out", "evaluate_grid", o.arguments, {"grid.json", "grid.csv", kUnitFiles},
-          o.replace, nullptr, o.resume, grid, o.controllers,
+  return {"--out",
+          "evaluate_grid",
+          o.arguments,
+          {"grid.json", "grid.csv", kUnitFiles},
+          o.replace,
+          nullptr,
+          o.resume,
+          grid,
+          o.controllers,
           [known, tests, duration](const std::string& id, const std::string& text) {
             unit_check::known(id, known);
             check_cell(unit_check::object(text), tests, duration);
@@ -221,13 +235,16 @@ json grid_header(const std::vector<GridController<Task>>& controllers,
   }
   for (const GridAxis& a : axes) as.push_back({{"name", a.name}, {"values", a.values}});
   const Task& task = controllers.front().learner.task();
-  json starts = o.tests > 0
-                    ? json{{"tests", o.tests}, {"seed", o.seed}}
-                    : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0}};
-  return {{"format", kGridFormat},  {"version", kGridVersion},
-          {"task", Task::kName},    {"controllers", cs},
-          {"axes", as},             {"starts", starts},
-          {"duration", task.trial_duration}, {"success_time", task.success_time}};
+  json starts = o.tests > 0 ? json{{"tests", o.tests}, {"seed", o.seed}}
+                            : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0}};
+  return {{"format", kGridFormat},
+          {"version", kGridVersion},
+          {"task", Task::kName},
+          {"controllers", cs},
+          {"axes", as},
+          {"starts", starts},
+          {"duration", task.trial_duration},
+          {"success_time", task.success_time}};
 }
 
 // grid.csv: one row per cell, numbers only (docs/FORMATS.md#csv-files: the controllers' files and
@@ -281,7 +298,8 @@ int run_grid_of(const GridOptions& o) {
   }
   Progress progress("evaluate_grid", static_cast<long>(batch.ids.size()), o.quiet, "cells");
   batch.compute = [&](int i, const std::atomic<bool>&) {
-    run::Result r = grid_cell(controllers[i / conditions], axes, condition(axes, i % conditions), o);
+    run::Result r =
+        grid_cell(controllers[i / conditions], axes, condition(axes, i % conditions), o);
     if (r) progress.tick();
     return r;
   };
@@ -300,8 +318,10 @@ int run_grid_of(const GridOptions& o) {
     folder->finish("interrupted");
     long kept = 0;
     for (const run::Result& x : r.results) kept += x.has_value();
-    std::fprintf(stderr, "evaluate_grid: interrupted: %ld of %zu cells kept in %s (--resume goes "
-                 "on from them)\n", kept, r.results.size(), o.out.c_str());
+    std::fprintf(stderr,
+                 "evaluate_grid: interrupted: %ld of %zu cells kept in %s (--resume goes "
+                 "on from them)\n",
+                 kept, r.results.size(), o.out.c_str());
     return kInterrupted;
   }
   grid["provenance"] = io::provenance(o.arguments);
@@ -333,7 +353,9 @@ inline void add_start_flags(CLI::App& app, GridOptions& o, const std::string& po
                                    " from the task's random initial states (default: one from "
                                    "rest at --theta0)")
                     ->check(whole_in(1, 1'000'000));
-  app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")->check(seed())->needs(tests);
+  app.add_option("--seed", o.seed, "seed of the starts drawn by --tests")
+      ->check(seed())
+      ->needs(tests);
   auto* theta0 = app.add_option("--theta0", o.theta0, theta0_help)->check(number_in(-100.0, 100.0));
   if (theta0_excludes_tests) theta0->excludes(tests);
   app.add_option("--duration", o.duration, "trial length [s] (default: the task's)")

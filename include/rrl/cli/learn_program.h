@@ -12,18 +12,18 @@
 #include <vector>
 
 #include "rrl/cli/controller_units.h"
+#include "rrl/cli/program.h"
 #include "rrl/cli/progress.h"
 #include "rrl/cli/run_report.h"
 #include "rrl/cli/stop.h"
+#include "rrl/cli/swing_up_options.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/io/controller.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/learn/controllers.h"
-#include "rrl/cli/program.h"
-#include "rrl/cli/swing_up_options.h"
-#include "rrl/cli/unit_journal.h"
 #include "rrl/run/cluster.h"
 
 namespace rrl::cli {
@@ -56,7 +56,8 @@ inline constexpr const char* kSwingUpSummaryFormat = "rrl-swing-up-summary";
 inline constexpr int kSwingUpSummaryVersion = 1;
 
 /// summary.json's keys about what was asked: format, provenance, program, task, scheme, γ or
-/// w^max, the input gain, the angle grid, the run's size, the plant, the settings learned with and those printed.
+/// w^max, the input gain, the angle grid, the run's size, the plant, the settings learned with and
+/// those printed.
 template <class Recipe, class Task>
 nlohmann::json swing_up_summary(const std::string& program, const SwingUpOptions& o,
                                 learn::Scheme scheme, const Task& task,
@@ -136,22 +137,22 @@ int run_swing_up(const std::string& program, const SwingUpOptions& o, const Extr
   if (run::is_root()) {
     nlohmann::json study = summary;
     study.erase("provenance");
-    folder.emplace(o.out, io::RunFolder::Options{
-                              "--out",
-                              program,
-                              o.arguments,
-                              {"controller-*.json", "learning_curves.csv", "summary.json",
-                               "surface.csv", kUnitFiles},
-                              o.replace,
-                              io::to_json(settings),
-                              o.resume,
-                              study,
-                              {},
-                              [&](const std::string& id, const std::string& text) {
-                                check_learned_unit(id, text, task, io::to_json(settings),
-                                                   o.learn.seed, o.learn.controllers,
-                                                   o.learn.trials);
-                              }});
+    folder.emplace(
+        o.out,
+        io::RunFolder::Options{
+            "--out",
+            program,
+            o.arguments,
+            {"controller-*.json", "learning_curves.csv", "summary.json", "surface.csv", kUnitFiles},
+            o.replace,
+            io::to_json(settings),
+            o.resume,
+            study,
+            {},
+            [&](const std::string& id, const std::string& text) {
+              check_learned_unit(id, text, task, io::to_json(settings), o.learn.seed,
+                                 o.learn.controllers, o.learn.trials);
+            }});
     journal = folder_journal(*folder);
   }
   cli::Progress progress(program + " " + o.scheme,
@@ -189,10 +190,10 @@ int learn_main(int argc, char** argv, const std::string& program, const std::str
                const std::vector<std::string>& schemes, const Extra& extra = {}) {
   CLI::App app{description, program};
   SwingUpOptions o;
-  add_swing_up_options(app, o, schemes,
-                       recipes::has_printed_gamma<Recipe> ? "the paper's"
-                                                          : "none: give it for a robust scheme",
-                       w_max_help<typename Recipe::Problem>());
+  add_swing_up_options(
+      app, o, schemes,
+      recipes::has_printed_gamma<Recipe> ? "the paper's" : "none: give it for a robust scheme",
+      w_max_help<typename Recipe::Problem>());
   o.arguments = arguments(argc, argv);
   return run(app, o.arguments, [&] { return run_swing_up<Recipe>(program, o, extra); });
 }

@@ -140,12 +140,12 @@ run::Batch map_batch(const std::vector<GridController<Task>>& controllers,
     if (std::string(kind) == "boundary" && o.no_boundary) break;
     for (size_t k = 0; k < nk; ++k)
       for (double y : axes[1].values)
-        batch.ids.push_back(run::unit_id({kind, "controller", std::to_string(k),
-                                          axes[1].name + "=" + run::number_part(y)}));
+        batch.ids.push_back(run::unit_id(
+            {kind, "controller", std::to_string(k), axes[1].name + "=" + run::number_part(y)}));
   }
   const size_t rows = nk * ny;
   batch.compute = [&controllers, &axes, &o, &progress, ny, x_hi, rows](int i,
-                                                                         const std::atomic<bool>&) {
+                                                                       const std::atomic<bool>&) {
     const size_t u = static_cast<size_t>(i) % rows;
     const double y = axes[1].values[u % ny];
     const run::Result r = static_cast<size_t>(i) < rows
@@ -160,8 +160,8 @@ run::Batch map_batch(const std::vector<GridController<Task>>& controllers,
 // Every controller's boundary range is checked before the work: HI above its nominal x.
 // And --xtol must resolve it (cli/search_flags.h: check_resolution).
 template <class Task>
-void check_boundary_range(const std::vector<GridController<Task>>& controllers,
-                          const GridAxis& x, const BoundaryFlags& budget) {
+void check_boundary_range(const std::vector<GridController<Task>>& controllers, const GridAxis& x,
+                          const BoundaryFlags& budget) {
   const double x_hi = *std::max_element(x.values.begin(), x.values.end());
   for (const auto& c : controllers) {
     search::BoundarySearchOptions s;
@@ -205,12 +205,13 @@ void write_map(io::RunFolder& folder, nlohmann::json map, const std::vector<MapG
       continue;
     }
     const size_t k = i / ny, j = i % ny;
-    for (size_t ix = 0; ix < nx; ++ix) cells[k * conditions + ix * ny + j] = std::move(unit["cells"][ix]);
+    for (size_t ix = 0; ix < nx; ++ix)
+      cells[k * conditions + ix * ny + j] = std::move(unit["cells"][ix]);
   }
   map["provenance"] = io::provenance(o.cells.arguments);
   map["points"] = map_points(groups, cells, conditions, values);
-  map["curves"] = o.no_boundary ? nlohmann::json::array()
-                                : map_curves(groups, boundaries, axes[1].values);
+  map["curves"] =
+      o.no_boundary ? nlohmann::json::array() : map_curves(groups, boundaries, axes[1].values);
   map["cells"] = nlohmann::json::array();
   for (size_t i = 0; i < cells.size(); ++i) {
     cells[i]["controller"] = static_cast<long>(i) / conditions;
@@ -220,6 +221,29 @@ void write_map(io::RunFolder& folder, nlohmann::json map, const std::vector<MapG
   folder.write("map.csv", map_csv(map["points"]));
   folder.write("boundary.csv", boundary_csv(map["curves"]));
   folder.write("map.json", map.dump(1) + "\n");
+}
+
+// The run folder of a map: the study `map`, the controllers its inputs, each kept unit checked
+// against the study's units (check_map_unit).
+template <class Task>
+io::RunFolder::Options map_folder_options(const MapOptions& o, const nlohmann::json& map,
+                                          const std::vector<std::string>& unit_ids, size_t x_points,
+                                          const Task& task) {
+  const std::set<std::string> ids(unit_ids.begin(), unit_ids.end());
+  const double duration = task.trial_duration;
+  const long tests = cell_tests(o.cells);
+  return {"--out",
+          "robustness_search map",
+          o.cells.arguments,
+          {"map.json", "map.csv", "boundary.csv", kUnitFiles},
+          o.cells.replace,
+          nullptr,
+          o.cells.resume,
+          map,
+          o.cells.controllers,
+          [=](const std::string& id, const std::string& text) {
+            check_map_unit(id, text, ids, x_points, tests, duration);
+          }};
 }
 
 template <class Recipe>
@@ -234,24 +258,15 @@ int run_map_of(const MapOptions& given) {
   check_axes(controllers.front().learner.environment(), axes);
   if (!o.no_boundary) check_boundary_range(controllers, axes[0], o.boundary);
   const nlohmann::json map = map_header(groups, controllers, axes, o);
-  const long units = static_cast<long>(controllers.size() * axes[1].values.size()) *
-                     (o.no_boundary ? 1 : 2);
+  const long units =
+      static_cast<long>(controllers.size() * axes[1].values.size()) * (o.no_boundary ? 1 : 2);
   Progress shown("map", units, o.cells.quiet, "units");
   const run::Batch batch = map_batch(controllers, axes, o, shown);
   std::optional<io::RunFolder> folder;
   run::Journal journal;
   if (run::is_root()) {
-    const std::set<std::string> ids(batch.ids.begin(), batch.ids.end());
-    const double duration = controllers.front().learner.task().trial_duration;
-    folder.emplace(o.cells.out,
-                   io::RunFolder::Options{"--out", "robustness_search map", o.cells.arguments,
-                                          {"map.json", "map.csv", "boundary.csv", kUnitFiles},
-                                          o.cells.replace, nullptr, o.cells.resume, map,
-                                          o.cells.controllers,
-                                          [&](const std::string& id, const std::string& text) {
-                                            check_map_unit(id, text, ids, axes[0].values.size(),
-                                                           cell_tests(o.cells), duration);
-                                          }});
+    folder.emplace(o.cells.out, map_folder_options(o, map, batch.ids, axes[0].values.size(),
+                                                   controllers.front().learner.task()));
     journal = folder_journal(*folder);
   }
   run::BatchOptions options;
@@ -267,8 +282,10 @@ int run_map_of(const MapOptions& given) {
   if (r.partial && !r.stopped) return finish_shard(*folder, "map", options.shard, r);
   if (r.stopped) {
     folder->finish("interrupted");
-    std::fprintf(stderr, "robustness_search map: interrupted: the finished units are kept in %s "
-                 "(--resume goes on from them)\n", o.cells.out.c_str());
+    std::fprintf(stderr,
+                 "robustness_search map: interrupted: the finished units are kept in %s "
+                 "(--resume goes on from them)\n",
+                 o.cells.out.c_str());
     return kInterrupted;
   }
   write_map<Task>(*folder, map, groups, axes, r, controllers.size(), o);
@@ -285,21 +302,25 @@ inline void refuse_unused_map_flags(const CLI::App& command, const MapOptions& o
   if (!o.no_boundary) return;
   for (const char* flag : {"--xtol", "--max-evaluations", "--global-evaluations"})
     if (command.count(flag) > 0)
-      throw std::invalid_argument(std::string(flag) + " is not used with --no-boundary (it is the "
+      throw std::invalid_argument(std::string(flag) +
+                                  " is not used with --no-boundary (it is the "
                                   "boundary searches' budget)");
   if (o.cells.tests > 0 && command.count("--theta0") > 0)
-    throw std::invalid_argument("--theta0 is not used with --no-boundary and --tests (the points "
-                                "start from --tests random states)");
+    throw std::invalid_argument(
+        "--theta0 is not used with --no-boundary and --tests (the points "
+        "start from --tests random states)");
 }
 
 template <class Recipes>
 void add_map_flags(CLI::App& c, MapOptions& o) {
   c.add_option("--group", o.groups,
                "NAME=DIR: the controllers of a learning run's folder, one group (repeatable; "
-               "groups of one task this program knows: " + Recipes::names() + ")")
+               "groups of one task this program knows: " +
+                   Recipes::names() + ")")
       ->required();
-  c.add_option("--x", o.x, "first parameter NAME=LO:HI:N (or NAME=V1,V2,...): the map's x and "
-                           "the boundary's")
+  c.add_option("--x", o.x,
+               "first parameter NAME=LO:HI:N (or NAME=V1,V2,...): the map's x and "
+               "the boundary's")
       ->required();
   c.add_option("--y", o.y, "second parameter NAME=LO:HI:N (or NAME=V1,V2,...)")->required();
   add_start_flags(c, o.cells, "point",

@@ -33,7 +33,6 @@ struct MapGroup {
   std::vector<int> controllers;  // indices into the controllers of all groups
 };
 
-
 // The start of the boundary searches: --theta0, else the task's test angle.
 template <class Task>
 double boundary_theta0(const Task& task, const GridOptions& o) {
@@ -109,10 +108,9 @@ inline nlohmann::json map_curves(const std::vector<MapGroup>& groups,
 inline std::string map_csv(const nlohmann::json& points) {
   std::string csv = "group,x,y,successes,tests,success_rate,mean_t_up,sd_t_up\n";
   for (const nlohmann::json& p : points)
-    csv += std::to_string(p["group"].get<int>()) + "," + format_double(p["x"].get<double>()) +
-           "," + format_double(p["y"].get<double>()) + "," +
-           std::to_string(p["successes"].get<long>()) + "," +
-           std::to_string(p["tests"].get<long>()) + "," +
+    csv += std::to_string(p["group"].get<int>()) + "," + format_double(p["x"].get<double>()) + "," +
+           format_double(p["y"].get<double>()) + "," + std::to_string(p["successes"].get<long>()) +
+           "," + std::to_string(p["tests"].get<long>()) + "," +
            format_double(p["success_rate"].get<double>()) + "," +
            format_double(p["mean_t_up"].get<double>()) + "," +
            format_double(p["sd_t_up"].get<double>()) + "\n";
@@ -125,8 +123,8 @@ inline std::string boundary_csv(const nlohmann::json& curves) {
     return v.is_null() ? std::string("nan") : format_double(v.get<double>());
   };
   for (const nlohmann::json& c : curves)
-    csv += std::to_string(c["group"].get<int>()) + "," + format_double(c["y"].get<double>()) +
-           "," + cell(c["mean"]) + "," + cell(c["min"]) + "," + cell(c["max"]) + "," +
+    csv += std::to_string(c["group"].get<int>()) + "," + format_double(c["y"].get<double>()) + "," +
+           cell(c["mean"]) + "," + cell(c["min"]) + "," + cell(c["max"]) + "," +
            std::to_string(c["failing_at_nominal"].get<int>()) + "\n";
   return csv;
 }

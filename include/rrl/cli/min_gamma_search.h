@@ -16,15 +16,15 @@
 #include "rrl/cli/assignments.h"
 #include "rrl/cli/format.h"
 #include "rrl/cli/learn_flags.h"
+#include "rrl/cli/search_flags.h"
 #include "rrl/cli/stop.h"
+#include "rrl/cli/unit_journal.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/memory.h"
 #include "rrl/io/settings.h"
 #include "rrl/io/text.h"
 #include "rrl/recipes/concept.h"
 #include "rrl/search/robustness.h"
-#include "rrl/cli/search_flags.h"
-#include "rrl/cli/unit_journal.h"
 
 namespace rrl::cli {
 namespace internal {
@@ -109,8 +109,8 @@ inline void check_min_gamma_unit(const std::string& id, const std::string& text,
 
 // The NLopt search (--method nlopt or both).
 template <class Task>
-json nlopt_json(const Task& task, const search::AcquisitionTest& a,
-                const MinGammaOptions& o, int* runs) {
+json nlopt_json(const Task& task, const search::AcquisitionTest& a, const MinGammaOptions& o,
+                int* runs) {
   *runs = 0;
   const auto r = search::min_gamma(task, a, o.gamma_lo, o.gamma_hi, o.boundary.xtol,
                                    o.boundary.global_evaluations, o.boundary.max_evaluations, runs);
@@ -123,8 +123,8 @@ json nlopt_json(const Task& task, const search::AcquisitionTest& a,
 
 // The sweep 1.0, 0.95, ... (--method sweep or both).
 template <class Task>
-json sweep_json(const Task& task, const search::AcquisitionTest& a,
-                const MinGammaOptions& o, int* runs) {
+json sweep_json(const Task& task, const search::AcquisitionTest& a, const MinGammaOptions& o,
+                int* runs) {
   *runs = 0;
   const auto r = search::min_gamma_sweep(task, a, 1.0, 0.05, o.gamma_lo, runs);
   json j = result_json(r);

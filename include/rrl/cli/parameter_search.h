@@ -45,7 +45,7 @@ struct ParamOptions {
   std::vector<std::string> set;
   double bound = std::nan(""), grid_step = 0.0;  // bound: --upper (max) or --lower (min)
   BoundaryFlags boundary;
-  bool quiet = false;  // accepted: the search prints no progress
+  bool quiet = false;         // accepted: the search prints no progress
   LearningSearchFlags files;  // --result, --resume, --threads (files.learn.threads)
 };
 
@@ -90,8 +90,7 @@ search::BoundarySearchOptions search_range(Learner& controller, const ParamOptio
 // The search of one controller file: its result (without provenance), or nothing when a stop
 // cut it short.
 template <class Recipe>
-std::optional<json> param_search(const json& file, const std::string& path,
-                                 const ParamOptions& o) {
+std::optional<json> param_search(const json& file, const std::string& path, const ParamOptions& o) {
   auto controller = io::controller_from_json<typename Recipe::Problem>(file, path);
   apply_sets(controller.environment(), o.set);
   const double theta0 = std::isnan(o.theta0) ? controller.task().test_angle : o.theta0;
@@ -116,13 +115,27 @@ std::optional<json> param_search(const json& file, const std::string& path,
   out["interrupted"] = r.interrupted;
   add_budget(out, o.boundary);
   if (o.grid_step > 0 && !r.interrupted) {
-    const auto g = search::parameter_grid(controller, o.param, theta0, r.bound, o.grid_step,
-                                          s.stop);
+    const auto g =
+        search::parameter_grid(controller, o.param, theta0, r.bound, o.grid_step, s.stop);
     out["grid"] = nominal_json(g);
     out["grid"]["step"] = o.grid_step;
     out["interrupted"] = g.interrupted;
   }
   return out;
+}
+
+// What identifies a max-param or min-param study: its controllers, parameter, direction, plant
+// changes, start, bound, grid step and budget.
+inline nlohmann::json param_study(const ParamOptions& o) {
+  nlohmann::json study = {{"controllers", o.controllers},
+                          {"param", o.param},
+                          {"direction", largest(o) ? "max" : "min"},
+                          {"set", o.set},
+                          {"theta0", o.theta0},
+                          {"bound", o.bound},
+                          {"grid_step", o.grid_step}};
+  add_budget(study, o.boundary);
+  return study;
 }
 
 // Every controller's search as a unit; the result lines, all there, or those before the first
@@ -132,9 +145,9 @@ int param_searches(const ParamOptions& o, const std::vector<std::string>& comman
   std::vector<json> files;
   // In memory: every file, a learner per thread, every result (its tried points). Each file is
   // read with its memory checked beside the rest (cli/controller_file.h).
-  const MemoryBeside results{o.controllers.size() * (4096.0 + 200.0 * o.boundary.max_evaluations),
-                             " with the searches of " + std::to_string(o.controllers.size()) +
-                                 " controllers"};
+  const MemoryBeside results{
+      o.controllers.size() * (4096.0 + 200.0 * o.boundary.max_evaluations),
+      " with the searches of " + std::to_string(o.controllers.size()) + " controllers"};
   const int threads = thread_count(o.files.learn.threads);
   const double reserved = io::thread_reserve_bytes(threads);
   double held = 0, learner = 0;
@@ -153,10 +166,7 @@ int param_searches(const ParamOptions& o, const std::vector<std::string>& comman
     search_range(c, o);
     learner = std::max(learner, learn::learner_memory_bytes(c));
   }
-  nlohmann::json study = {{"controllers", o.controllers}, {"param", o.param},
-                          {"direction", largest(o) ? "max" : "min"}, {"set", o.set},
-                          {"theta0", o.theta0}, {"bound", o.bound}, {"grid_step", o.grid_step}};
-  add_budget(study, o.boundary);
+  const nlohmann::json study = param_study(o);
   run::Batch batch;
   for (size_t k = 0; k < o.controllers.size(); ++k)
     batch.ids.push_back(run::unit_id({"controller", std::to_string(k)}));
@@ -193,7 +203,8 @@ template <class Recipes>
 void add_param_flags(CLI::App& c, ParamOptions& o) {
   c.add_option("--controller", o.controllers,
                "controller files (several: one result line each), of one task this program "
-               "knows: " + Recipes::names())
+               "knows: " +
+                   Recipes::names())
       ->required()
       ->check(cli::non_empty());
   c.add_option("--param", o.param, "plant parameter to search")->required();

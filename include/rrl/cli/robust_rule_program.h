@@ -54,9 +54,10 @@ template <class Task>
 nlohmann::json robust_hints(const Task& task, double gamma, const problem::RobustRule& r) {
   nlohmann::json hints = nlohmann::json::array();
   if (gamma < r.gamma_star)
-    hints.push_back(formatted("gamma %.4g is below gamma* %.4g: the linearised game has no "
-                              "saddle point, the disturber wins near the goal",
-                              gamma, r.gamma_star));
+    hints.push_back(
+        formatted("gamma %.4g is below gamma* %.4g: the linearised game has no "
+                  "saddle point, the disturber wins near the goal",
+                  gamma, r.gamma_star));
   for (size_t j = 0; j < r.w_hold.size(); ++j) {
     const double bound = problem::cost_bound(task.disturbance_cost[j]);
     if (std::isnan(r.w_max[j])) {  // the hold rule gives no bound here
@@ -73,9 +74,10 @@ nlohmann::json robust_hints(const Task& task, double gamma, const problem::Robus
           "w_max = %.4g by the rule)",
           j, r.w_hold[j], r.w_max[j]));
     else if (r.push_over_hold[j] > 1)
-      hints.push_back(formatted("disturbance %zu: w_max %.4g is more than the controls hold at "
-                                "the goal (%.4g): lower it to about %.4g",
-                                j, bound, r.w_hold[j], r.w_max[j]));
+      hints.push_back(
+          formatted("disturbance %zu: w_max %.4g is more than the controls hold at "
+                    "the goal (%.4g): lower it to about %.4g",
+                    j, bound, r.w_hold[j], r.w_max[j]));
   }
   return hints;
 }
@@ -95,14 +97,21 @@ int run_robust_rule(const RobustRuleOptions& o) {
   const problem::RobustRule r = problem::robust_rule(task, tau);
   const hinf::GameProblem& g = r.game;
   const double gamma = Task::kHasGamma ? task.gamma() : std::nan("");
-  nlohmann::json out = {
-      {"format", "rrl-robust-rule"}, {"version", 1}, {"task", Task::kName},
-      {"provenance", io::provenance(o.arguments)}, {"scheme", o.scheme},
-      {"parameters", io::parameters_to_json(task.plant)}, {"tau", tau},
-      {"A", internal::matrix_json(g.A)}, {"B1", internal::matrix_json(g.B1)},
-      {"B2", internal::matrix_json(g.B2)}, {"Q", internal::matrix_json(g.Q)},
-      {"R", internal::matrix_json(g.R)}, {"price_factor", r.price_factor},
-      {"gamma_margin", problem::kGammaMargin}, {"hold_fraction", problem::kHoldFraction}};
+  nlohmann::json out = {{"format", "rrl-robust-rule"},
+                        {"version", 1},
+                        {"task", Task::kName},
+                        {"provenance", io::provenance(o.arguments)},
+                        {"scheme", o.scheme},
+                        {"parameters", io::parameters_to_json(task.plant)},
+                        {"tau", tau},
+                        {"A", internal::matrix_json(g.A)},
+                        {"B1", internal::matrix_json(g.B1)},
+                        {"B2", internal::matrix_json(g.B2)},
+                        {"Q", internal::matrix_json(g.Q)},
+                        {"R", internal::matrix_json(g.R)},
+                        {"price_factor", r.price_factor},
+                        {"gamma_margin", problem::kGammaMargin},
+                        {"hold_fraction", problem::kHoldFraction}};
   out["gamma_star"] = Task::kHasGamma ? nlohmann::json(r.gamma_star) : nlohmann::json(nullptr);
   out["gamma_rule"] = Task::kHasGamma ? nlohmann::json(r.gamma) : nlohmann::json(nullptr);
   out["gamma_price"] = Task::kHasGamma ? nlohmann::json(r.gamma_price) : nlohmann::json(nullptr);

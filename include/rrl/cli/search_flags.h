@@ -85,8 +85,7 @@ class SearchJournal {
   /// Records the search's end in the folder ("complete" or "interrupted").
   void finish(bool interrupted);
   /// Ends a shard's run (cli/unit_journal.h: finish_shard); off the root, exit 0.
-  int finish_shard(const std::string& program, const run::Shard& shard,
-                   const run::BatchResult& r);
+  int finish_shard(const std::string& program, const run::Shard& shard, const run::BatchResult& r);
 
  private:
   std::optional<io::RunFolder> folder_;

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The options of a swing-up learning program (pendulum_swingup, cartpole_swingup, the `learn`
-/// of a user's task program: cli/task_program.h) and their rules: which task and which learner settings a command line asks for, refusing every flag
-/// the scheme or the task does not use (docs/RELIABILITY.md#every-flag-is-used-or-refused).
+/// of a user's task program: cli/task_program.h) and their rules: which task and which learner
+/// settings a command line asks for, refusing every flag the scheme or the task does not use
+/// (docs/RELIABILITY.md#every-flag-is-used-or-refused).
 
 #include <limits>
 #include <stdexcept>
@@ -25,9 +26,9 @@ namespace rrl::cli {
 
 struct SwingUpOptions {
   std::string scheme = "vg-robust";
-  double gamma = 0.0;      // 0: the recipe's γ for the scheme
-  cli::LearnFlags learn;   // --trials 1000 --controllers 10 --seed 1, all cores
-  std::string input_gain;  // empty: not given (model)
+  double gamma = 0.0;                   // 0: the recipe's γ for the scheme
+  cli::LearnFlags learn;                // --trials 1000 --controllers 10 --seed 1, all cores
+  std::string input_gain;               // empty: not given (model)
   std::string angle_grid = "periodic";  // the networks' angle axes (learn/angle_grid.h)
   std::string out;
   bool replace = false;
@@ -81,7 +82,8 @@ inline void add_swing_up_options(CLI::App& app, SwingUpOptions& o,
                  "value-gradient input gain: model (D.9, the default) or exact")
       ->check(CLI::IsMember({"model", "exact"}));
   std::vector<std::string> grids;
-  for (const auto& choice : learn::Choices<learn::AngleGrid>::kNames) grids.push_back(choice.second);
+  for (const auto& choice : learn::Choices<learn::AngleGrid>::kNames)
+    grids.push_back(choice.second);
   app.add_option("--angle-grid", o.angle_grid,
                  "the networks' axes over the plant's angles (the states periodic() marks): "
                  "periodic (one period [-pi, pi), the default), bounded (centres over [-pi, pi] "

@@ -66,17 +66,17 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
   app.require_subcommand(1);
   SwingUpOptions learn;
   CLI::App* learn_command = app.add_subcommand("learn", "learn controllers of one scheme");
-  add_swing_up_options(*learn_command, learn, schemes,
-                       recipes::has_printed_gamma<Recipe> ? "the recipe's"
-                                                          : "none: give it for a robust scheme",
-                       w_max_help<typename Recipe::Problem>());
+  add_swing_up_options(
+      *learn_command, learn, schemes,
+      recipes::has_printed_gamma<Recipe> ? "the recipe's" : "none: give it for a robust scheme",
+      w_max_help<typename Recipe::Problem>());
   EvaluateOptions evaluate;
   CLI::App* evaluate_command = app.add_subcommand(
       "evaluate", "run a saved controller greedily and report t_up (or --tests N starts)");
   add_evaluate_options<Recipes>(*evaluate_command, evaluate);
   GridOptions grid;
-  CLI::App* grid_command = app.add_subcommand(
-      "grid", "saved controllers over a grid of plant conditions and starts");
+  CLI::App* grid_command =
+      app.add_subcommand("grid", "saved controllers over a grid of plant conditions and starts");
   add_grid_options<Recipes>(*grid_command, grid);
   RobustRuleOptions rule;
   CLI::App* rule_command = add_robust_rule(app, rule, robust_schemes(schemes));

@@ -9,8 +9,8 @@
 /// shards merge (scripts/merge_units.py).
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -74,8 +74,8 @@ inline double number(const nlohmann::json& j, const char* key, double lo, double
   const double v = member(j, key, "number").get<double>();
   if (!(v >= lo && v <= hi))
     throw std::invalid_argument(std::string("its result has ") + key + " " + io::shown_number(v) +
-                                ", outside [" + io::shown_number(lo) + ", " +
-                                io::shown_number(hi) + "]");
+                                ", outside [" + io::shown_number(lo) + ", " + io::shown_number(hi) +
+                                "]");
   return v;
 }
 

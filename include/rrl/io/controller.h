@@ -123,8 +123,8 @@ learn::NGnetLearner<Task> controller_from_json(const json& j, const std::string&
   if (task_name != Task::kName)
     bad(where, "controller is for task " + task_name + ", not " + Task::kName);
   if (const std::string plant = string(j, "plant", where); plant != Plant::kName)
-    bad(where, "controller is for plant " + plant + ", not " + Plant::kName + " of task " +
-                   Task::kName);
+    bad(where,
+        "controller is for plant " + plant + ", not " + Plant::kName + " of task " + Task::kName);
   Task task;
   parameters_from_json(member(j, "parameters", where), &task.plant, where + ".parameters");
   const json& cc = member(j, "control_cost", where);

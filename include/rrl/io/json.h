@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// JSON forms of rrl's objects (NGnet, costs, plant parameters; settings: io/settings.h), with readers
-/// that check everything they read and say what is wrong in one line (std::invalid_argument).
+/// JSON forms of rrl's objects (NGnet, costs, plant parameters; settings: io/settings.h), with
+/// readers that check everything they read and say what is wrong in one line
+/// (std::invalid_argument).
 
 #include <Eigen/Core>
 #include <cmath>

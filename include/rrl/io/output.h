@@ -95,9 +95,9 @@ class RunFolder {
   void finish(const std::string& state);
 
  private:
-  void open_or_create();  // the folder exists as one, or is created (created_)
-  void lock();            // the folder's lock, or the refusal of a concurrent run
-  void plan_earlier_run();                                // what to replace: checked, not done
+  void open_or_create();    // the folder exists as one, or is created (created_)
+  void lock();              // the folder's lock, or the refusal of a concurrent run
+  void plan_earlier_run();  // what to replace: checked, not done
   void adopt_units(const nlohmann::json& earlier);        // with resume: verified units
   void check_replaceable(const std::string& name) const;  // not a folder, not an input
   void set_aside(const std::string& name);                // an earlier file into kReplacedName
@@ -110,7 +110,7 @@ class RunFolder {
   std::set<std::string> written_;
   std::set<std::string> kept_;  ///< units kept (by this run or the earlier one it resumes)
   std::map<std::string, std::string> adopted_;  ///< resumed units' verified results, by identity
-  std::set<std::string> earlier_;    ///< the earlier run's files this run replaces
+  std::set<std::string> earlier_;               ///< the earlier run's files this run replaces
   std::set<std::string> set_aside_;  ///< those moved into kReplacedName, removed at finish()
   bool had_record_ = false;
   std::string earlier_record_;  ///< its bytes, put back if this run fails

@@ -116,8 +116,8 @@ inline void assign_setting(learn::LearnerSettings* s, const std::string& name,
     internal::assign_text(text, flag, info.name, &value);
   });
   if (!found)
-    throw std::invalid_argument(flag + ": unknown setting '" + name + "' (known: " +
-                                settable_names() + ")");
+    throw std::invalid_argument(flag + ": unknown setting '" + name +
+                                "' (known: " + settable_names() + ")");
 }
 
 }  // namespace rrl::io

@@ -70,8 +70,9 @@ class ActorDisturberPolicy {
   }
 
   /// (3.13, 3.14) for the transition from the state of the last act(), whose critic features
-  /// are still `phi` and whose action was (u, w) with noise (nu, nw). They correlate δ with the perturbation of A(x) before s: with the
-  /// noise on the action that is s⁻¹(u) - A(x), not the action noise.
+  /// are still `phi` and whose action was (u, w) with noise (nu, nw). They correlate δ with the
+  /// perturbation of A(x) before s: with the noise on the action that is s⁻¹(u) - A(x), not the
+  /// action noise.
   template <class Control, class Disturbance>
   void learn(const Task& task, const approx::Features& phi, double td, const Control& u,
              const Disturbance& w, Noise nu, DisturbanceNoise nw) {

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "rrl/learn/ngnet_learner.h"
-#include "rrl/parallel.h"
 #include "rrl/learn/success.h"
+#include "rrl/parallel.h"
 
 namespace rrl::learn {
 

@@ -2,7 +2,8 @@
 /// \file
 /// The TD critic (3.7-3.10): a linear-in-parameters approximator of V, its eligibility trace and
 /// the features of the current and the next state. Over the transition x_k → x_{k+1} with
-/// augmented reward q_k (Euler steps of the learning dynamics, docs/PAPER_NOTES.md#td-discretisation):
+/// augmented reward q_k (Euler steps of the learning dynamics,
+/// docs/PAPER_NOTES.md#td-discretisation):
 ///   δ_k = q_k - V(x_{k+1})/τ + (V(x_{k+1}) - V(x_k))/Δt          (3.7)
 ///   e ← (1 - Δt/κ) e + Δt ∂V(x_k)/∂v                              (3.10)
 ///   v ← v + Δt η δ_k e                                              (3.9)

@@ -14,10 +14,10 @@
 namespace rrl::learn {
 
 struct GreedyTests {
-  int completed = 0;   ///< tests run (fewer than asked when a stop came)
-  int successes = 0;   ///< test_succeeded (learn/success.h)
-  int failures = 0;    ///< ended by the task's failure condition
-  int diverged = 0;    ///< whose state blew up (failed, not an error)
+  int completed = 0;                 ///< tests run (fewer than asked when a stop came)
+  int successes = 0;                 ///< test_succeeded (learn/success.h)
+  int failures = 0;                  ///< ended by the task's failure condition
+  int diverged = 0;                  ///< whose state blew up (failed, not an error)
   std::vector<double> theta0, t_up;  ///< each test's start angle and t_up
 };
 

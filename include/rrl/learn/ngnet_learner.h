@@ -58,8 +58,8 @@ NGnetLearner<Task> make_ngnet_learner(const Task& task, const NGnetArchitecture&
 
 /// The heap memory of a feature buffer [bytes].
 inline double features_bytes(const approx::Features& f) {
-  return sizeof(int) * (f.index.capacity() + f.first.capacity() + f.length.capacity() +
-                        f.offset.capacity()) +
+  return sizeof(int) *
+             (f.index.capacity() + f.first.capacity() + f.length.capacity() + f.offset.capacity()) +
          sizeof(double) * (f.b.capacity() + f.db.capacity() + f.head_b.capacity() +
                            f.beta.capacity() + f.dbeta.capacity());
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+
 #include "rrl/random.h"
 
 namespace rrl::learn {

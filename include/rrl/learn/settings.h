@@ -220,20 +220,21 @@ void visit_settings(Settings& s, Visitor&& visit) {
   visit(SettingInfo{"kappa", "κ, eligibility-trace time constant (3.10) [s]", R::kPositive},
         s.kappa);
   // Files written before eta_rule existed held the rate itself.
-  visit(SettingInfo{"eta_rule", "how eta sets the critic's rate: fixed (η = eta) or "
-                    "feature_energy (η = eta / E|φ|²)", R::kNone, true, true, "fixed"},
+  visit(SettingInfo{"eta_rule",
+                    "how eta sets the critic's rate: fixed (η = eta) or "
+                    "feature_energy (η = eta / E|φ|²)",
+                    R::kNone, true, true, "fixed"},
         s.eta_rule);
-  visit(SettingInfo{"eta", "η (3.9), or η E|φ|² under eta_rule = feature_energy",
-                    R::kNonnegative},
+  visit(SettingInfo{"eta", "η (3.9), or η E|φ|² under eta_rule = feature_energy", R::kNonnegative},
         s.eta);
   visit(SettingInfo{"eta_u", "η_u, actor learning rate (3.13)", R::kNonnegative}, s.eta_u);
   visit(SettingInfo{"eta_w", "η_w, disturber learning rate (3.14)", R::kNonnegative}, s.eta_w);
   visit(SettingInfo{"eta_model", "η_M, dynamics-model learning rate (D.8)", R::kNonnegative},
         s.eta_model);
   visit(SettingInfo{"tau_n", "τ_n, exploration-noise time constant [s]", R::kPositive}, s.tau_n);
-  visit(SettingInfo{"sigma_u", "σ_u⁰, control noise size (maximum when modulated)",
-                    R::kNonnegative},
-        s.sigma_u);
+  visit(
+      SettingInfo{"sigma_u", "σ_u⁰, control noise size (maximum when modulated)", R::kNonnegative},
+      s.sigma_u);
   visit(SettingInfo{"sigma_w", "σ_w⁰, disturbance noise size", R::kNonnegative}, s.sigma_w);
   visit(SettingInfo{"modulate_noise", "σ modulated by V between V0 and V1 (4.2.1)"},
         s.modulate_noise);
@@ -245,13 +246,12 @@ void visit_settings(Settings& s, Visitor&& visit) {
   visit(SettingInfo{"v0", "V0, minimal level of expected reward (4.2.1)", R::kFinite}, s.v0);
   visit(SettingInfo{"v1", "V1, maximal level of expected reward (4.2.1)", R::kFinite}, s.v1);
   // Every critic weight; the NGnet's bases sum to 1, so V ≡ initial_value. 4.2.1 prints v = 0.
-  visit(SettingInfo{"initial_value", "the critic's V before learning", R::kFinite, true, true,
-                    "0"},
+  visit(SettingInfo{"initial_value", "the critic's V before learning", R::kFinite, true, true, "0"},
         s.initial_value);
   // A state component beyond ±state_bound counts as divergence, like NaN: the plant's model is
   // meaningless there and the features' window arithmetic would overflow.
-  visit(SettingInfo{"state_bound", "divergence limit of every state component", R::kPositive,
-                    false, false},
+  visit(SettingInfo{"state_bound", "divergence limit of every state component", R::kPositive, false,
+                    false},
         s.state_bound);
 }
 
@@ -296,8 +296,7 @@ inline void check_trial_steps(double duration, double dt, const std::string& whe
 /// constructor runs them, so a program that learns and the reader of the controller files it
 /// writes apply the same rules.
 template <class Problem>
-void check_step_counts(const Problem& problem, const LearnerSettings& s,
-                       const std::string& where) {
+void check_step_counts(const Problem& problem, const LearnerSettings& s, const std::string& where) {
   check_trial_steps(std::max(problem.trial_duration, problem.terminal_duration), s.dt,
                     where + " dt");
   if (s.kappa <= static_cast<double>(kMaxKappaSteps) * s.dt) return;

@@ -48,8 +48,7 @@ inline constexpr long kMaxTrialSteps = 10'000'000;
 inline int step_count(double duration, double dt, const char* name) {
   const double steps = std::round(duration / dt);
   if (!(std::isfinite(duration) && duration >= 0.0 && steps <= kMaxTrialSteps))
-    throw std::invalid_argument(std::string("task ") + name +
-                                " must be finite, >= 0 and at most " +
+    throw std::invalid_argument(std::string("task ") + name + " must be finite, >= 0 and at most " +
                                 std::to_string(kMaxTrialSteps) + " steps of dt");
   return static_cast<int>(steps);
 }
@@ -93,8 +92,7 @@ class TrialClock {
   [[noreturn]] void diverged(const char* what, int step, bool learning) const {
     std::ostringstream msg;
     if (learning)
-      msg << "learning diverged: " << what << " in trial " << options_.trial << " at step "
-          << step;
+      msg << "learning diverged: " << what << " in trial " << options_.trial << " at step " << step;
     else
       msg << "the greedy trial diverged: " << what << " at step " << step;
     msg << " (t = " << step * dt_ << " s)";

@@ -32,7 +32,7 @@ template <class P>
 using Parameters = decltype(P::parameters());
 template <class P, class T>
 using Flow = decltype(std::declval<const P&>()(std::declval<const T*>(), std::declval<const T*>(),
-                                                std::declval<const T*>(), std::declval<T*>()));
+                                               std::declval<const T*>(), std::declval<T*>()));
 template <class P>
 using DoubleFlow = Flow<P, double>;
 template <class P>

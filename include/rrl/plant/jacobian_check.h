@@ -110,12 +110,12 @@ inline std::string JacobianCheck::summary() const {
   std::snprintf(number, sizeof number, "%.2g", worst_difference);
   s += number;
   if (worst_point >= 0)
-    s += " (point " + std::to_string(worst_point) + ", df_" + std::to_string(worst_row) +
-         "/dz_" + std::to_string(worst_column) + ")";
+    s += " (point " + std::to_string(worst_point) + ", df_" + std::to_string(worst_row) + "/dz_" +
+         std::to_string(worst_column) + ")";
   if (value_mismatches.empty()) return s + "; values of f identical";
   return s + "; the Jets' f differs from the double f at " +
-         std::to_string(value_mismatches.size()) + " points (first: " +
-         std::to_string(value_mismatches.front()) + ")";
+         std::to_string(value_mismatches.size()) +
+         " points (first: " + std::to_string(value_mismatches.front()) + ")";
 }
 
 }  // namespace rrl::plant

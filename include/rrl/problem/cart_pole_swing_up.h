@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 
-#include "rrl/random.h"
 #include "rrl/plant/cart_pole.h"
-#include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
+#include "rrl/random.h"
+#include "rrl/reward/costs.h"
 
 namespace rrl::problem {
 
@@ -34,7 +34,8 @@ struct CartPoleSwingUp {
   double up_angle = 12.0 * reward::kPi / 180.0;
   double terminal_reward = -1.0;
   double terminal_duration = 0.5;
-  double success_time = 5.0;  ///< a test succeeds when t_up > 5 s (4.3) and it does not fail (learn/success.h)
+  double success_time =
+      5.0;  ///< a test succeeds when t_up > 5 s (4.3) and it does not fail (learn/success.h)
   double test_angle = reward::kPi;  ///< θ(0) of Fig. 9
 
   /// The cart-pole's robust policy has no γ: its robustness is set by d_j and w^max (C.9).

@@ -171,8 +171,7 @@ constexpr bool check_swing_up() {
                   "rrl swing-up concept (rrl/problem/problem.h): `rrl::plant::StateOf<Plant> "
                   "start_at(double theta0) const;` is missing or returns another type");
     return false;
-  } else if constexpr (!detected_as<double, SuccessTime, T> ||
-                       !detected_as<double, TestAngle, T>) {
+  } else if constexpr (!detected_as<double, SuccessTime, T> || !detected_as<double, TestAngle, T>) {
     static_assert(kProblemConceptFailed<T>,
                   "rrl swing-up concept (rrl/problem/problem.h): the problem needs `double "
                   "success_time, test_angle;`");
@@ -187,8 +186,7 @@ constexpr bool check_swing_up() {
                   "rrl swing-up concept (rrl/problem/problem.h): the problem needs `static "
                   "constexpr bool kHasGamma;` (whether Ω(w) = γ² w²)");
     return false;
-  } else if constexpr (T::kHasGamma &&
-                       (!detected<Gamma, T> || !detected<SetGamma, T>)) {
+  } else if constexpr (T::kHasGamma && (!detected<Gamma, T> || !detected<SetGamma, T>)) {
     static_assert(kProblemConceptFailed<T>,
                   "rrl swing-up concept (rrl/problem/problem.h): kHasGamma = true needs `double "
                   "gamma() const;` and `void set_gamma(double);`");

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 
-#include "rrl/random.h"
 #include "rrl/plant/pendulum.h"
-#include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
+#include "rrl/random.h"
+#include "rrl/reward/costs.h"
 
 namespace rrl::problem {
 

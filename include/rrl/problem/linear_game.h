@@ -192,9 +192,9 @@ RobustRule robust_rule(const Task& task, double tau) {
   }
   std::vector<bool> fixed(Plant::kStates, false);
   fixed[Task::kAngle] = true;
-  const auto J = plant::plant_jacobians(task.plant, goal_state(task),
-                                        plant::ControlOf<Plant>::Zero(),
-                                        plant::DisturbanceOf<Plant>::Zero());
+  const auto J =
+      plant::plant_jacobians(task.plant, goal_state(task), plant::ControlOf<Plant>::Zero(),
+                             plant::DisturbanceOf<Plant>::Zero());
   for (int j = 0; j < Plant::kDisturbances; ++j) {
     const Eigen::VectorXd u = internal::holding_controls(g.A, g.B1, J.dfdw.col(j), fixed);
     double per_unit = u.size() ? 0.0 : std::numeric_limits<double>::infinity();
@@ -208,8 +208,9 @@ RobustRule robust_rule(const Task& task, double tau) {
     r.control_per_unit.push_back(per_unit);
     r.w_hold.push_back(hold);
     r.w_max.push_back(rule ? kHoldFraction * hold : std::nan(""));
-    r.push_over_hold.push_back(rule ? cost_bound(task.disturbance_cost[j]) / hold
-                               : hold > 0 ? 0.0 : std::nan(""));
+    r.push_over_hold.push_back(rule       ? cost_bound(task.disturbance_cost[j]) / hold
+                               : hold > 0 ? 0.0
+                                          : std::nan(""));
   }
   return r;
 }

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 
-#include "rrl/random.h"
 #include "rrl/plant/pendulum.h"
-#include "rrl/reward/costs.h"
 #include "rrl/problem/problem.h"
+#include "rrl/random.h"
+#include "rrl/reward/costs.h"
 
 namespace rrl::problem {
 
@@ -31,7 +31,8 @@ struct PendulumSwingUp {
   double up_angle = reward::kPi / 4;
   double terminal_reward = -2.0;
   double terminal_duration = 0.5;
-  double success_time = 5.0;        ///< a test succeeds when t_up > success_time (4.2.3) and no failure (learn/success.h)
+  double success_time =
+      5.0;  ///< a test succeeds when t_up > success_time (4.2.3) and no failure (learn/success.h)
   double test_angle = 5 * reward::kPi / 6;  ///< θ(0) of the robustness tests (Fig. 7, Table 1)
 
   static constexpr bool kHasGamma = true;  ///< Ω(w) = γ² w² (3.4)

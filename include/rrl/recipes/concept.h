@@ -32,8 +32,7 @@ using PrintedGamma = decltype(R::printed_gamma(learn::Scheme::kValueGradientRobu
 
 /// Whether R prints the paper's settings (`static PrintedSettings printed_settings(Scheme);`).
 template <class R>
-inline constexpr bool has_printed_settings =
-    detected_as<PrintedSettings, concept_ops::Printed, R>;
+inline constexpr bool has_printed_settings = detected_as<PrintedSettings, concept_ops::Printed, R>;
 /// Whether R gives each robust scheme a γ (`static double printed_gamma(Scheme);`).
 template <class R>
 inline constexpr bool has_printed_gamma = detected_as<double, concept_ops::PrintedGamma, R>;

@@ -27,7 +27,7 @@ enum class CostForm { kQuadratic, kSaturating };
 
 struct ChannelCost {
   CostForm form = CostForm::kQuadratic;
-  double weight = 1.0;                                       ///< S''(0)/2: R, or γ² for a disturbance
+  double weight = 1.0;  ///< S''(0)/2: R, or γ² for a disturbance
   double maximum = std::numeric_limits<double>::infinity();  ///< the bound on |a|
 
   static ChannelCost quadratic(double weight,

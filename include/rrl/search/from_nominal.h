@@ -54,9 +54,9 @@ struct NominalSearchOptions {
   double nominal = 0.0;  ///< where the search starts; tested first
   /// How far it may go: above the nominal for a largest value, below it for a smallest value.
   double bound = 1.0;
-  double xtol = 0.01;           ///< the ladder's step: the final bracket's width
-  int global_evaluations = 20;  ///< budget of DIRECT-L's tests (after the nominal's)
-  int max_evaluations = 60;     ///< budget of tests in all, the nominal's included
+  double xtol = 0.01;                       ///< the ladder's step: the final bracket's width
+  int global_evaluations = 20;              ///< budget of DIRECT-L's tests (after the nominal's)
+  int max_evaluations = 60;                 ///< budget of tests in all, the nominal's included
   const std::atomic<bool>* stop = nullptr;  ///< when it becomes true no further test starts
 };
 
@@ -73,7 +73,7 @@ struct NominalSearchResult {
   std::vector<std::pair<double, double>> passing_beyond;
   int evaluations = 0;
   std::vector<std::pair<double, bool>> tried;  ///< every (x, passed), in evaluation order
-  bool interrupted = false;  ///< stopped (the stop flag, or a test threw Stopped)
+  bool interrupted = false;                    ///< stopped (the stop flag, or a test threw Stopped)
 };
 
 /// The search of the file comment. Throws std::invalid_argument for a non-finite nominal or

@@ -17,16 +17,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "rrl/constants.h"
 #include "rrl/learn/controllers.h"
-#include "rrl/run/batch.h"
 #include "rrl/plant/parameters.h"
+#include "rrl/run/batch.h"
 #include "rrl/search/boundary.h"
 #include "rrl/search/from_nominal.h"
 
@@ -34,8 +33,8 @@ namespace rrl::search {
 
 /// A greedy test trial of `controller` from rest at theta0 on its environment with parameter
 /// `name` = value (the controller is not told: an exact input gain stays the nominal plant's):
-/// passes when learn::test_succeeded (t_up > the success time, no failure); closeness is t_up / trial length. A trial that
-/// diverges fails (run_greedy_trial).
+/// passes when learn::test_succeeded (t_up > the success time, no failure); closeness is t_up /
+/// trial length. A trial that diverges fails (run_greedy_trial).
 template <class Task>
 TestOutcome test_controller(const learn::NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
@@ -72,8 +71,8 @@ NominalSearchResult parameter_search(const learn::NGnetLearner<Task>& controller
   n.global_evaluations = options.global_evaluations;
   n.max_evaluations = options.max_evaluations;
   n.stop = options.stop;
-  return search_from_nominal(
-      [&](double v) { return test_controller(controller, name, v, theta0); }, n);
+  return search_from_nominal([&](double v) { return test_controller(controller, name, v, theta0); },
+                             n);
 }
 
 /// The largest value of parameter `name` up to which the controller succeeds from theta0
@@ -101,16 +100,15 @@ NominalSearchResult min_parameter(const learn::NGnetLearner<Task>& controller,
 /// NAME = V")) and be an admissible value of the parameter (set_parameter's error).
 template <class Plant>
 void set_range_from_nominal(Plant environment, const std::string& name, Direction direction,
-                            double bound, const std::string& what,
-                            BoundarySearchOptions* options) {
+                            double bound, const std::string& what, BoundarySearchOptions* options) {
   const bool largest = direction == Direction::kLargest;
   const double nominal = plant::get_parameter(environment, name);
   if (std::isnan(bound)) bound = largest ? 10 * nominal : nominal / 10;
   if (largest ? !(bound > nominal) : !(bound < nominal)) {
     char text[64];
     std::snprintf(text, sizeof text, " = %g", nominal);
-    throw std::invalid_argument(what + (largest ? " must be > " : " must be < ") +
-                                "the nominal " + name + text);
+    throw std::invalid_argument(what + (largest ? " must be > " : " must be < ") + "the nominal " +
+                                name + text);
   }
   plant::set_parameter(environment, name, bound);  // the bound must be admissible
   options->lower = std::min(nominal, bound);
@@ -146,9 +144,8 @@ NominalSearchResult parameter_grid(const learn::NGnetLearner<Task>& controller,
                                    double step, const std::atomic<bool>* stop = nullptr) {
   const double nominal = plant::get_parameter(controller.environment(), name);
   grid_points(std::min(nominal, bound), std::max(nominal, bound), step);  // not too many
-  return scan_from_nominal(
-      [&](double v) { return test_controller(controller, name, v, theta0); }, nominal, bound,
-      step, stop);
+  return scan_from_nominal([&](double v) { return test_controller(controller, name, v, theta0); },
+                           nominal, bound, step, stop);
 }
 
 /// What "the scheme acquires the task with γ" means (docs/DEVIATIONS.md#acquisition): of
@@ -189,7 +186,7 @@ inline Judged judge(const std::vector<run::Result>& verdicts, int required) {
   const int controllers = static_cast<int>(verdicts.size());
   for (int failures = 0; j.judged < controllers && verdicts[j.judged] && !j.decided;) {
     (nlohmann::json::parse(*verdicts[j.judged++])["success"].get<bool>() ? j.successes
-                                                                          : failures) += 1;
+                                                                         : failures) += 1;
     j.decided = j.successes >= required || failures > controllers - required;
   }
   return j;
@@ -231,8 +228,8 @@ TestOutcome acquires(const Task& nominal, const AcquisitionTest& a, double gamma
     if (halt.load()) return std::nullopt;  // stopped, or cancelled after the decision
     bool success = false;
     if (record.divergence.empty())  // diverged (learning or the greedy trial): not acquired
-      success =
-          learn::test_succeeded(task, learn::run_greedy_trial(learner, task.start_at(a.theta0)).trial);
+      success = learn::test_succeeded(
+          task, learn::run_greedy_trial(learner, task.start_at(a.theta0)).trial);
     return nlohmann::json{{"success", success}}.dump();
   };
   batch.decided = [&](const std::vector<run::Result>& verdicts) {
