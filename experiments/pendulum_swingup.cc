@@ -14,7 +14,8 @@ using rrl::cli::format_double;
 void write_surface(
     const std::vector<rrl::learn::LearnedController<rrl::problem::PendulumSwingUp>>& controllers,
     rrl::io::RunFolder& folder) {
-  auto learner = *controllers[0].learner;  // a copy: sampling moves its feature buffers
+  const auto& learner = *controllers[0].learner;
+  auto workspace = learner.query_workspace();
   std::string csv = "theta,theta_dot,V,u,w\n";
   constexpr int kPoints = 61;
   for (int i = 0; i < kPoints; ++i)
@@ -22,9 +23,9 @@ void write_surface(
       const double theta = -rrl::reward::kPi + 2 * rrl::reward::kPi * i / (kPoints - 1);
       const double rate = -2 * rrl::reward::kPi + 4 * rrl::reward::kPi * j / (kPoints - 1);
       const Eigen::Vector2d x(theta, rate);
-      const auto [u, w] = learner.greedy_action(x);
+      const auto [u, w] = learner.greedy_action(x, &workspace);
       csv += format_double(theta) + "," + format_double(rate) + "," +
-             format_double(learner.value(x)) + "," + format_double(u[0]) + "," +
+             format_double(learner.value(x, &workspace)) + "," + format_double(u[0]) + "," +
              format_double(w[0]) + "\n";
     }
   folder.write("surface.csv", csv);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,13 +17,27 @@
 namespace rrl {
 namespace {
 
-// One trial through the step-level interface; the simulation is the caller's.
+// The learner's queries, through a const reference (they must compile so) at x and beside it:
+// V, ∂V/∂x, the greedy action, now and then the closed-loop Jacobian.
+template <class L>
+void Query(const L& learner, const typename L::State& x, int step) {
+  const typename L::State beside = x + L::State::Constant(0.1);
+  EXPECT_TRUE(std::isfinite(learner.value(beside)));
+  EXPECT_TRUE(learner.value_gradient(x).allFinite());
+  EXPECT_TRUE(learner.greedy_action(beside).first.allFinite());
+  if (step % 97 == 0) EXPECT_TRUE(learner.closed_loop_jacobian(beside).allFinite());
+}
+
+// One trial through the step-level interface; the simulation is the caller's. `query`: the
+// queries run before every step (they must change nothing).
 template <class L>
 learn::TrialResult OutsideTrial(L& learner, const typename L::Plant& plant,
-                                const typename L::State& x0, const learn::TrialOptions& options) {
+                                const typename L::State& x0, const learn::TrialOptions& options,
+                                bool query = false) {
   learner.begin_trial(x0, options);
   typename L::State x = x0;
-  while (!learner.trial_over()) {
+  for (int step = 0; !learner.trial_over(); ++step) {
+    if (query) Query(learner, x, step);
     const auto a = learner.act();
     x = plant::rk4_step(plant, x, a.u, a.w, learner.settings().dt);
     learner.observe(x);
@@ -42,7 +57,7 @@ void ExpectSameResult(const learn::TrialResult& a, const learn::TrialResult& b, 
 // trials that ended in failure (the terminal phase), for the caller to check it was exercised.
 template <class Recipe>
 int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, learn::Scheme scheme,
-                                   int trials) {
+                                   int trials, bool query = false) {
   const learn::LearnerSettings s = Recipe::default_settings(scheme);
   auto inside = learn::make_ngnet_learner(task, Recipe::architecture(), s, 5);
   auto outside = learn::make_ngnet_learner(task, Recipe::architecture(), s, 5);
@@ -52,7 +67,7 @@ int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, learn::
     const auto x0 = inside.task().initial_state(inside.rng());
     EXPECT_EQ(x0, outside.task().initial_state(outside.rng()));
     const learn::TrialResult a = inside.run_trial(x0, {learn::Mode::kLearn, t});
-    const learn::TrialResult b = OutsideTrial(outside, plant, x0, {learn::Mode::kLearn, t});
+    const learn::TrialResult b = OutsideTrial(outside, plant, x0, {learn::Mode::kLearn, t}, query);
     ExpectSameResult(a, b, t);
     failures += a.failed;
   }
@@ -60,8 +75,8 @@ int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, learn::
   greedy.mode = learn::Mode::kGreedy;
   greedy.stop_after_t_up = 1.0;
   const auto start = task.start_at(task.test_angle);
-  ExpectSameResult(inside.run_trial(start, greedy), OutsideTrial(outside, plant, start, greedy),
-                   trials);
+  ExpectSameResult(inside.run_trial(start, greedy),
+                   OutsideTrial(outside, plant, start, greedy, query), trials);
   EXPECT_EQ(io::controller_to_json(inside, 5).dump(), io::controller_to_json(outside, 5).dump())
       << learn::scheme_name(scheme);
   return failures;
@@ -79,6 +94,26 @@ TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialForEveryPendulumScheme) {
         ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(task, scheme, 12);
     EXPECT_GT(failures, 0) << learn::scheme_name(scheme) << ": no trial reached the terminal phase";
   }
+}
+
+// The learner's queries are const and keep to their own scratch (Learner::QueryWorkspace):
+// asked before every step of learning and greedy trials, they change no bit of what is learned.
+TEST(StepInterface, QueriesDuringATrialChangeNothingForEveryPendulumScheme) {
+  for (learn::Scheme scheme :
+       {learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
+        learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
+    problem::PendulumSwingUp task;
+    task.set_gamma(recipes::PendulumSwingUpRecipe::printed_gamma(scheme));
+    task.over_rotation = 1.5 * reward::kPi;
+    ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(task, scheme, 6, true);
+  }
+}
+
+TEST(StepInterface, QueriesDuringATrialChangeNothingOnTheCartPole) {
+  problem::CartPoleSwingUp task;
+  task.trial_duration = 2.0;
+  ExpectOutsideLoopLearnsTheSame<recipes::CartPoleSwingUpRecipe>(
+      task, learn::Scheme::kValueGradientRobust, 2, true);
 }
 
 TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialOnTheCartPole) {

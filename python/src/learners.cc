@@ -92,33 +92,31 @@ void bind_step_api(Class<Recipe>& c) {
   });
 }
 
-// V, its gradient, the greedy action and the closed-loop Jacobian at a state.
+// V, its gradient, the greedy action and the closed-loop Jacobian at a state: const queries,
+// callable during a trial without changing it.
 template <class Recipe>
 void bind_learned_functions(Class<Recipe>& c) {
   using Self = PyLearner<Recipe>;
   using Plant = typename Self::Plant;
   c.def(
       "greedy_action",
-      [](Self& s, const py::handle& x) {
+      [](const Self& s, const py::handle& x) {
         query(s, "greedy_action");
-        outside_trial(s, "greedy_action");
         const auto [u, w] = s.learner.greedy_action(state_of<Plant>(x));
         return py::make_tuple(u, w);
       },
       py::arg("x"), "The greedy control and the scheme's worst disturbance (u, w) at x.");
   c.def(
       "value",
-      [](Self& s, const py::handle& x) {
+      [](const Self& s, const py::handle& x) {
         query(s, "value");
-        outside_trial(s, "value");
         return s.learner.value(state_of<Plant>(x));
       },
       py::arg("x"), "V(x).");
   c.def(
       "value_gradient",
-      [](Self& s, const py::handle& x) {
+      [](const Self& s, const py::handle& x) {
         query(s, "value_gradient");
-        outside_trial(s, "value_gradient");
         return s.learner.value_gradient(state_of<Plant>(x));
       },
       py::arg("x"), "dV/dx at x.");
@@ -131,9 +129,8 @@ void bind_learned_functions(Class<Recipe>& c) {
       py::arg("x"), "df/du the value-gradient policy uses at x (the learned model's or exact).");
   c.def(
       "closed_loop_jacobian",
-      [](Self& s, const py::handle& x, double h) {
+      [](const Self& s, const py::handle& x, double h) {
         query(s, "closed_loop_jacobian");
-        outside_trial(s, "closed_loop_jacobian");
         return s.learner.closed_loop_jacobian(state_of<Plant>(x), h);
       },
       py::arg("x"), py::arg("h") = 1e-5,

@@ -13,14 +13,17 @@ from test_plants import python_rk4
 TRIALS = 8  # enough for the terminal phase and the model to be exercised; the loop is Python
 
 
-def python_driven_learning(learner, trials):
-    """The learning trials of the program, simulated here: RK4 in numpy over plant.f."""
+def python_driven_learning(learner, trials, query=False):
+    """The learning trials of the program, simulated here: RK4 in numpy over plant.f. `query`:
+    the learned functions are asked before every step (which must change nothing)."""
     plant, dt = learner.plant, learner.dt
     results = []
     for trial in range(trials):
         x = learner.initial_state()
         learner.begin_trial(x, learn=True, trial=trial)
         while not learner.trial_over:
+            if query:
+                learner.value(x + 0.1), learner.value_gradient(x), learner.greedy_action(x + 0.1)
             u, w = learner.act()
             x = python_rk4(plant, x, u, w, dt)
             learner.observe(x)
@@ -34,6 +37,15 @@ def test_python_driven_learner_writes_the_programs_controller(scheme, tmp_path):
     learner = rrl.PendulumLearner(scheme, seed=11)
     results = python_driven_learning(learner, TRIALS)
     assert len(results) == TRIALS and all(r["duration"] > 0 for r in results)
+    learner.save(tmp_path / "python.json")
+    same_controller_files(expected, tmp_path / "python.json")
+
+
+@pytest.mark.parametrize("scheme", ["vg-robust", "adc"])
+def test_queries_during_a_trial_change_nothing(scheme, tmp_path):
+    expected = learn_with_program(tmp_path / "program", scheme, TRIALS, 11)
+    learner = rrl.PendulumLearner(scheme, seed=11)
+    python_driven_learning(learner, TRIALS, query=True)
     learner.save(tmp_path / "python.json")
     same_controller_files(expected, tmp_path / "python.json")
 
@@ -93,13 +105,13 @@ def test_the_step_api_refuses_calls_out_of_order():
         learner.begin_trial([1e9, 0.0])
     learner.begin_trial([1.0, 0.0], learn=False)
     with pytest.raises(RuntimeError, match="a trial is under way"):
-        learner.greedy_action([0.0, 0.0])
+        learner.learn(1)
     learner.act()
     with pytest.raises(rrl.DivergenceError, match="the greedy trial diverged"):
         learner.observe([2e6, 0.0])
     assert issubclass(rrl.DivergenceError, RuntimeError)
     learner.end_trial()
-    learner.greedy_action([0.0, 0.0])  # outside a trial again
+    learner.learn(1)  # outside a trial again
 
 
 def test_cart_pole_learner_acts_within_its_force_limit():

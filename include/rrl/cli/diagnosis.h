@@ -283,7 +283,7 @@ inline double slice_coordinate(const std::array<double, 2>& range, int i, int si
 }
 
 template <class Learner>
-SlicePoint slice_point(Learner& learner, const typename Learner::State& x,
+SlicePoint slice_point(const Learner& learner, const typename Learner::State& x,
                        const DiagnosisSlice& s) {
   using Plant = typename Learner::Plant;
   SlicePoint p;
@@ -310,7 +310,7 @@ SlicePoint slice_point(Learner& learner, const typename Learner::State& x,
 
 /// The slice of the file comment with `size` points per axis.
 template <class Learner>
-DiagnosisSlice diagnosis_slice(Learner& learner, int size) {
+DiagnosisSlice diagnosis_slice(const Learner& learner, int size) {
   using Task = std::decay_t<decltype(learner.task())>;
   using Plant = typename Learner::Plant;
   static_assert(Task::kAngle + 1 < Learner::n, "diagnose needs a state after the angle");

@@ -52,21 +52,38 @@ class ActorDisturberPolicy {
   std::optional<Actor>& disturber() { return disturber_; }
 
   /// The action at x, whose critic features are `phi`, with noise nu, nw; `robust`: whether the
-  /// disturber acts (else w = 0).
+  /// disturber acts (else w = 0). Keeps the actor's and disturber's own features for learn().
   template <class Control, class Disturbance>
   void act(const Task& task, const double* x, const approx::Features& phi, bool robust,
            const Noise& nu, const DisturbanceNoise& nw, Control* u, Disturbance* w) {
-    if (!actor_shares_) actor_->features(x, &psi_u_, false);
+    act(task, x, phi, robust, nu, nw, u, w, &psi_u_, &psi_w_);
+  }
+  /// The same with psi_u, psi_w as the scratch of features not shared with the critic (a
+  /// query's: the policy is left as it was).
+  template <class Control, class Disturbance>
+  void act(const Task& task, const double* x, const approx::Features& phi, bool robust,
+           const Noise& nu, const DisturbanceNoise& nw, Control* u, Disturbance* w,
+           approx::Features* psi_u, approx::Features* psi_w) const {
+    if (!actor_shares_) actor_->features(x, psi_u, false);
+    const approx::Features& fu = actor_shares_ ? phi : *psi_u;
     for (int i = 0; i < m; ++i)  // (3.11, D.3)
       (*u)[i] = task.control_cost[i].admissible(
-          with_noise(s_.noise, actor_->value(actor_features(phi), i), nu[i], curvature_u(task, i),
+          with_noise(s_.noise, actor_->value(fu, i), nu[i], curvature_u(task, i),
                      [&](double z) { return output_u(task, i, z); }));
-    if (robust && !disturber_shares_) disturber_->features(x, &psi_w_, false);
+    if (robust && !disturber_shares_) disturber_->features(x, psi_w, false);
+    const approx::Features& fw = disturber_shares_ ? phi : *psi_w;
     for (int j = 0; j < l; ++j)  // (3.12, D.4)
       (*w)[j] = robust ? task.disturbance_cost[j].admissible(with_noise(
-                             s_.noise, disturber_->value(disturber_features(phi), j), nw[j],
-                             curvature_w(task, j), [&](double z) { return output_w(task, j, z); }))
+                             s_.noise, disturber_->value(fw, j), nw[j], curvature_w(task, j),
+                             [&](double z) { return output_w(task, j, z); }))
                        : 0.0;
+  }
+  /// Features for act()'s query form: the actor's and the disturber's (empty without one).
+  approx::Features make_actor_features() const {
+    return actor_ ? actor_->make_features() : approx::Features{};
+  }
+  approx::Features make_disturber_features() const {
+    return disturber_ ? disturber_->make_features() : approx::Features{};
   }
 
   /// (3.13, 3.14) for the transition from the state of the last act(), whose critic features

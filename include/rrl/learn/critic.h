@@ -79,11 +79,13 @@ class TdCritic {
 
   /// V at the current state with the weights as updated so far in this trial, and ∂V/∂x into
   /// `grad` unless it is null. One pass: each effective weight is read once for both.
-  double value_at(double* grad) const {
-    if (!grad) return value_of(phi_);
+  double value_at(double* grad) const { return value_at(phi_, grad); }
+  /// The same at the state whose features are `f` (computed by features_at).
+  double value_at(const approx::Features& f, double* grad) const {
+    if (!grad) return value_of(f);
     const double* folded = approx_.weights().data();
     return approx::weighted_sums<n>(
-        phi_, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
+        f, n, [&](int k) { return trace_.weight_of(folded, k); }, grad);
   }
   /// V(x_{k+1}) with the current weights; keeps its features for advance().
   double next_value(const double* next, bool gradient) {
@@ -105,14 +107,29 @@ class TdCritic {
     return approx_.weights().allFinite();
   }
 
-  /// V(x) and ∂V/∂x outside a trial (the weights are folded then), in the current-state buffer.
-  double value(const double* x) {
-    approx_.features(x, &phi_, false);
-    return approx_.value(phi_);
+  // ---- queries: const, into a caller's features, callable during a trial ----
+
+  /// Features for queries, laid out as the trial's (∂φ/∂x factored).
+  approx::Features make_features() const {
+    approx::Features f = approx_.make_features();
+    f.factored_gradient = true;
+    return f;
   }
-  double value_and_gradient(const double* x, double* grad) {
-    approx_.features(x, &phi_);
-    return value_at(grad);
+  /// The features of x into `f`, with ∂φ/∂x if `gradient`.
+  void features_at(const double* x, approx::Features* f, bool gradient) const {
+    approx_.features(x, f, gradient);
+  }
+  /// V(x) with the weights as updated so far, `f` the scratch for x's features. Outside a trial
+  /// (every update folded) it is the approximator's own value, which the outputs were always
+  /// written with; within one, the lazy trace's pending updates count too.
+  double value(const double* x, approx::Features* f) const {
+    approx_.features(x, f, false);
+    return trace_.pending() ? value_of(*f) : approx_.value(*f);
+  }
+  /// V(x) and ∂V/∂x into `grad`, `f` the scratch for x's features.
+  double value_and_gradient(const double* x, double* grad, approx::Features* f) const {
+    approx_.features(x, f);
+    return value_at(*f, grad);
   }
 
   /// The heap memory of the trace [bytes]: two values per weight.

@@ -199,27 +199,60 @@ class Learner {
   Eigen::Matrix<double, n, m> model_input_gain(const State& x) const {
     return model_->input_gain(x);
   }
+  /// The scratch of the queries below: the features of the critic, the actor, the disturber
+  /// and the model at the queried state, and ∂V/∂x there. The queries are const and leave the
+  /// learner as it was, mid-trial too; one workspace per thread.
+  struct QueryWorkspace {
+    approx::Features critic, actor, disturber, model;
+    State gradient = State::Zero();
+  };
+  QueryWorkspace query_workspace() const {
+    QueryWorkspace ws{critic_.make_features(), actors_.make_actor_features(),
+                      actors_.make_disturber_features(),
+                      model_ ? model_->make_features() : approx::Features{}};
+    return ws;
+  }
+
   /// The same from the model's double feature gradient: what the learning loop uses.
-  Eigen::Matrix<double, n, m> model_input_gain_from_features(const State& x) {
-    return model_->input_gain_from_features(x);
+  Eigen::Matrix<double, n, m> model_input_gain_from_features(const State& x) const {
+    QueryWorkspace ws = query_workspace();
+    return model_->input_gain_from_features(x, &ws.model);
   }
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
   /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
-  std::pair<Control, Disturbance> greedy_action(const State& x) {
-    critic_.move_to(x.data(), needs_value_gradient());
-    critic_.value_at(needs_value_gradient() ? grad_ : nullptr);
+  std::pair<Control, Disturbance> greedy_action(const State& x) const {
+    QueryWorkspace ws = query_workspace();
+    return greedy_action(x, &ws);
+  }
+  std::pair<Control, Disturbance> greedy_action(const State& x, QueryWorkspace* ws) const {
+    critic_.features_at(x.data(), &ws->critic, needs_value_gradient());
+    critic_.value_at(ws->critic, needs_value_gradient() ? ws->gradient.data() : nullptr);
+    const bool robust = is_robust(s_.scheme);
     Action a;
-    act_at(x, true, Eigen::Matrix<double, m, 1>::Zero(), Eigen::Matrix<double, l, 1>::Zero(), &a);
+    if (is_value_gradient(s_.scheme)) {
+      const Models* source = gain_from_model() ? &*model_ : nullptr;
+      value_gradient_.greedy(task_, x, ws->gradient.data(), robust, source, &ws->model, &a.u, &a.w);
+    } else {
+      actors_.act(task_, x.data(), ws->critic, robust, Eigen::Matrix<double, m, 1>::Zero(),
+                  Eigen::Matrix<double, l, 1>::Zero(), &a.u, &a.w, &ws->actor, &ws->disturber);
+    }
     return {a.u, a.w};
   }
   /// ∂V/∂x at x (what the value-gradient policies of 3.20 and 3.21 read).
-  State value_gradient(const State& x) {
+  State value_gradient(const State& x) const {
+    QueryWorkspace ws = query_workspace();
     State gradient;
-    critic_.value_and_gradient(x.data(), gradient.data());
+    critic_.value_and_gradient(x.data(), gradient.data(), &ws.critic);
     return gradient;
   }
   /// V(x).
-  double value(const State& x) { return critic_.value(x.data()); }
+  double value(const State& x) const {
+    QueryWorkspace ws = query_workspace();
+    return value(x, &ws);
+  }
+  double value(const State& x, QueryWorkspace* ws) const {
+    return critic_.value(x.data(), &ws->critic);
+  }
 
   /// ∂/∂x of the greedy closed loop ẋ = f(x, u*(x), 0) at x in environment(), u* from
   /// greedy_action(): its eigenvalues are the closed loop's poles at an equilibrium.
@@ -227,10 +260,11 @@ class Learner {
   /// ∂f/∂x and ∂f/∂u by Jets (a Coulomb friction term sign(v) contributes 0), ∂u*/∂x by central
   /// differences with step h·max(1, |x_i|): u* depends on ∂V/∂x, so its derivative needs second
   /// derivatives of V.
-  Eigen::Matrix<double, n, n> closed_loop_jacobian(const State& x, double h = 1e-5) {
+  Eigen::Matrix<double, n, n> closed_loop_jacobian(const State& x, double h = 1e-5) const {
     if (!(h > 0.0 && std::isfinite(h)))
       throw std::invalid_argument("closed_loop_jacobian: the step must be finite and > 0");
-    const Control u = greedy_action(x).first;
+    QueryWorkspace ws = query_workspace();
+    const Control u = greedy_action(x, &ws).first;
     const auto plant = plant::plant_jacobians(environment_, x, u, Disturbance::Zero());
     Eigen::Matrix<double, m, n> du;
     for (int i = 0; i < n; ++i) {
@@ -238,7 +272,8 @@ class Learner {
       State plus = x, minus = x;
       plus[i] += step;
       minus[i] -= step;
-      du.col(i) = (greedy_action(plus).first - greedy_action(minus).first) / (plus[i] - minus[i]);
+      du.col(i) =
+          (greedy_action(plus, &ws).first - greedy_action(minus, &ws).first) / (plus[i] - minus[i]);
     }
     return plant.dfdx + plant.dfdu * du;
   }

@@ -39,21 +39,28 @@ class DynamicsModel {
   /// ∂f̂/∂u at (x, u = 0) as Σ_k W_k ∂b_k/∂u from the double feature gradient. The features at
   /// (x, 0) stay for the update of the same step, which then recomputes only the control axes.
   Gain input_gain_from_features(const State& x) {
+    const Gain gain = input_gain_from_features(x, &chi_);
+    chi_state_ = x;
+    return gain;
+  }
+  /// The same with `chi` as the features' scratch (a query's: the model is left as it was).
+  Gain input_gain_from_features(const State& x, approx::Features* chi) const {
     double in[n + m];
     for (int i = 0; i < n; ++i) in[i] = x[i];
     for (int i = 0; i < m; ++i) in[n + i] = 0.0;
-    approx_.features(in, &chi_, true);
-    chi_state_ = x;
+    approx_.features(in, chi, true);
     Gain gain = Gain::Zero();
     const double* weights = approx_.weights().data();  // n × K column-major
-    for (int j = 0; j < chi_.active; ++j) {
-      const double* g = &chi_.db[static_cast<size_t>(j) * (n + m) + n];
-      const double* wk = weights + static_cast<size_t>(chi_.index[j]) * n;
+    for (int j = 0; j < chi->active; ++j) {
+      const double* g = &chi->db[static_cast<size_t>(j) * (n + m) + n];
+      const double* wk = weights + static_cast<size_t>(chi->index[j]) * n;
       for (int o = 0; o < n; ++o)
         for (int i = 0; i < m; ++i) gain(o, i) += wk[o] * g[i];
     }
     return gain;
   }
+  /// Features for input_gain_from_features' queries.
+  approx::Features make_features() const { return approx_.make_features(); }
 
   /// (D.8) for the transition x → next under u, with `target` = ẋ - ∂f/∂w w. `reuse_state`:
   /// whether input_gain_from_features(x) ran at this x (then only the control axes change).

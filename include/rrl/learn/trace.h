@@ -48,6 +48,9 @@ class LazyTdTrace {
     power_ = 1.0;
   }
 
+  /// Whether steps since the last fold() or reset() are still outside the weights.
+  bool pending() const { return r_ != 0; }
+
   /// The effective weight i given the folded weights `w` (row 0 of the critic's weights).
   double weight(const Eigen::MatrixXd& w, int i) const { return w(0, i) + s_ * a_[i] - b_[i]; }
 
