@@ -264,6 +264,21 @@ TEST(Learner, RejectsMismatchedApproximatorsAndSettings) {
           std::nullopt, std::nullopt,
           approx::NGnet(recipes::PendulumSwingUpRecipe::architecture().value_grid, 2), 1),
       std::invalid_argument);  // a model over (x) instead of (x, u)
+  // The scheme's family owns its networks (Learner::Policy): a value-gradient scheme takes no
+  // actor, an actor-disturber scheme no model.
+  const auto grid = recipes::PendulumSwingUpRecipe::architecture();
+  EXPECT_THROW(learn::NGnetLearner<problem::PendulumSwingUp>(
+                   task, s, approx::NGnet(grid.value_grid), approx::NGnet(grid.value_grid, 1),
+                   std::nullopt, approx::NGnet(grid.model_grid, 2), 1),
+               std::invalid_argument);
+  s = recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic);
+  EXPECT_THROW(learn::NGnetLearner<problem::PendulumSwingUp>(
+                   task, s, approx::NGnet(grid.value_grid), approx::NGnet(grid.value_grid, 1),
+                   approx::NGnet(grid.value_grid, 1), approx::NGnet(grid.model_grid, 2), 1),
+               std::invalid_argument);
+  EXPECT_NO_THROW(learn::NGnetLearner<problem::PendulumSwingUp>(
+      task, s, approx::NGnet(grid.value_grid), approx::NGnet(grid.value_grid, 1),
+      approx::NGnet(grid.value_grid, 1), std::nullopt, 1));
 }
 
 TEST(Learner, RejectsSettingsBeforeUsingThem) {

@@ -21,8 +21,22 @@ double with_noise(NoisePlacement placement, double z, double noise, double curva
   return placement == NoisePlacement::kInsideOutput ? s(z + noise) : s(z + curvature * noise);
 }
 
+/// What the actor-disturber family reads of the settings.
+struct ActorDisturberParameters {
+  NoisePlacement noise = NoisePlacement::kOnAction;
+  ActorOutput output = ActorOutput::kGreedyInverse;
+  bool disturbed = true;  ///< the actor-disturber-critic (robust); false: the actor-critic
+  double dt = 0.01, eta_u = 5.0, eta_w = 5.0;
+
+  static ActorDisturberParameters of(const LearnerSettings& s) {
+    return {s.noise, s.actor_output, s.scheme == Scheme::kActorDisturberCritic,
+            s.dt,    s.eta_u,        s.eta_w};
+  }
+};
+
 /// `Task` gives the costs S_i, Ω_j whose derivatives define greedy-inverse outputs; `Actor`
-/// meets the approximator concept (approx/features.h) and takes the state.
+/// meets the approximator concept (approx/features.h) and takes the state. It acts from the
+/// critic's features, is charged for the actions taken (3.3) and learns from δ (3.13, 3.14).
 template <class Task, class Actor, int m, int l>
 class ActorDisturberPolicy {
  public:
@@ -33,8 +47,8 @@ class ActorDisturberPolicy {
   /// critic's features (shares_features).
   template <class Critic>
   ActorDisturberPolicy(std::optional<Actor> actor, std::optional<Actor> disturber,
-                       const Critic& critic, const LearnerSettings& s)
-      : actor_(std::move(actor)), disturber_(std::move(disturber)), s_(s) {
+                       const Critic& critic, const ActorDisturberParameters& p)
+      : actor_(std::move(actor)), disturber_(std::move(disturber)), p_(p) {
     // An actor or disturber on the critic's grid and window reads the critic's features at x
     // instead of computing its own (every task here).
     // Unqualified after the using-declaration, so that an overload for the approximators' own
@@ -46,10 +60,19 @@ class ActorDisturberPolicy {
     if (disturber_) psi_w_ = disturber_->make_features();
   }
 
-  const std::optional<Actor>& actor() const { return actor_; }
-  std::optional<Actor>& actor() { return actor_; }
-  const std::optional<Actor>& disturber() const { return disturber_; }
-  std::optional<Actor>& disturber() { return disturber_; }
+  const Actor* actor() const { return actor_ ? &*actor_ : nullptr; }
+  Actor* actor() { return actor_ ? &*actor_ : nullptr; }
+  const Actor* disturber() const { return disturber_ ? &*disturber_ : nullptr; }
+  Actor* disturber() { return disturber_ ? &*disturber_ : nullptr; }
+  /// Whether the disturber acts (the actor-disturber-critic).
+  bool robust() const { return p_.disturbed; }
+  /// What the reward charges (3.3): the actions taken, noise included, which the updates (3.13,
+  /// 3.14) correlate with δ (docs/DEVIATIONS.md#charge_noise).
+  template <class Control, class Disturbance>
+  std::pair<const Control*, const Disturbance*> charged(const Control& u,
+                                                        const Disturbance& w) const {
+    return {&u, &w};
+  }
 
   /// The action at x, whose critic features are `phi`, with noise nu, nw; `robust`: whether the
   /// disturber acts (else w = 0). Keeps the actor's and disturber's own features for learn().
@@ -68,13 +91,13 @@ class ActorDisturberPolicy {
     const approx::Features& fu = actor_shares_ ? phi : *psi_u;
     for (int i = 0; i < m; ++i)  // (3.11, D.3)
       (*u)[i] = task.control_cost[i].admissible(
-          with_noise(s_.noise, actor_->value(fu, i), nu[i], curvature_u(task, i),
+          with_noise(p_.noise, actor_->value(fu, i), nu[i], curvature_u(task, i),
                      [&](double z) { return output_u(task, i, z); }));
     if (robust && !disturber_shares_) disturber_->features(x, psi_w, false);
     const approx::Features& fw = disturber_shares_ ? phi : *psi_w;
     for (int j = 0; j < l; ++j)  // (3.12, D.4)
       (*w)[j] = robust ? task.disturbance_cost[j].admissible(with_noise(
-                             s_.noise, disturber_->value(fw, j), nw[j], curvature_w(task, j),
+                             p_.noise, disturber_->value(fw, j), nw[j], curvature_w(task, j),
                              [&](double z) { return output_w(task, j, z); }))
                        : 0.0;
   }
@@ -93,8 +116,8 @@ class ActorDisturberPolicy {
   template <class Control, class Disturbance>
   void learn(const Task& task, const approx::Features& phi, double td, const Control& u,
              const Disturbance& w, Noise nu, DisturbanceNoise nw) {
-    const bool disturbed = s_.scheme == Scheme::kActorDisturberCritic;
-    if (s_.noise == NoisePlacement::kOnAction) {
+    const bool disturbed = p_.disturbed;
+    if (p_.noise == NoisePlacement::kOnAction) {
       for (int i = 0; i < m; ++i)
         nu[i] = input_u(task, i, u[i]) - actor_->value(actor_features(phi), i);
       if (disturbed)
@@ -102,13 +125,13 @@ class ActorDisturberPolicy {
           nw[j] = input_w(task, j, w[j]) - disturber_->value(disturber_features(phi), j);
     }
     for (int i = 0; i < m; ++i) {
-      const double gain = s_.dt * s_.eta_u * td * nu[i];
+      const double gain = p_.dt * p_.eta_u * td * nu[i];
       const approx::Features& psi = actor_features(phi);
       for (int j = 0; j < psi.active; ++j) actor_->weights()(i, psi.index[j]) += gain * psi.b[j];
     }
     if (!disturbed) return;
     for (int k = 0; k < l; ++k) {
-      const double gain = -s_.dt * s_.eta_w * td * nw[k];
+      const double gain = -p_.dt * p_.eta_w * td * nw[k];
       const approx::Features& psi = disturber_features(phi);
       for (int j = 0; j < psi.active; ++j)
         disturber_->weights()(k, psi.index[j]) += gain * psi.b[j];
@@ -125,7 +148,7 @@ class ActorDisturberPolicy {
     return disturber_shares_ ? phi : psi_w_;
   }
 
-  bool identity() const { return s_.actor_output == ActorOutput::kIdentity; }
+  bool identity() const { return p_.output == ActorOutput::kIdentity; }
   // s_u⁻¹ and s_w⁻¹: the cost derivative S' (Ω') for greedy-inverse outputs, else identity.
   double input_u(const Task& t, int i, double a) const {
     return identity() ? a : t.control_cost[i].derivative(a);
@@ -148,7 +171,7 @@ class ActorDisturberPolicy {
   }
 
   std::optional<Actor> actor_, disturber_;
-  LearnerSettings s_;
+  ActorDisturberParameters p_;
   approx::Features psi_u_, psi_w_;
   bool actor_shares_ = false, disturber_shares_ = false;
 };

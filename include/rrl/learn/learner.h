@@ -3,10 +3,12 @@
 /// A learner of the paper's four schemes over any problem, plant and linear-in-parameters
 /// approximators, composed of parts with one job each:
 ///   - the TD critic (critic.h: 3.7-3.10),
-///   - the policy of the scheme's family: actor-disturber (actor_disturber.h: 3.11-3.14, the
-///     actor-disturber-critic and the actor-critic) or value gradient (value_gradient.h: 3.18-3.21,
-///     robust and standard), whose input gain comes from the learned model or the exact plant,
-///   - the dynamics model (model.h: D.7-D.9),
+///   - the policy of the scheme's family, chosen once when the learner is made (Policy, a
+///     variant): actor-disturber (actor_disturber.h: 3.11-3.14, the actor-disturber-critic and
+///     the actor-critic) or value gradient (value_gradient.h: 3.18-3.21, robust and standard),
+///     each owning its networks, its acting, what the reward charges and its own learning
+///     step; the value gradient's includes its dynamics model (model.h: D.7-D.9), the input
+///     gain's source unless the exact plant's is used,
 ///   - the trial protocol (trial.h: length, t_up, failure, divergence),
 /// with exploration noise (noise.h) filtered over τ_n and modulated by V (4.2.1).
 ///
@@ -24,6 +26,7 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
 #include "rrl/approx/concept.h"
 #include "rrl/learn/actor_disturber.h"
@@ -71,17 +74,10 @@ class Learner {
         environment_(task_.plant),
         s_(validated(settings, task_)),
         critic_(make_critic(std::move(critic), s_)),
-        actors_(checked_actor(std::move(actor)), checked_disturber(std::move(disturber)),
-                critic_.approximator(), s_),
-        value_gradient_(s_),
+        policy_(make_policy(std::move(actor), std::move(disturber), std::move(model))),
         rng_(seed),
         noise_u_(s_.dt, s_.tau_n),
-        noise_w_(s_.dt, s_.tau_n) {
-    if (is_value_gradient(s_.scheme) && s_.input_gain == InputGain::kLearnedModel &&
-        (!model || model->dims() != n + m || model->outputs() != n))
-      throw std::invalid_argument("model must take (x, u) and predict every state derivative");
-    if (model) model_.emplace(std::move(*model));
-  }
+        noise_w_(s_.dt, s_.tau_n) {}
 
   /// The problem the learner was built for. Its plant is the learner's knowledge of the plant:
   /// the exact input gain (InputGain::kExact) and the disturbance gain ∂f/∂w come from it.
@@ -97,13 +93,14 @@ class Learner {
   double critic_rate() const { return critic_.rate(); }
   const Critic& critic() const { return critic_.approximator(); }
   Critic& critic() { return critic_.approximator(); }
-  const std::optional<Actor>& actor() const { return actors_.actor(); }
-  std::optional<Actor>& actor() { return actors_.actor(); }
-  const std::optional<Actor>& disturber() const { return actors_.disturber(); }
-  std::optional<Actor>& disturber() { return actors_.disturber(); }
-  /// The dynamics model's approximator, or null.
-  const Model* model() const { return model_ ? &model_->approximator() : nullptr; }
-  Model* model() { return model_ ? &model_->approximator() : nullptr; }
+  /// The actor and the disturber (the actor-disturber family's; null otherwise or without one).
+  const Actor* actor() const { return ad() ? ad()->actor() : nullptr; }
+  Actor* actor() { return ad() ? ad()->actor() : nullptr; }
+  const Actor* disturber() const { return ad() ? ad()->disturber() : nullptr; }
+  Actor* disturber() { return ad() ? ad()->disturber() : nullptr; }
+  /// The dynamics model's approximator (the value-gradient family's), or null.
+  const Model* model() const { return vg() ? vg()->model() : nullptr; }
+  Model* model() { return vg() ? vg()->model() : nullptr; }
   /// The random-number engine (for initial states drawn by the caller).
   RandomEngine& rng() { return rng_; }
 
@@ -193,11 +190,11 @@ class Learner {
 
   /// The input gain ∂f/∂u the value-gradient policy uses at x: the model's (D.9) or the plant's.
   Eigen::Matrix<double, n, m> input_gain(const State& x) const {
-    return gain_from_model() ? model_->input_gain(x) : plant_gains(x).dfdu;
+    return gain_from_model() ? vg()->dynamics()->input_gain(x) : plant_gains(x).dfdu;
   }
   /// ∂f̂/∂u at (x, u = 0) of the learned model through Jets (D.9).
   Eigen::Matrix<double, n, m> model_input_gain(const State& x) const {
-    return model_->input_gain(x);
+    return vg()->dynamics()->input_gain(x);
   }
   /// The scratch of the queries below: the features of the critic, the actor, the disturber
   /// and the model at the queried state, and ∂V/∂x there. The queries are const and leave the
@@ -207,16 +204,17 @@ class Learner {
     State gradient = State::Zero();
   };
   QueryWorkspace query_workspace() const {
-    QueryWorkspace ws{critic_.make_features(), actors_.make_actor_features(),
-                      actors_.make_disturber_features(),
-                      model_ ? model_->make_features() : approx::Features{}};
+    QueryWorkspace ws{critic_.make_features(), {}, {}, {}};
+    if (ad())
+      ws.actor = ad()->make_actor_features(), ws.disturber = ad()->make_disturber_features();
+    if (vg() && vg()->dynamics()) ws.model = vg()->dynamics()->make_features();
     return ws;
   }
 
   /// The same from the model's double feature gradient: what the learning loop uses.
   Eigen::Matrix<double, n, m> model_input_gain_from_features(const State& x) const {
     QueryWorkspace ws = query_workspace();
-    return model_->input_gain_from_features(x, &ws.model);
+    return vg()->dynamics()->input_gain_from_features(x, &ws.model);
   }
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
   /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
@@ -227,15 +225,12 @@ class Learner {
   std::pair<Control, Disturbance> greedy_action(const State& x, QueryWorkspace* ws) const {
     critic_.features_at(x.data(), &ws->critic, needs_value_gradient());
     critic_.value_at(ws->critic, needs_value_gradient() ? ws->gradient.data() : nullptr);
-    const bool robust = is_robust(s_.scheme);
     Action a;
-    if (is_value_gradient(s_.scheme)) {
-      const Models* source = gain_from_model() ? &*model_ : nullptr;
-      value_gradient_.greedy(task_, x, ws->gradient.data(), robust, source, &ws->model, &a.u, &a.w);
-    } else {
-      actors_.act(task_, x.data(), ws->critic, robust, Eigen::Matrix<double, m, 1>::Zero(),
-                  Eigen::Matrix<double, l, 1>::Zero(), &a.u, &a.w, &ws->actor, &ws->disturber);
-    }
+    if (const VgPolicy* p = vg())
+      p->greedy(task_, x, ws->gradient.data(), p->robust(), &ws->model, &a.u, &a.w);
+    else
+      ad()->act(task_, x.data(), ws->critic, ad()->robust(), Eigen::Matrix<double, m, 1>::Zero(),
+                Eigen::Matrix<double, l, 1>::Zero(), &a.u, &a.w, &ws->actor, &ws->disturber);
     return {a.u, a.w};
   }
   /// ∂V/∂x at x (what the value-gradient policies of 3.20 and 3.21 read).
@@ -280,7 +275,12 @@ class Learner {
 
  private:
   using Critics = TdCritic<Critic, n>;
-  using Models = DynamicsModel<Model, n, m>;
+  using AdPolicy = ActorDisturberPolicy<Task, Actor, m, l>;
+  using VgPolicy = ValueGradientPolicy<Task, Model>;
+  /// The scheme's family, chosen once: the actor-disturber's (adc, ac) or the value
+  /// gradient's (vg-robust, vg-standard), each owning its networks, its acting, its reward
+  /// charge and its learning step.
+  using Policy = std::variant<AdPolicy, VgPolicy>;
 
   // Before the trace is built from κ and dt: the rules the controller reader applies too.
   static LearnerSettings validated(const LearnerSettings& settings, const Task& task) {
@@ -296,26 +296,39 @@ class Learner {
       throw std::invalid_argument("the critic's rate eta_rule gives is not finite and >= 0");
     return Critics(std::move(critic), s.dt, s.kappa, eta, s.tau);
   }
-  std::optional<Actor> checked_actor(std::optional<Actor> actor) const {
-    if (!is_value_gradient(s_.scheme) && (!actor || actor->dims() != n || actor->outputs() != m))
+  // The scheme's policy with the networks it uses; those it does not use must be absent.
+  Policy make_policy(std::optional<Actor> actor, std::optional<Actor> disturber,
+                     std::optional<Model> model) const {
+    if (is_value_gradient(s_.scheme)) {
+      if (s_.input_gain == InputGain::kLearnedModel &&
+          (!model || model->dims() != n + m || model->outputs() != n))
+        throw std::invalid_argument("model must take (x, u) and predict every state derivative");
+      if (actor || disturber)
+        throw std::invalid_argument("a value-gradient scheme takes no actor or disturber");
+      return VgPolicy(std::move(model), ValueGradientParameters::of(s_));
+    }
+    if (!actor || actor->dims() != n || actor->outputs() != m)
       throw std::invalid_argument("actor must take the state and have one output per control");
-    return actor;
-  }
-  std::optional<Actor> checked_disturber(std::optional<Actor> disturber) const {
     if (s_.scheme == Scheme::kActorDisturberCritic &&
         (!disturber || disturber->dims() != n || disturber->outputs() != l))
       throw std::invalid_argument(
           "disturber must take the state and have one output per disturbance");
-    return disturber;
+    if (model) throw std::invalid_argument("an actor-disturber scheme takes no dynamics model");
+    return AdPolicy(std::move(actor), std::move(disturber), critic_.approximator(),
+                    ActorDisturberParameters::of(s_));
   }
+  const AdPolicy* ad() const { return std::get_if<AdPolicy>(&policy_); }
+  AdPolicy* ad() { return std::get_if<AdPolicy>(&policy_); }
+  const VgPolicy* vg() const { return std::get_if<VgPolicy>(&policy_); }
+  VgPolicy* vg() { return std::get_if<VgPolicy>(&policy_); }
 
   plant::PlantJacobians<Plant> plant_gains(const State& x) const {
     return plant::plant_jacobians(task_.plant, x, Control::Zero(), Disturbance::Zero());
   }
   // Whether the value-gradient policy takes ∂f/∂u from the learned model (else the plant's).
-  bool gain_from_model() const { return s_.input_gain == InputGain::kLearnedModel && model_; }
+  bool gain_from_model() const { return vg() && vg()->gain_from_model(); }
   // Only the value-gradient policies (3.20, 3.21) read ∂V/∂x.
-  bool needs_value_gradient() const { return is_value_gradient(s_.scheme); }
+  bool needs_value_gradient() const { return vg() != nullptr; }
 
   // Filtered noise with σ modulated by V (4.2.1); both drawn every learning step.
   void step_noise(double v) {
@@ -331,24 +344,23 @@ class Learner {
   // `disturb`: whether the scheme's disturber acts.
   void act_at(const State& x, bool disturb, const Eigen::Matrix<double, m, 1>& nu,
               const Eigen::Matrix<double, l, 1>& nw, Action* a) {
-    const bool robust = disturb && is_robust(s_.scheme);
-    if (is_value_gradient(s_.scheme)) {
-      Models* source = gain_from_model() ? &*model_ : nullptr;
-      value_gradient_.act(task_, x, grad_, robust, nu, nw, source, &a->u, &a->w);
-    } else {
-      actors_.act(task_, x.data(), critic_.features(), robust, nu, nw, &a->u, &a->w);
-    }
+    if (VgPolicy* p = vg())
+      p->act(task_, x, grad_, disturb && p->robust(), nu, nw, &a->u, &a->w);
+    else
+      ad()->act(task_, x.data(), critic_.features(), disturb && ad()->robust(), nu, nw, &a->u,
+                &a->w);
   }
 
   // Augmented reward (3.3, 3.15) of the last action at x_: L(x) - Σ S_i(u_i) + Σ Ω_j(w_j). The
   // value-gradient critic may be charged for the greedy actions (LearnerSettings::charge_noise).
   double reward(bool learn) const {
-    const bool noise_free = is_value_gradient(s_.scheme) && !s_.charge_noise;
-    const Control& u = noise_free ? value_gradient_.greedy_control() : action_.u;
-    const Disturbance& w = noise_free ? value_gradient_.greedy_disturbance() : action_.w;
+    const auto [charged_u, charged_w] =
+        std::visit([&](const auto& p) { return p.charged(action_.u, action_.w); }, policy_);
+    const Control& u = *charged_u;
+    const Disturbance& w = *charged_w;
     double q = task_.state_reward(x_);
     for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u[i]);
-    if (learn && is_robust(s_.scheme))
+    if (learn && std::visit([](const auto& p) { return p.robust(); }, policy_))
       for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w[j]);
     return q;
   }
@@ -356,19 +368,14 @@ class Learner {
   // Model (D.8), critic (3.7-3.10) and, model-free, actor and disturber (3.13, 3.14) updates for
   // the transition x_ → next (step k) under the last action.
   void learn_transition(const State& next, int k) {
-    if (model_ && is_value_gradient(s_.scheme)) {
-      const State measured = (next - x_) / s_.dt;
-      const State target = measured - value_gradient_.gains().dfdw * action_.w;  // (4.3, D.7)
-      model_->learn(x_, action_.u, target, s_.eta_model * s_.dt, gain_from_model());
-    }
+    if (VgPolicy* p = vg()) p->learn(x_, next, action_.u, action_.w);  // the model (D.8)
     const double v_next = critic_.next_value(next.data(), needs_value_gradient());
     const double td = q_ - v_next / s_.tau + (v_next - v_) / s_.dt;  // (3.7)
     if (!std::isfinite(td)) clock_.diverged("the TD error became non-finite", k, true);
     sum_abs_td_ += std::abs(td);
     ++learn_steps_;
     critic_.learn(td);
-    if (!is_value_gradient(s_.scheme))
-      actors_.learn(task_, critic_.features(), td, action_.u, action_.w, nu_, nw_);
+    if (AdPolicy* p = ad()) p->learn(task_, critic_.features(), td, action_.u, action_.w, nu_, nw_);
     critic_.advance();
   }
 
@@ -376,9 +383,7 @@ class Learner {
   Plant environment_;
   LearnerSettings s_;
   Critics critic_;
-  ActorDisturberPolicy<Task, Actor, m, l> actors_;
-  ValueGradientPolicy<Task> value_gradient_;
-  std::optional<Models> model_;
+  Policy policy_;
   RandomEngine rng_;
   FilteredNoise<m> noise_u_;
   FilteredNoise<l> noise_w_;
