@@ -69,10 +69,21 @@ DERIVED_TOLERANCE = 1e-8
 # Learned data: keys added inside it fail the comparison (elsewhere they are only listed).
 LEARNED_FILES = ["controller-*.json"]                    # a learned controller, whole
 LEARNED_KEYS = {"critic", "actor", "disturber", "model", "weights"}  # learned approximators
-# Settings a file may gain with the value files without them mean (SettingInfo::if_absent in
-# include/rrl/learn/settings.h): such an addition to learned data only spells out what was
-# implied, so it is listed as an added key, not counted as a learned difference.
-SETTINGS_IF_ABSENT = {"settings.initial_value": 0.0, "settings.eta_rule": "fixed"}
+# Settings a file may gain with the value files without them mean (the "default" of
+# schemas/settings.schema.json, which tests/io/settings_test.cc checks against
+# SettingInfo::if_absent): such an addition to learned data only spells out what was implied,
+# so it is listed as an added key, not counted as a learned difference.
+SETTINGS_SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "schemas",
+                               "settings.schema.json")
+
+
+def settings_if_absent(path=SETTINGS_SCHEMA):
+    with open(path, encoding="utf-8") as f:
+        properties = json.load(f)["$defs"]["values"]["properties"]
+    return {"settings." + name: p["default"] for name, p in properties.items() if "default" in p}
+
+
+SETTINGS_IF_ABSENT = settings_if_absent()
 #
 # Text reports of analysis/reproduce.py: compared after the path replacement, with the
 # "[  12.3 s] " prefix of run.log lines removed and timing lines dropped; a difference is shown

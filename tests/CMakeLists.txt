@@ -1,21 +1,25 @@
 include(GoogleTest)
 
-# One executable per unit; each test's cases are registered with ctest by name.
+# The unit tests mirror the source: tests/<layer>/<unit>_test.cc tests include/rrl/<layer>/<unit>.h
+# (a layer's tests may share a header beside them), and each layer's files are one executable,
+# <layer>_tests, whose cases are registered with ctest by name. SOURCES: the files; LIBS: more
+# libraries than rrl and GoogleTest.
 function(rrl_add_test name)
-  add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE rrl::rrl GTest::gtest GTest::gtest_main ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE rrl::rrl GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rrl_add_test(plant_test)
-rrl_add_test(ngnet_test)
-rrl_add_test(angle_grid_test)
-rrl_add_test(costs_test)
-rrl_add_test(hinf_test)
-rrl_add_test(linear_game_test)
-rrl_add_test(recipes_test)
+rrl_add_test(plant_tests SOURCES plant/plant_test.cc)
+rrl_add_test(approx_tests SOURCES approx/ngnet_test.cc)
+rrl_add_test(reward_tests SOURCES reward/costs_test.cc)
+rrl_add_test(hinf_tests SOURCES hinf/game_riccati_test.cc)
+rrl_add_test(problem_tests SOURCES problem/linear_game_test.cc)
+rrl_add_test(recipes_tests SOURCES recipes/recipes_test.cc)
 
 # An outside project built against an installed copy of rrl (find_package(rrl CONFIG)).
 add_test(NAME InstallConsumer.BuildsAgainstInstalledPackage
@@ -29,11 +33,13 @@ if(NOT RRL_SANITIZE)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/subdirectory_consumer)
   set_tests_properties(SubdirectoryConsumer.BuildsWithRrlAsASubproject PROPERTIES TIMEOUT 600)
 endif()
-rrl_add_test(learner_test)
-rrl_add_test(step_api_test)
-rrl_add_test(trace_test)
-rrl_add_test(random_test)
-rrl_add_test(allocation_test)
+rrl_add_test(learn_tests
+             SOURCES learn/learner_test.cc learn/critic_test.cc learn/value_gradient_test.cc
+                     learn/model_test.cc learn/controllers_test.cc learn/step_api_test.cc
+                     learn/trace_test.cc learn/angle_grid_test.cc)
+# Its own executable: it replaces the global operator new to count allocations.
+rrl_add_test(allocation_test SOURCES learn/allocation_test.cc)
+rrl_add_test(random_test SOURCES random_test.cc)
 
 # The experiment programs as a user runs them.
 foreach(seed 1 2 3 4 5)
@@ -99,9 +105,9 @@ endif()
 # the example built against an installed copy, learning one standard and one robust controller
 # (seed 1, 1000 trials, LearnerSettings{}, the rule's γ) that must each swing up greedily from
 # 5π/6 (tests/dc_motor_example.sh; about 60 s on 2 idle cores, most of it building the example).
-rrl_add_test(dc_motor_test rrl::cli)
+rrl_add_test(dc_motor_test SOURCES examples/dc_motor_test.cc LIBS rrl::cli)
 target_include_directories(dc_motor_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/dc_motor)
-rrl_add_test(diagnose_test rrl::cli)
+rrl_add_test(cli_tests SOURCES cli/diagnose_test.cc cli/map_test.cc LIBS rrl::cli)
 if(NOT RRL_SANITIZE)
   add_test(NAME DcMotorExample.LearnsSwingUpWithDefaults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dc_motor_example.sh ${CMAKE_BINARY_DIR}
@@ -109,13 +115,12 @@ if(NOT RRL_SANITIZE)
   set_tests_properties(DcMotorExample.LearnsSwingUpWithDefaults PROPERTIES TIMEOUT 600)
 endif()
 # examples/zoo: the untuned plants' Jacobians, unstable goals, energy, bounds and recipes.
-rrl_add_test(zoo_test)
+rrl_add_test(zoo_test SOURCES examples/zoo_test.cc)
 target_include_directories(zoo_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/zoo)
-rrl_add_test(search_test)
-rrl_add_test(batch_test)
-rrl_add_test(map_test rrl::cli)
-rrl_add_test(io_test)
-rrl_add_test(output_test)
+rrl_add_test(search_tests SOURCES search/search_test.cc)
+rrl_add_test(run_tests SOURCES run/batch_test.cc)
+rrl_add_test(io_tests SOURCES io/controller_test.cc io/output_test.cc io/settings_test.cc)
+target_compile_definitions(io_tests PRIVATE RRL_SCHEMAS_DIR="${PROJECT_SOURCE_DIR}/schemas")
 
 # Hostile paths and environments (docs/RELIABILITY.md): device nodes, FIFOs and symlinks in a
 # scratch folder, used run folders, runs at once, failed writes, memory bounds, stop handling,

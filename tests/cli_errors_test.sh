@@ -27,6 +27,8 @@ memory_limit_mb=""
 sanitized=0
 grep -q '^RRL_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" 2> /dev/null && sanitized=1
 
+source "$(dirname "${BASH_SOURCE[0]}")/lib/refusal.sh"
+
 fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
@@ -61,20 +63,11 @@ expect_error() {
   local rc=$? err="" out=""
   IFS= read -r -d '' err < "$dir/stderr"
   IFS= read -r -d '' -n 200 out < "$dir/stdout"
-  local body=${err%$'\n'} problems=()
+  local problems=() error_line=""
   [ "$rc" -eq 2 ] || problems+=("exit code $rc, expected 2")
   [ -z "$out" ] || problems+=("wrote to stdout: ${out//$'\n'/ }")
-  if [ -z "$err" ]; then
-    problems+=("nothing on stderr")
-  elif [[ "$body" == *$'\n'* ]]; then
-    problems+=("more than one line on stderr")
-  else
-    [ "$body" != "$err" ] || problems+=("stderr line not terminated by a newline")
-    [[ "$body" == "$prog: error: "* ]] || problems+=("stderr line does not start with '$prog: error: '")
-    shopt -s nocasematch
-    [[ "$body" =~ $pattern ]] || problems+=("error line does not name the problem (/$pattern/)")
-    shopt -u nocasematch
-  fi
+  error_line_problems "$prog" "$pattern" "$dir/stderr"
+  local body=$error_line
   shopt -s nullglob dotglob
   local left=("$dir"/cwd/* "$dir"/out/*)
   shopt -u nullglob dotglob

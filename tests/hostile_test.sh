@@ -88,6 +88,8 @@ safety_cap="" read_cap=""
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/hostile_test.XXXXXX") || exit 1
 bg_pids=()
+source "$(dirname "${BASH_SOURCE[0]}")/lib/refusal.sh"
+
 cleanup() {
   local p
   for p in "${bg_pids[@]}"; do kill -9 "$p" 2> /dev/null; done
@@ -266,24 +268,9 @@ expect_rc() {
 # expect_error PATTERN [ANTI]: stderr is exactly one line "PROGRAM: error: ...", matching the
 # extended regex PATTERN and not ANTI (case-insensitive).
 expect_error() {
-  local pattern=$1 anti=${2:-} err=""
-  IFS= read -r -d '' err < "$c_err"
-  local body=${err%$'\n'}
-  if [ -z "$err" ]; then
-    problem "nothing on stderr"
-    return
-  fi
-  if [[ "$body" == *$'\n'* ]]; then
-    problem "more than one line on stderr ($(wc -l < "$c_err") lines)"
-    return
-  fi
-  c_errline=$body
-  [ "$body" != "$err" ] || problem "the stderr line does not end with a newline"
-  [[ "$body" == "$c_prog: error: "* ]] || problem "the stderr line does not start with '$c_prog: error: '"
-  shopt -s nocasematch
-  [[ "$body" =~ $pattern ]] || problem "the error line does not match /$pattern/"
-  if [ -n "$anti" ] && [[ "$body" =~ $anti ]]; then problem "the error line matches /$anti/"; fi
-  shopt -u nocasematch
+  local error_line=""
+  error_line_problems "$c_prog" "$1" "$c_err" "${2:-}"
+  c_errline=$error_line
 }
 expect_no_stdout() {
   [ ! -s "$c_out" ] || problem "wrote to stdout: $(head -c 120 "$c_out" | tr '\n' ' ')"

@@ -20,6 +20,9 @@ namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::i
 file also anonymous ones; the files directly under include/rrl/ and src/ (autodiff.h,
 detect.h, random.h, constants.h, parallel.h, divergence.h, version.h, version.cc) open only rrl.
 
+The unit tests mirror the source: a folder of tests/ with *_test.cc files is a layer's (or
+examples/).
+
 Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
                                    and every namespace outside a file's folder)
        layers_test.py --self-test  check that an upward include and a header of plant/ opening
@@ -114,6 +117,20 @@ def violations(root):
     return found
 
 
+def test_folder_violations(root):
+    """A folder of tests/ holding unit tests (*_test.cc) that is no layer of include/rrl/ (nor
+    examples/, the example plants' tests): the unit tests mirror the source."""
+    found = []
+    tests = os.path.join(root, "tests")
+    for folder, _, files in os.walk(tests):
+        if folder == tests or not any(f.endswith("_test.cc") for f in files):
+            continue
+        name = os.path.relpath(folder, tests).split(os.sep)[0]
+        if name not in RANK and name != "examples":
+            found.append(f"{folder}: unit tests in a folder that mirrors no layer of include/rrl/")
+    return found
+
+
 def self_test():
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "include", "rrl", "plant"))
@@ -139,7 +156,7 @@ def main(argv):
     if len(argv) != 2:
         print(__doc__)
         return 2
-    found = violations(argv[1])
+    found = violations(argv[1]) + test_folder_violations(argv[1])
     for v in found:
         print(v)
     print(f"layers_test: {len(found)} upward includes or namespaces outside their folder" if found

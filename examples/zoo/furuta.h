@@ -42,8 +42,8 @@ using rrl::reward::kPi;
 /// D_p = 0.00005 N·m·s/rad, with the motor's back-EMF k_m²/R_m = 0.00021 N·m·s/rad added to
 /// D_r, since u is the torque at zero speed (τ = k_t (V - k_m θ̇)/R_m): D_r = 0.00048. The
 /// workbook's own D_r = 0.0015 and D_p = 0.0005 leave no swing-up at the bound: an energy pump
-/// levels off below 135° (tests/zoo_test.cc, docs/ZOO.md). The parameter to vary: the pendulum's
-/// mass m_p (`--param m_p`).
+/// levels off below 135° (tests/examples/zoo_test.cc, docs/ZOO.md). The parameter to vary: the
+/// pendulum's mass m_p (`--param m_p`).
 struct FurutaPendulum {
   static constexpr int kStates = 4, kControls = 1, kDisturbances = 1;
   static constexpr const char* kName = "furuta_pendulum";

@@ -10,7 +10,7 @@
 /// uniform over the box the mean is the product of the per-axis means, each a one-dimensional
 /// integral. Each is computed by the midpoint rule with kEnergyPointsPerCell points per grid
 /// cell; Σ_i β² is smooth on the scale of a cell, so the rule is accurate to far below the
-/// percent that matters for a learning rate (tests/feature_energy_test.cc checks it against a
+/// percent that matters for a learning rate (tests/approx/ngnet_test.cc checks it against a
 /// sample of the full network).
 
 #include <vector>

@@ -28,7 +28,7 @@ class DynamicsModel {
   Approx& approximator() { return approx_; }
 
   /// ∂f̂/∂u at (x, u = 0) through Jets (D.9). The learning loop gets the same derivative from
-  /// the feature gradient (input_gain_from_features); tests/learner_test.cc checks they agree.
+  /// the feature gradient (input_gain_from_features); tests/learn/model_test.cc checks they agree.
   Gain input_gain(const State& x) const {
     Gain gain;
     const double zero[m > 0 ? m : 1] = {};

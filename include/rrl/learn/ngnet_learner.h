@@ -18,7 +18,7 @@ template <class Task>
 using NGnetLearner = Learner<Task, approx::NGnet, approx::NGnet, approx::NGnet>;
 
 /// Truncation window of the state networks: 4 grid cells on each side (per-axis neglected mass
-/// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/ngnet_test.cc).
+/// below exp(-4.5²) = 1.6e-9 of the nearest basis; tests/approx/ngnet_test.cc).
 inline constexpr int kDefaultWindowRadius = 4;
 
 /// The networks of an NGnet learner: critic, actor and disturber share the state grid; the
@@ -66,7 +66,7 @@ inline double features_bytes(const approx::Features& f) {
 
 /// About the heap memory a learner holds [bytes]: every network's weights and feature buffers
 /// and the critic's eligibility trace (two values per weight). What a run of many learners
-/// budgets for before it starts (io/memory.h); tests/learner_test.cc compares it with the
+/// budgets for before it starts (io/memory.h); tests/io/output_test.cc compares it with the
 /// allocator's count.
 template <class Task>
 double learner_memory_bytes(const NGnetLearner<Task>& learner) {

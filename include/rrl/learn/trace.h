@@ -14,7 +14,7 @@
 /// so a step touches Ã and B at the active features only and updates one scalar S. (Check:
 /// v_r - v_{r-1} = (S_r - S_{r-1}) Ã_r = c_r λ^r Ã_r = c_r e_r.) Before λ^{-r} grows large the
 /// epoch is folded into v0 and e0 (one O(K) pass); the folded weights equal the literal update's
-/// to rounding (tests/trace_test.cc).
+/// to rounding (tests/learn/trace_test.cc).
 
 #include <Eigen/Core>
 #include <algorithm>

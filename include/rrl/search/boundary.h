@@ -18,7 +18,7 @@
 /// for "the smallest γ that acquires the task", not for "how far from the nominal plant".
 /// Returned: the largest passing x evaluated. Exact for the points tried; a passing island that
 /// phase 1 did not sample (narrower than the intervals it left unexplored) can be missed.
-/// (tests/search_test.cc compares the result with a fine grid scan.)
+/// (tests/search/search_test.cc compares the result with a fine grid scan.)
 
 #include <atomic>
 #include <functional>

@@ -26,7 +26,7 @@
 /// Passing points tried beyond the first failure (islands: passing again after a failure) are
 /// reported in `passing_beyond`, never as the answer. Exact for the points tried: a failing
 /// gap between the nominal and the answer that no point fell into is not seen.
-/// (tests/search_test.cc checks all of this on functions with known boundaries.)
+/// (tests/search/search_test.cc checks all of this on functions with known boundaries.)
 
 #include <atomic>
 #include <cmath>

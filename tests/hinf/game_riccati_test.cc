@@ -1,5 +1,7 @@
 // Tests of rrl/hinf/game_riccati.h: game Riccati solvers, critical gamma, H-infinity norms.
 
+#include "rrl/hinf/game_riccati.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +10,6 @@
 #include <random>
 #include <sstream>
 #include <vector>
-
-#include "rrl/hinf/game_riccati.h"
 
 namespace {
 

@@ -1,6 +1,8 @@
 // Result files (rrl/io/files.h): written whole or not at all, replacing an existing file, leaving
 // nothing else in the folder; and the NGnet reader's size checks come before any allocation.
 
+#include "rrl/io/controller.h"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -13,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "rrl/io/controller.h"
+#include "learn/pendulum_learners.h"
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
 #include "rrl/io/provenance.h"
@@ -26,6 +28,7 @@ namespace rrl {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::PendulumLearner;
 
 using ResultFiles = testing::ScratchFolder;
 
@@ -168,6 +171,30 @@ TEST(ControllerFile, ProvenanceIsOptionalAndIgnoredByTheReader) {
     const auto loaded = io::controller_from_json<problem::PendulumSwingUp>(file, "controller");
     EXPECT_EQ(io::controller_to_json(loaded, 7), without);
   }
+}
+
+TEST(ControllerFile, ReloadsToTheSameActions) {
+  problem::PendulumSwingUp task;
+  task.set_gamma(0.45);
+  auto learner = PendulumLearner(
+      task, recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic),
+      11);
+  learn::LearnedController<problem::PendulumSwingUp> record;
+  learn::learn_trials(learner, 5, &record);
+  const auto text = io::controller_to_json(learner, 11).dump();
+  auto loaded = io::controller_from_json<problem::PendulumSwingUp>(
+      io::parse_controller_text(text, "mem"), "mem");
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-6, 6);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector2d x(u(rng), u(rng));
+    const auto a = learner.greedy_action(x);
+    const auto b = loaded.greedy_action(x);
+    EXPECT_EQ(a.first[0], b.first[0]);
+    EXPECT_EQ(a.second[0], b.second[0]);
+    EXPECT_EQ(learner.value(x), loaded.value(x));
+  }
+  EXPECT_EQ(io::controller_to_json(loaded, 11).dump(), text);
 }
 
 }  // namespace
