@@ -82,16 +82,23 @@ int ExpectOutsideLoopLearnsTheSame(const typename Recipe::Problem& task, learn::
   return failures;
 }
 
+constexpr learn::Scheme kPendulumSchemes[] = {
+    learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
+    learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard};
+
+// The pendulum task with the scheme's printed γ and over-rotation at 1.5π instead of 5π, which
+// ends some early trials, so that the terminal phase runs.
+problem::PendulumSwingUp PendulumTaskFor(learn::Scheme scheme) {
+  problem::PendulumSwingUp task;
+  task.set_gamma(recipes::PendulumSwingUpRecipe::printed_gamma(scheme));
+  task.over_rotation = 1.5 * reward::kPi;
+  return task;
+}
+
 TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialForEveryPendulumScheme) {
-  for (learn::Scheme scheme :
-       {learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
-        learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
-    problem::PendulumSwingUp task;
-    task.set_gamma(recipes::PendulumSwingUpRecipe::printed_gamma(scheme));
-    // Over-rotation at 1.5π instead of 5π ends some early trials, so the terminal phase runs.
-    task.over_rotation = 1.5 * reward::kPi;
-    const int failures =
-        ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(task, scheme, 12);
+  for (learn::Scheme scheme : kPendulumSchemes) {
+    const int failures = ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(
+        PendulumTaskFor(scheme), scheme, 12);
     EXPECT_GT(failures, 0) << learn::scheme_name(scheme) << ": no trial reached the terminal phase";
   }
 }
@@ -99,14 +106,9 @@ TEST(StepInterface, OutsideLoopLearnsTheSameAsRunTrialForEveryPendulumScheme) {
 // The learner's queries are const and keep to their own scratch (Learner::QueryWorkspace):
 // asked before every step of learning and greedy trials, they change no bit of what is learned.
 TEST(StepInterface, QueriesDuringATrialChangeNothingForEveryPendulumScheme) {
-  for (learn::Scheme scheme :
-       {learn::Scheme::kActorDisturberCritic, learn::Scheme::kActorCritic,
-        learn::Scheme::kValueGradientRobust, learn::Scheme::kValueGradientStandard}) {
-    problem::PendulumSwingUp task;
-    task.set_gamma(recipes::PendulumSwingUpRecipe::printed_gamma(scheme));
-    task.over_rotation = 1.5 * reward::kPi;
-    ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(task, scheme, 6, true);
-  }
+  for (learn::Scheme scheme : kPendulumSchemes)
+    ExpectOutsideLoopLearnsTheSame<recipes::PendulumSwingUpRecipe>(PendulumTaskFor(scheme), scheme,
+                                                                   6, true);
 }
 
 TEST(StepInterface, QueriesDuringATrialChangeNothingOnTheCartPole) {

@@ -213,8 +213,8 @@ class Learner {
 
   /// The same from the model's double feature gradient: what the learning loop uses.
   Eigen::Matrix<double, n, m> model_input_gain_from_features(const State& x) const {
-    QueryWorkspace ws = query_workspace();
-    return vg()->dynamics()->input_gain_from_features(x, &ws.model);
+    approx::Features chi = vg()->dynamics()->make_features();  // only the model's are needed
+    return vg()->dynamics()->input_gain_from_features(x, &chi);
   }
   /// The greedy control and the scheme's worst disturbance at x, without noise (3.20, 3.21 or
   /// 3.11, 3.12); the disturbance is 0 for the standard schemes.
@@ -235,15 +235,15 @@ class Learner {
   }
   /// ∂V/∂x at x (what the value-gradient policies of 3.20 and 3.21 read).
   State value_gradient(const State& x) const {
-    QueryWorkspace ws = query_workspace();
+    approx::Features phi = critic_.make_features();  // only the critic's are needed
     State gradient;
-    critic_.value_and_gradient(x.data(), gradient.data(), &ws.critic);
+    critic_.value_and_gradient(x.data(), gradient.data(), &phi);
     return gradient;
   }
   /// V(x).
   double value(const State& x) const {
-    QueryWorkspace ws = query_workspace();
-    return value(x, &ws);
+    approx::Features phi = critic_.make_features();  // only the critic's are needed
+    return critic_.value(x.data(), &phi);
   }
   double value(const State& x, QueryWorkspace* ws) const {
     return critic_.value(x.data(), &ws->critic);
