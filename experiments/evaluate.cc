@@ -3,8 +3,8 @@
 // result).
 
 #include "rrl/cli/evaluate_program.h"
-#include "rrl/cli/paper_recipes.h"
+#include "rrl/recipes/paper.h"
 
 int main(int argc, char** argv) {
-  return rrl::cli::evaluate_main<rrl::cli::PaperSwingUpRecipes>(argc, argv);
+  return rrl::cli::evaluate_main<rrl::recipes::PaperSwingUpRecipes>(argc, argv);
 }

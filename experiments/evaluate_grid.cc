@@ -3,8 +3,8 @@
 // the files): Fig. 8 is one command of it, and so are the robustness maps.
 
 #include "rrl/cli/grid_program.h"
-#include "rrl/cli/paper_recipes.h"
+#include "rrl/recipes/paper.h"
 
 int main(int argc, char** argv) {
-  return rrl::cli::grid_main<rrl::cli::PaperSwingUpRecipes>(argc, argv);
+  return rrl::cli::grid_main<rrl::recipes::PaperSwingUpRecipes>(argc, argv);
 }

@@ -12,18 +12,18 @@
 #include <string>
 #include <vector>
 
-#include "rrl/cli/format.h"
 #include "rrl/cli/program.h"
-#include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
 #include "rrl/hinf/game_riccati.h"
 #include "rrl/io/files.h"
+#include "rrl/io/format.h"
 #include "rrl/io/json.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
 #include "rrl/recipes/linear_case.h"
 #include "rrl/run/cluster.h"
+#include "rrl/study/stop.h"
 
 namespace {
 
@@ -79,7 +79,7 @@ std::string csv_row(int trial, const Snapshot& s, bool model) {
     values.insert(values.end(), {s.A_hat(0, 0), s.A_hat(0, 1), s.A_hat(1, 0), s.A_hat(1, 1),
                                  s.B1_hat[0], s.B1_hat[1]});
   std::string row = std::to_string(trial);
-  for (double v : values) row += "," + rrl::cli::format_double(v);
+  for (double v : values) row += "," + rrl::io::format_double(v);
   return row + "\n";
 }
 
@@ -87,7 +87,7 @@ std::string csv_row(int trial, const Snapshot& s, bool model) {
 // the trials (and the final iterate through *final); an empty CSV when stopped by a signal.
 std::string learn(LinearLearner& learner, const rrl::problem::LinearBalance& task, int trials,
                   bool model, Snapshot* average, Snapshot* final) {
-  if (rrl::cli::stop_requested().load()) return "";
+  if (rrl::study::stop_requested().load()) return "";
   std::string csv = "trial,p11,p12,p22,c,ku1,ku2,kw1,kw2";
   csv += model ? ",a11,a12,a21,a22,b1,b2\n" : "\n";
   const int every = std::max(1, trials / 2000);
@@ -96,7 +96,7 @@ std::string learn(LinearLearner& learner, const rrl::problem::LinearBalance& tas
   int counted = 0;
   csv += csv_row(0, snapshot(learner, task), model);
   for (int t = 0; t < trials; ++t) {
-    if (rrl::cli::stop_requested().load()) return "";
+    if (rrl::study::stop_requested().load()) return "";
     learner.run_trial(task.initial_state(learner.rng()), {rrl::learn::Mode::kLearn, t});
     const Snapshot s = snapshot(learner, task);
     if ((t + 1) % every == 0 || t + 1 == trials) csv += csv_row(t + 1, s, model);
@@ -217,7 +217,7 @@ int interrupted(rrl::io::RunFolder& folder, const std::string& adc_csv, const st
   std::fprintf(stderr, "linear_hinf: interrupted: %s\n",
                adc_csv.empty() ? "no learner finished, nothing kept"
                                : ("kept the actor-disturber-critic's adc.csv in " + out).c_str());
-  return rrl::cli::kInterrupted;
+  return rrl::study::kInterrupted;
 }
 
 int run(const Options& o, const std::vector<std::string>& arguments) {
@@ -242,7 +242,7 @@ int run(const Options& o, const std::vector<std::string>& arguments) {
                                     learned_settings,
                                     false,
                                     nullptr});
-  rrl::cli::install_stop_handlers();
+  rrl::study::install_stop_handlers();
   Snapshot adc_avg, adc_final, vg_avg, vg_final;
   const std::string adc_csv = learn(adc, task, o.trials, false, &adc_avg, &adc_final);
   const std::string vg_csv = learn(vg, task, o.trials, true, &vg_avg, &vg_final);
@@ -270,7 +270,7 @@ int run(const Options& o, const std::vector<std::string>& arguments) {
   folder.write("value_gradient.csv", vg_csv);
   folder.write("summary.json", summary.dump(2) + "\n");
   folder.finish("complete");
-  rrl::cli::print_result(summary["relative_errors"].dump() + "\n");
+  rrl::study::print_result(summary["relative_errors"].dump() + "\n");
   return 0;
 }
 

@@ -2,13 +2,13 @@
 // scheme on the pendulum, writes their learning curves, summary.json, controller-<k>.json, and
 // the value function, actor and disturber of controller 0 sampled on a grid (surface.csv).
 
-#include "rrl/cli/format.h"
 #include "rrl/cli/learn_program.h"
+#include "rrl/io/format.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 
 namespace {
 
-using rrl::cli::format_double;
+using rrl::io::format_double;
 
 // V, the greedy control and the scheme's disturbance on a 61×61 grid over (θ, θ̇) (Figs. 5, 6).
 void write_surface(

@@ -19,16 +19,16 @@
 
 #include "rrl/cli/map_program.h"
 #include "rrl/cli/min_gamma_search.h"
-#include "rrl/cli/paper_recipes.h"
 #include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/subcommand_alias.h"
+#include "rrl/recipes/paper.h"
 #include "searches.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"NLopt robustness searches around the learners", "robustness_search"};
   app.require_subcommand(1);
-  using Recipes = rrl::cli::PaperSwingUpRecipes;
+  using Recipes = rrl::recipes::PaperSwingUpRecipes;
   const std::vector<rrl::cli::Search> searches = {
       rrl::cli::add_max_param<Recipes>(app), rrl::cli::add_min_param<Recipes>(app),
       rrl::cli::add_min_gamma<rrl::recipes::PendulumSwingUpRecipe>(app),
@@ -41,6 +41,6 @@ int main(int argc, char** argv) {
   return rrl::cli::run(app, args, [&] {
     for (const auto& s : searches)
       if (s.command->parsed()) return s.run(command_line);
-    return rrl::cli::kBadInput;  // unreachable: a subcommand is required
+    return rrl::study::kBadInput;  // unreachable: a subcommand is required
   });
 }

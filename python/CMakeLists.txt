@@ -15,10 +15,10 @@ pybind11_add_module(rrl_python MODULE
 set_target_properties(rrl_python PROPERTIES
   OUTPUT_NAME _rrl
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/rrl)
-target_link_libraries(rrl_python PRIVATE rrl::cli)
+target_link_libraries(rrl_python PRIVATE rrl::rrl)
 target_compile_options(rrl_python PRIVATE -Wall -Wextra)
 # The static libraries go into a shared module.
-set_target_properties(rrl rrl_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(rrl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python files beside the module (copied again whenever one changes).
 file(GLOB rrl_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rrl/*.py)

@@ -1,6 +1,7 @@
 add_library(rrl STATIC
   hinf/game_riccati.cc
   io/files.cc
+  io/format.cc
   io/memory.cc
   io/output.cc
   io/provenance.cc
@@ -10,6 +11,17 @@ add_library(rrl STATIC
   run/cluster.cc
   search/boundary.cc
   search/from_nominal.cc
+  study/assignments.cc
+  study/ending.cc
+  study/grid_axes.cc
+  study/learning_run.cc
+  study/limits.cc
+  study/progress.cc
+  study/run_report.cc
+  study/search_result.cc
+  study/stop.cc
+  study/table1.cc
+  study/unit_study.cc
   version.cc
 )
 add_library(rrl::rrl ALIAS rrl)
@@ -37,19 +49,15 @@ target_compile_features(rrl PUBLIC cxx_std_17)
 target_compile_options(rrl PRIVATE -Wall -Wextra)
 
 # rrl_cli (rrl::cli when installed): the programs' command-line pieces, include/rrl/cli/ —
-# the program frame and exit codes, flags and the number rule, stop handling, progress, the
-# report of a learning run, the recipe dispatcher. Built where CLI11 is found.
+# the program frame, flags and the number rule, mapped onto the studies of include/rrl/study/
+# (in rrl). Built where CLI11 is found.
 if(TARGET CLI11::CLI11)
   add_library(rrl_cli STATIC
     cli/assignments.cc
-    cli/format.cc
-    cli/grid_axes.cc
     cli/learn_flags.cc
     cli/program.cc
-    cli/progress.cc
-    cli/run_report.cc
     cli/search_flags.cc
-    cli/stop.cc
+    cli/swing_up_options.cc
     cli/subcommand_alias.cc
     cli/validators.cc
   )

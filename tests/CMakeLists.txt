@@ -105,9 +105,9 @@ endif()
 # the example built against an installed copy, learning one standard and one robust controller
 # (seed 1, 1000 trials, LearnerSettings{}, the rule's γ) that must each swing up greedily from
 # 5π/6 (tests/dc_motor_example.sh; about 60 s on 2 idle cores, most of it building the example).
-rrl_add_test(dc_motor_test SOURCES examples/dc_motor_test.cc LIBS rrl::cli)
+rrl_add_test(dc_motor_test SOURCES examples/dc_motor_test.cc)
 target_include_directories(dc_motor_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/dc_motor)
-rrl_add_test(cli_tests SOURCES cli/diagnose_test.cc cli/map_test.cc LIBS rrl::cli)
+rrl_add_test(study_tests SOURCES study/diagnose_test.cc study/map_report_test.cc)
 if(NOT RRL_SANITIZE)
   add_test(NAME DcMotorExample.LearnsSwingUpWithDefaults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dc_motor_example.sh ${CMAKE_BINARY_DIR}

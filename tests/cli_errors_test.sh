@@ -461,7 +461,7 @@ test_robustness_search() {
   expect_error "--upper must be > the nominal m = 2" $p "${mp[@]}" --upper 1.5 --set m=2
   expect_error "--xtol 0.01 is too fine .*--upper 1e\\+308" $p max-param --controller "$REAL" --param m --upper 1e308
   expect_error "--xtol .* is too fine" $p "${mp[@]}" --xtol 1e-320
-  expect_error "the default --upper .*--set m=1e308" $p "${mp[@]}" --set m=1e308
+  expect_error "the default --upper .*--set m=1e\\+308" $p "${mp[@]}" --set m=1e308
   expect_error "--global-evaluations 100 is more than --max-evaluations 60 \\(the default\\)" $p max-param --controller "$REAL" --param m --global-evaluations 100
   expect_error "max-param: .*not expected: 0.5 --lower" $p "${mp[@]}" --lower 0.5
   # min-param: the same flags with --lower instead of --upper

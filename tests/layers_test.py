@@ -13,7 +13,9 @@ own folder and of the layers below it, never one above. The order (README, "Layo
     run                       work units over threads and MPI processes, their journal
     recipes                   the paper's sections: grids, printed settings, our defaults
     search                    robustness searches around the learners
-    cli                       the programs' command-line pieces
+    study                     the studies (a learning run, Table 1, the searches, the grid, the
+                              map, evaluate, diagnose) as typed requests and their life cycle
+    cli                       the programs' flags, mapped onto the studies' requests
 
 Each folder is one namespace: a file under include/rrl/FOLDER/ or src/FOLDER/ opens only
 namespace rrl::FOLDER and namespaces nested in it (details such as rrl::plant::internal), a .cc
@@ -21,7 +23,8 @@ file also anonymous ones; the files directly under include/rrl/ and src/ (autodi
 detect.h, random.h, constants.h, parallel.h, divergence.h, version.h, version.cc) open only rrl.
 
 The unit tests mirror the source: a folder of tests/ with *_test.cc files is a layer's (or
-examples/).
+examples/). The Python bindings (python/src/) build the studies' typed requests themselves: they
+include no header of cli/, the programs' flags.
 
 Usage: layers_test.py ROOT         check the tree at ROOT (exit 1 listing every upward include
                                    and every namespace outside a file's folder)
@@ -37,7 +40,7 @@ LAYERS = [["plant", "hinf", "autodiff.h", "detect.h", "random.h", "constants.h",
            "divergence.h", "version.h", "version.cc"],
           ["approx"],
           ["reward"], ["problem"], ["learn"], ["io"], ["run"],
-          ["recipes"], ["search"], ["cli"]]
+          ["recipes"], ["search"], ["study"], ["cli"]]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"rrl/([^/"]+)')
 # What hides a brace or a namespace from the scan: comments, string and character literals, and
@@ -131,6 +134,24 @@ def test_folder_violations(root):
     return found
 
 
+def python_violations(root):
+    """An include of rrl/cli/ in the Python bindings."""
+    found = []
+    src = os.path.join(root, "python", "src")
+    for folder, _, files in os.walk(src):
+        for name in sorted(files):
+            if not name.endswith((".h", ".cc")):
+                continue
+            path = os.path.join(folder, name)
+            with open(path, encoding="utf-8") as f:
+                for number, line in enumerate(f, 1):
+                    m = INCLUDE.match(line)
+                    if m and m.group(1) == "cli":
+                        found.append(f"{path}:{number}: the Python bindings include rrl/cli "
+                                     "(build the study's request instead)")
+    return found
+
+
 def self_test():
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "include", "rrl", "plant"))
@@ -140,9 +161,16 @@ def self_test():
         with open(os.path.join(root, "include", "rrl", "plant", "bad_namespace.h"), "w") as f:
             f.write('namespace rrl::plant {\nnamespace internal {\n}  // "namespace rrl {"\n}\n'
                     'namespace rrl {\nstruct Pendulum {};\n}  // namespace rrl\n')
-        found = sorted(violations(root))
-    expected = ["plant includes rrl/learn", "plant opens namespace rrl, not rrl::plant"]
-    if len(found) != 2 or any(e not in v for e, v in zip(expected, found)):
+        os.makedirs(os.path.join(root, "include", "rrl", "study"))
+        with open(os.path.join(root, "include", "rrl", "study", "bad_study.h"), "w") as f:
+            f.write('#include "rrl/cli/program.h"\n')
+        os.makedirs(os.path.join(root, "python", "src"))
+        with open(os.path.join(root, "python", "src", "bad_binding.h"), "w") as f:
+            f.write('#include "rrl/study/grid.h"\n#include "rrl/cli/grid_program.h"\n')
+        found = sorted(violations(root)) + python_violations(root)
+    expected = ["plant includes rrl/learn", "plant opens namespace rrl, not rrl::plant",
+                "study includes rrl/cli", "the Python bindings include rrl/cli"]
+    if len(found) != len(expected) or any(e not in v for e, v in zip(expected, found)):
         print("layers_test: the checker missed an upward include or a namespace:", found)
         return 1
     for v in found:
@@ -156,7 +184,7 @@ def main(argv):
     if len(argv) != 2:
         print(__doc__)
         return 2
-    found = violations(argv[1]) + test_folder_violations(argv[1])
+    found = violations(argv[1]) + test_folder_violations(argv[1]) + python_violations(argv[1])
     for v in found:
         print(v)
     print(f"layers_test: {len(found)} upward includes or namespaces outside their folder" if found

@@ -15,12 +15,11 @@
 #include <numeric>
 
 #include "rrl/cli/assignments.h"
-#include "rrl/cli/format.h"
 #include "rrl/cli/learn_flags.h"
 #include "rrl/cli/program.h"
-#include "rrl/cli/run_report.h"
 #include "rrl/cli/validators.h"
 #include "rrl/io/files.h"
+#include "rrl/io/format.h"
 #include "rrl/io/output.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/settings.h"
@@ -30,6 +29,7 @@
 #include "rrl/random.h"
 #include "rrl/run/cluster.h"
 #include "rrl/search/robustness.h"
+#include "rrl/study/run_report.h"
 
 namespace own {
 
@@ -134,9 +134,9 @@ rrl::plant::JacobianCheck check_plant(const LinkagePendulum& plant) {
 }
 
 struct Options {
-  rrl::cli::LearnFlags learn{200, 3, 1, 1, false};  // trials, controllers, seed, threads, quiet
+  rrl::study::LearningRun learn{200, 3, 1, 1, false};  // trials, controllers, seed, threads, quiet
   double gamma = 0.5;
-  std::vector<std::string> set;
+  std::vector<rrl::recipes::ParameterValue> set;  // --set NAME=VALUE
   bool exact_gain = false, expect_robust_wins = false;
   std::string record;  // --record FILE: empty for none
 };
@@ -152,16 +152,16 @@ double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamm
   settings.input_gain =
       o.exact_gain ? rrl::learn::InputGain::kExact : rrl::learn::InputGain::kLearnedModel;
   const std::string name = rrl::learn::scheme_name(scheme);
-  rrl::cli::Progress progress("own_plant " + name, 1L * o.learn.trials * o.learn.controllers,
-                              o.learn.quiet);
+  rrl::study::Progress progress("own_plant " + name, 1L * o.learn.trials * o.learn.controllers,
+                                o.learn.quiet);
   const auto learned =
       rrl::learn::learn_controllers(task, LinkageSwingUpRecipe::architecture(), settings,
-                                    rrl::cli::learn_options(o.learn, progress));
-  const rrl::cli::RunReport report(learned);
+                                    rrl::study::learn_options(o.learn, progress));
+  const rrl::study::RunReport report(learned);
   report.print_diverged("own_plant");
   std::vector<double> max_m(learned.size(), 0.0);
   std::vector<std::string> rows(learned.size());
-  const int threads = rrl::cli::thread_count(o.learn.threads);
+  const int threads = rrl::study::thread_count(o.learn.threads);
   rrl::parallel_for(static_cast<int>(report.finished().size()), threads, [&](int i) {
     const int k = report.finished()[i];
     const auto& learner = *learned[k].learner;
@@ -170,16 +170,16 @@ double mean_heaviest(LinkageSwingUp task, rrl::learn::Scheme scheme, double gamm
     const rrl::search::BoundarySearchOptions range{task.plant.m, 20 * task.plant.m};
     const auto r = rrl::search::max_parameter(learner, "m", task.test_angle, range);
     max_m[k] = r.found ? r.value : 0.0;
-    rows[k] = rrl::cli::formatted(
+    rows[k] = rrl::io::formatted(
         "  %4llu %8.2f s %7.3f %7.3f %8.3f\n", static_cast<unsigned long long>(learned[k].seed),
-        rrl::cli::mean_of_last(learned[k].t_up, 50), learner.input_gain({0.0, 0.0})(1, 0),
+        rrl::study::mean_of_last(learned[k].t_up, 50), learner.input_gain({0.0, 0.0})(1, 0),
         learner.input_gain({kPi, 0.0})(1, 0), max_m[k]);
   });
   const double mean = std::accumulate(max_m.begin(), max_m.end(), 0.0) / max_m.size();
-  std::string text = rrl::cli::formatted(
+  std::string text = rrl::io::formatted(
       "%s (gamma = %g):\n  seed learn t_up   b^(0)  b^(pi)    max m\n", name.c_str(), gamma);
   for (const std::string& row : rows) text += row;
-  rrl::cli::print_result(text + rrl::cli::formatted("  mean max m %.3f kg\n\n", mean));
+  rrl::study::print_result(text + rrl::io::formatted("  mean max m %.3f kg\n\n", mean));
   (*record)[name] = {{"gamma", rrl::io::inf_or_number(gamma)},
                      {"settings", rrl::io::to_json(settings)},
                      {"max_m", max_m},
@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
     rrl::run::refuse_several_processes("own_plant");  // one process: its work is not in units
     if (!o.record.empty()) rrl::io::check_result_file(o.record, {}, "--record");  // before work
     own::LinkageSwingUp task;
-    rrl::cli::apply_sets(task.plant, o.set);
+    rrl::recipes::apply_plant_values(o.set, "--set", task.plant);
     task.validate();
     nlohmann::json record = {{"program", "own_plant"},
                              {"provenance", rrl::io::provenance(command_line)},
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
                              {"controllers", o.learn.controllers},
                              {"seed", o.learn.seed}};
     const rrl::plant::JacobianCheck check = own::check_plant(task.plant);
-    rrl::cli::print_result(
+    rrl::study::print_result(
         "Jacobians through Jets against central differences: " + check.summary() + "\n\n");
     if (!check.passed()) return 4;
     const double robust =
@@ -224,9 +224,9 @@ int main(int argc, char** argv) {
     const double standard = own::mean_heaviest(task, rrl::learn::Scheme::kValueGradientStandard,
                                                std::numeric_limits<double>::infinity(), o, &record);
     if (!o.record.empty()) rrl::io::write_file_atomically(o.record, record.dump(1) + "\n");
-    rrl::cli::print_result(
-        rrl::cli::formatted("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",
-                            robust > standard ? "yes" : "no", robust, standard));
+    rrl::study::print_result(
+        rrl::io::formatted("robust controllers tolerate a larger mass: %s (%.3f vs %.3f kg)\n",
+                           robust > standard ? "yes" : "no", robust, standard));
     return o.expect_robust_wins && !(robust > standard) ? 4 : 0;
   });
 }

@@ -70,5 +70,5 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "zoo: error: %s (plants: %s; zoo --help)\n",
                plant.empty() ? "no PLANT given" : ("unknown plant '" + plant + "'").c_str(),
                plant_names().c_str());
-  return rrl::cli::kBadInput;
+  return rrl::study::kBadInput;
 }

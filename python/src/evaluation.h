@@ -30,7 +30,7 @@ typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& sel
     set_parameters<Plant>(&learner.environment(), plant.cast<py::dict>());
   }
   if (!duration.is_none()) {
-    const double d = flag_number(duration, "duration", "evaluate", "--duration");
+    const double d = number_in(duration, "duration", study::limits::kPositive);
     learn::check_trial_steps(d, learner.settings().dt, "duration");
     learner.task().trial_duration = d;
   }
@@ -50,7 +50,7 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
   const auto& task = learner.task();
   const double theta0 = theta0_arg.is_none()
                             ? task.test_angle
-                            : flag_number(theta0_arg, "theta0", "evaluate", "--theta0");
+                            : number_in(theta0_arg, "theta0", study::limits::kStartAngle);
   const auto x0 = task.start_at(theta0);
   GreedyTrace trace;
   if (with_trace) {  // the vectors here and the arrays they become, reserved at once
@@ -105,8 +105,8 @@ template <class Recipe>
 py::dict evaluate_tests(const PyLearner<Recipe>& self, const py::handle& tests_arg,
                         const py::handle& seed_arg, const py::object& plant,
                         const py::object& duration) {
-  const int tests = flag_int(tests_arg, "tests", "evaluate", "--tests");
-  const std::uint64_t seed = flag_whole(seed_arg, "seed", "evaluate", "--seed");
+  const int tests = int_in(tests_arg, "tests", study::limits::kTests);
+  const std::uint64_t seed = whole_in(seed_arg, "seed", study::limits::kSeed);
   auto learner = evaluation_copy(self, "evaluate_tests", plant, duration);
   // theta0 and t_up of every test, here and in the arrays returned.
   io::check_memory(learn::learner_memory_bytes(learner) + 4.0 * sizeof(double) * tests,

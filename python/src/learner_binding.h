@@ -1,9 +1,9 @@
 #pragma once
 // A learner of one swing-up recipe for Python, which is also what a controller file holds
-// (io::controller_from_json rebuilds it): made from the options the swing-up programs take
-// (rrl/cli/swing_up_options.h builds the task and the settings, so a learner made here is
-// the program's controller k = 0 of the same seed), learning trials in C++ with the GIL
-// released, the step-level interface for a Python simulator, and the learned functions.
+// (io::controller_from_json rebuilds it): made from the request the swing-up programs make of
+// their flags (recipes/request.h builds the task, the settings and the networks, so a learner
+// made here is the program's controller k = 0 of the same seed), learning trials in C++ with the
+// GIL released, the step-level interface for a Python simulator, and the learned functions.
 
 #include <atomic>
 #include <cstdio>
@@ -14,9 +14,9 @@
 #include "common.h"
 #include "limits.h"
 #include "plant_binding.h"
-#include "rrl/cli/swing_up_options.h"
 #include "rrl/io/controller.h"
 #include "rrl/learn/controllers.h"
+#include "rrl/recipes/request.h"
 #include "safety.h"
 
 namespace rrl::python {
@@ -45,63 +45,83 @@ void mutation(const PyLearner<Recipe>& self, const char* call) {
   self.guard.check(PyLearner<Recipe>::kind, call, true);
 }
 
-// "name=value" as the programs' --set and --setting read it: numbers with 17 digits (exact),
-// true/false, or a word.
-inline std::string assignment_text(const std::string& name, const py::handle& value, bool words) {
-  if (py::isinstance<py::bool_>(value) && words)
-    return name + "=" + (value.cast<bool>() ? "true" : "false");
-  if (py::isinstance<py::str>(value) && words) return name + "=" + value.cast<std::string>();
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", to_number(value, name));
-  return name + "=" + text;
-}
-
-inline std::vector<std::string> assignments(const py::object& values, bool words,
-                                            const std::string& what) {
-  std::vector<std::string> out;
+// A dict of NAME: number as a request's plant values (recipes::ParameterValue).
+inline std::vector<recipes::ParameterValue> plant_values(const py::object& values,
+                                                         const std::string& what) {
+  std::vector<recipes::ParameterValue> out;
   if (values.is_none()) return out;
   if (!py::isinstance<py::dict>(values))
     throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
-  for (const auto& [key, value] : values.cast<py::dict>())
-    out.push_back(assignment_text(py::str(key), value, words));
+  for (const auto& [key, value] : values.cast<py::dict>()) {
+    const std::string name = py::str(key);
+    out.push_back({name, to_number(value, name)});
+  }
   return out;
 }
 
-// The options of `pendulum_swingup` / `cartpole_swingup` with these values.
-inline cli::SwingUpOptions swing_up_options(const std::string& scheme, const py::object& gamma,
-                                            const py::object& w_max, const py::object& settings,
-                                            const std::string& input_gain,
-                                            const py::object& plant) {
-  cli::SwingUpOptions o;
-  o.scheme = scheme;
-  if (!gamma.is_none()) o.gamma = flag_number(gamma, "gamma", "swing_up", "--gamma");
-  if (!w_max.is_none()) o.w_max = flag_numbers(w_max, "w_max", "swing_up", "--w-max");
-  if (!input_gain.empty() && input_gain != "model" && input_gain != "exact")
-    throw std::invalid_argument("input_gain must be \"model\" or \"exact\"");
-  o.input_gain = input_gain;
-  o.setting = assignments(settings, true, "settings");
-  o.set = assignments(plant, false, "plant");
-  return o;
+// A dict of NAME: value as a request's learner settings (recipes::SettingValue): a bool, a
+// str (a choice's name) or a number, as given.
+inline std::vector<recipes::SettingValue> setting_values(const py::object& values,
+                                                         const std::string& what) {
+  std::vector<recipes::SettingValue> out;
+  if (values.is_none()) return out;
+  if (!py::isinstance<py::dict>(values))
+    throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
+  for (const auto& [key, value] : values.cast<py::dict>()) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::bool_>(value))
+      out.push_back({name, value.cast<bool>()});
+    else if (py::isinstance<py::str>(value))
+      out.push_back({name, value.cast<std::string>()});
+    else
+      out.push_back({name, to_number(value, name)});
+  }
+  return out;
 }
 
+// The request of a swing-up learner with these arguments, its messages naming them.
+inline recipes::LearningRequest learning_request(const std::string& scheme, const py::object& gamma,
+                                                 const py::object& w_max,
+                                                 const py::object& settings,
+                                                 const std::string& input_gain,
+                                                 const py::object& plant) {
+  recipes::LearningRequest r;
+  r.names = {"plant", "settings", "gamma", "w_max", "input_gain"};
+  r.scheme = learn::parse_scheme(scheme);
+  if (!gamma.is_none()) r.gamma = number_in(gamma, "gamma", study::limits::kPositive);
+  if (!w_max.is_none()) r.w_max = numbers_in(w_max, "w_max", study::limits::kDisturbanceBound);
+  if (!input_gain.empty() && input_gain != "model" && input_gain != "exact")
+    throw std::invalid_argument("input_gain must be \"model\" or \"exact\"");
+  if (!input_gain.empty())
+    r.input_gain = learn::parse_choice<learn::InputGain>(input_gain, "input_gain");
+  r.settings = setting_values(settings, "settings");
+  r.plant = plant_values(plant, "plant");
+  return r;
+}
+
+// The learner of `request` with `seed_arg`, as the program's controller of that seed.
 template <class Recipe>
-PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes,
-                               const cli::SwingUpOptions& o, const py::handle& seed_arg) {
+PyLearner<Recipe> make_learner(const std::vector<std::string>& schemes, const std::string& scheme,
+                               const py::object& gamma, const py::object& w_max,
+                               const py::object& settings, const std::string& input_gain,
+                               const py::object& plant, const py::handle& seed_arg) {
   using Task = typename Recipe::Problem;
   bool known = false;
   std::string names;
   for (const std::string& s : schemes) {
-    known = known || s == o.scheme;
+    known = known || s == scheme;
     names += (names.empty() ? "" : ", ") + s;
   }
   if (!known)
-    throw std::invalid_argument(std::string(Task::kName) + ": unknown scheme '" + o.scheme +
+    throw std::invalid_argument(std::string(Task::kName) + ": unknown scheme '" + scheme +
                                 "' (known: " + names + ")");
-  const std::uint64_t seed = flag_whole(seed_arg, "seed", "swing_up", "--seed");
-  const learn::Scheme scheme = learn::parse_scheme(o.scheme);
-  const Task task = cli::swing_up_task<Recipe>(o, scheme);
-  const learn::LearnerSettings settings = cli::swing_up_settings<Recipe>(o, scheme, task);
-  return {learn::make_ngnet_learner(task, Recipe::architecture(), settings, seed),
+  const recipes::LearningRequest request =
+      learning_request(scheme, gamma, w_max, settings, input_gain, plant);
+  const std::uint64_t seed = whole_in(seed_arg, "seed", study::limits::kSeed);
+  const Task task = recipes::make_task<Recipe>(request);
+  const learn::LearnerSettings learner_settings = recipes::make_settings<Recipe>(request, task);
+  return {learn::make_ngnet_learner(task, recipes::make_architecture<Recipe>(request),
+                                    learner_settings, seed),
           seed,
           false,
           false,
@@ -146,7 +166,7 @@ py::dict learn_trials(PyLearner<Recipe>& self, const py::handle& trials_arg,
                       const py::object& progress) {
   mutation(self, "learn");
   outside_trial(self, "learn");
-  const int trials = flag_int(trials_arg, "trials", "swing_up", "--trials");
+  const int trials = int_in(trials_arg, "trials", study::limits::kPositiveInt);
   io::check_memory(learning_memory_bytes(learn::learner_memory_bytes(self.learner), trials),
                    "learn(trials=" + std::to_string(trials) + ")");
   CallGuard::Hold hold(self.guard, PyLearner<Recipe>::kind, "learn");

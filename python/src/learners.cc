@@ -4,10 +4,10 @@
 #include <limits>
 
 #include "evaluation.h"
-#include "rrl/cli/controller_file.h"
-#include "rrl/cli/paper_recipes.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
+#include "rrl/recipes/paper.h"
 #include "rrl/recipes/pendulum_swing_up.h"
+#include "rrl/study/controller_file.h"
 
 namespace rrl::python {
 
@@ -219,8 +219,8 @@ void bind_learner(py::module_& m, const char* name, const char* program,
                            const py::object& w_max, const py::object& settings,
                            const std::string& input_gain, const py::object& plant,
                            const py::object& seed) {
-          return make_learner<Recipe>(
-              schemes, swing_up_options(scheme, gamma, w_max, settings, input_gain, plant), seed);
+          return make_learner<Recipe>(schemes, scheme, gamma, w_max, settings, input_gain, plant,
+                                      seed);
         }),
         py::arg("scheme") = "vg-robust", py::kw_only(), py::arg("gamma") = py::none(),
         py::arg("w_max") = py::none(), py::arg("settings") = py::none(), py::arg("input_gain") = "",
@@ -240,13 +240,13 @@ void bind_learner(py::module_& m, const char* name, const char* program,
 }
 
 // A controller file of either task into its learner class, through the programs' own reader
-// and dispatch (rrl/cli/controller_file.h, rrl/cli/paper_recipes.h): the bounded reader, the
+// and dispatch (rrl/study/controller_file.h, rrl/recipes/paper.h): the bounded reader, the
 // memory of the text and of its JSON checked before it is parsed (a JSON document that cannot
 // be built must not be started: freeing a half-built one needs memory too), the programs'
 // message for a task none knows.
 py::object load_controller(const py::object& path_like) {
   const std::string path = path_of(path_like);
-  return cli::with_controller_file<cli::PaperSwingUpRecipes>(
+  return study::with_controller_file<recipes::PaperSwingUpRecipes>(
       path, [&](auto recipe, const nlohmann::json& file) {
         return py::cast(load_learner<typename decltype(recipe)::type>(file, path));
       });

@@ -7,12 +7,10 @@
 #include <optional>
 
 #include "learner_binding.h"
-#include "rrl/cli/assignments.h"
-#include "rrl/cli/learn_flags.h"
-#include "rrl/cli/min_gamma_search.h"
 #include "rrl/recipes/cart_pole_swing_up.h"
 #include "rrl/recipes/pendulum_swing_up.h"
 #include "rrl/search/robustness.h"
+#include "rrl/study/min_gamma.h"
 
 namespace rrl::python {
 
@@ -30,16 +28,15 @@ py::dict result_dict(const search::BoundarySearchResult& r) {
   return d;
 }
 
-// The budget of robustness_search's --xtol, --max-evaluations and --global-evaluations (of
-// subcommand `program`), checked by their validators.
-search::BoundarySearchOptions budget(const std::string& program, const py::handle& xtol,
-                                     const py::handle& max_evaluations,
+// The budget of robustness_search's --xtol, --max-evaluations and --global-evaluations, in their
+// ranges.
+search::BoundarySearchOptions budget(const py::handle& xtol, const py::handle& max_evaluations,
                                      const py::handle& global_evaluations) {
   search::BoundarySearchOptions o;
-  o.xtol = flag_number(xtol, "xtol", program, "--xtol");
-  o.max_evaluations = flag_int(max_evaluations, "max_evaluations", program, "--max-evaluations");
+  o.xtol = number_in(xtol, "xtol", study::limits::kPositive);
+  o.max_evaluations = int_in(max_evaluations, "max_evaluations", study::limits::kEvaluations);
   o.global_evaluations =
-      flag_int(global_evaluations, "global_evaluations", program, "--global-evaluations");
+      int_in(global_evaluations, "global_evaluations", study::limits::kEvaluations);
   return o;
 }
 
@@ -72,14 +69,14 @@ py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
                       const py::handle& max_evaluations, const py::handle& global_evaluations) {
   const bool max = direction == search::Direction::kLargest;
   const char* call = max ? "max_param" : "min_param";
-  const std::string program = max ? "max-param" : "min-param";
-  search::BoundarySearchOptions s = budget(program, xtol, max_evaluations, global_evaluations);
-  const double bound = bound_arg.is_none() ? std::nan("")
-                                           : flag_number(bound_arg, max ? "upper" : "lower",
-                                                         program, max ? "--upper" : "--lower");
+  search::BoundarySearchOptions s = budget(xtol, max_evaluations, global_evaluations);
+  const double bound = bound_arg.is_none()
+                           ? std::nan("")
+                           : number_in(bound_arg, max ? "upper" : "lower", study::limits::kFinite);
   const std::optional<double> theta0_given =
-      theta0_arg.is_none() ? std::nullopt
-                           : std::optional(flag_number(theta0_arg, "theta0", program, "--theta0"));
+      theta0_arg.is_none()
+          ? std::nullopt
+          : std::optional(number_in(theta0_arg, "theta0", study::limits::kStartAngle));
   query(self, call);
   outside_trial(self, call);
   // The copy here and the one each test makes of it.
@@ -150,30 +147,31 @@ py::dict min_gamma(const std::string& scheme, const py::object& trials,
     throw std::invalid_argument("min_gamma: scheme must be adc or vg-robust, not '" + scheme + "'");
   if (method != "nlopt" && method != "sweep")
     throw std::invalid_argument("method must be \"nlopt\" or \"sweep\"");
-  cli::internal::MinGammaOptions o;
+  study::MinGammaRequest o;
   o.scheme = scheme;
   o.method = method;
-  o.learn.trials = flag_int(trials, "trials", "min-gamma", "--trials");
-  o.learn.controllers = flag_int(controllers, "controllers", "min-gamma", "--controllers");
-  o.required = flag_int(required, "required", "min-gamma", "--required");
-  o.learn.seed = flag_whole(seed, "seed", "min-gamma", "--seed");
-  o.learn.threads = flag_int(threads, "threads", "min-gamma", "--threads");
-  o.gamma_lo = flag_number(gamma_lo, "gamma_lo", "min-gamma", "--gamma-lo");
-  o.gamma_hi = flag_number(gamma_hi, "gamma_hi", "min-gamma", "--gamma-hi");
-  o.boundary.xtol = flag_number(xtol, "xtol", "min-gamma", "--xtol");
+  o.learn.trials = int_in(trials, "trials", study::limits::kPositiveInt);
+  o.learn.controllers = int_in(controllers, "controllers", study::limits::kControllers);
+  o.required = int_in(required, "required", study::limits::kPositiveInt);
+  o.learn.seed = whole_in(seed, "seed", study::limits::kSeed);
+  o.learn.threads = int_in(threads, "threads", study::limits::kThreads);
+  o.gamma_lo = number_in(gamma_lo, "gamma_lo", study::limits::kPositive);
+  o.gamma_hi = number_in(gamma_hi, "gamma_hi", study::limits::kPositive);
+  o.boundary.xtol = number_in(xtol, "xtol", study::limits::kPositive);
   o.boundary.max_evaluations =
-      flag_int(max_evaluations, "max_evaluations", "min-gamma", "--max-evaluations");
+      int_in(max_evaluations, "max_evaluations", study::limits::kEvaluations);
   o.boundary.global_evaluations =
-      flag_int(global_evaluations, "global_evaluations", "min-gamma", "--global-evaluations");
+      int_in(global_evaluations, "global_evaluations", study::limits::kEvaluations);
   if (o.required > o.learn.controllers)
     throw std::invalid_argument("required must be between 1 and controllers");
   if (method == "nlopt" && !(o.gamma_hi > o.gamma_lo))
     throw std::invalid_argument("need gamma_lo < gamma_hi");
-  cli::check_seed_range(o.learn.seed, o.learn.controllers);
-  o.setting = assignments(settings, true, "settings");
+  study::check_seed_range(o.learn.seed, o.learn.controllers);
+  o.setting = setting_values(settings, "settings");
   problem::PendulumSwingUp task;
-  cli::apply_sets(task.plant, assignments(plant, false, "plant"));
-  search::AcquisitionTest a = cli::internal::acquisition_test<PendulumRecipe>(o, task);
+  o.set = plant_values(plant, "plant");
+  recipes::apply_plant_values(o.set, "plant", task.plant);
+  search::AcquisitionTest a = study::acquisition_test<PendulumRecipe>(o, task);
   std::atomic<bool> stop{false};
   a.stop = &stop;
   int runs = 0;

@@ -81,15 +81,23 @@ def test_settings_are_those_of_the_setting_flag():
     s = learner.settings
     assert (s["eta"], s["charge_noise"], s["noise"]) == (20.0, True, "inside_output")
     assert learner.gamma == pytest.approx(0.6, rel=1e-15)
-    with pytest.raises(ValueError, match=r"^--setting: unknown setting 'etta' \(known: "):
+    # The messages name the arguments (recipes/request.h's RequestNames), the values typed: a
+    # number for a flag is refused as such, not read as the text "1".
+    with pytest.raises(ValueError, match=r"^settings: unknown setting 'etta' \(known: "):
         rrl.PendulumLearner(settings={"etta": 1})
-    with pytest.raises(ValueError, match=r"^--setting charge_noise=maybe: "):
+    with pytest.raises(ValueError, match=r"^settings charge_noise=maybe: "):
         rrl.PendulumLearner(settings={"charge_noise": "maybe"})
+    with pytest.raises(ValueError, match=r"^settings charge_noise: the value must be true or false"):
+        rrl.PendulumLearner(settings={"charge_noise": 1})
+    with pytest.raises(ValueError, match=r"^settings eta: must be a number"):
+        rrl.PendulumLearner(settings={"eta": True})
+    with pytest.raises(ValueError, match=r"^plant m=-1: pendulum: parameter m = -1 kg"):
+        rrl.PendulumLearner(plant={"m": -1})
     with pytest.raises(ValueError, match=r"unknown scheme 'robust'"):
         rrl.PendulumLearner("robust")
     with pytest.raises(ValueError, match=r"^gamma: '-1' is out of range: must be > 0 and "):
         rrl.PendulumLearner(gamma=-1)
-    with pytest.raises(ValueError, match=r"^--gamma is for the robust schemes"):
+    with pytest.raises(ValueError, match=r"^gamma is for the robust schemes"):
         rrl.PendulumLearner("vg-standard", gamma=0.5)
     with pytest.raises(ValueError, match=r"cart_pole_swing_up: unknown scheme 'adc'"):
         rrl.CartPoleLearner("adc")

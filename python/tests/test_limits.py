@@ -326,7 +326,7 @@ def test_a_huge_controller_file_is_a_python_exception_not_an_abort(tmp_path):
             print(type(e).__name__, e)
     """, address_space=SMALL_ADDRESS_SPACE // 2, timeout=60)
     assert r.returncode == 0, (r.returncode, r.stderr[-500:])
-    # The programs' reader and its message (rrl/cli/controller_file.h).
+    # The programs' reader and its message (rrl/study/controller_file.h).
     assert re.match(rf"ValueError reading --controller {re.escape(str(path))} \(41 MB of JSON\) "
                     r"would need about \S+ \S+, more than the 250 MB this run may use \(half of "
                     r"the 500 MB of the address-space limit \(ulimit -v\)\)\n$", r.stdout), r.stdout

@@ -2,21 +2,17 @@
 
 #include "rrl/cli/learn_flags.h"
 
-#include <algorithm>
-#include <thread>
-
-#include "rrl/cli/stop.h"
 #include "rrl/cli/validators.h"
 
 namespace rrl::cli {
 
-void add_learn_flags(CLI::App& app, LearnFlags& flags, const std::string& unit) {
+void add_learn_flags(CLI::App& app, study::LearningRun& flags, const std::string& unit) {
   app.add_option("--trials", flags.trials, "learning trials per " + unit)
       ->check(positive_int())
       ->capture_default_str();
   app.add_option("--controllers", flags.controllers,
                  "independent " + unit + "s (seeds S, S+1, ...)")
-      ->check(whole_in(1, kMaxControllers))
+      ->check(whole_in(study::limits::kControllers))
       ->capture_default_str();
   app.add_option("--seed", flags.seed, "seed S of the first " + unit + " (0 to 2^64 - 1)")
       ->check(seed())
@@ -30,24 +26,15 @@ CLI::Option* add_thread_flag(CLI::App& app, int& threads) {
       .add_option("--threads", threads,
                   "threads of each process (0: all cores; at most 1024; under MPI: the cores "
                   "of a rank)")
-      ->check(whole_in(0, kMaxThreads))
+      ->check(whole_in(study::limits::kThreads))
       ->capture_default_str();
 }
 
-int thread_count(int threads) {
-  return threads > 0 ? threads
-                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-learn::LearnOptions learn_options(const LearnFlags& flags, Progress& progress) {
-  learn::LearnOptions learn;
-  learn.trials = flags.trials;
-  learn.controllers = flags.controllers;
-  learn.seed = flags.seed;
-  learn.threads = thread_count(flags.threads);
-  learn.on_trial = [&progress](int, int) { progress.tick(); };
-  learn.stop = &stop_requested();
-  return learn;
+CLI::Option* add_shard_flag(CLI::App& app, std::string& shard) {
+  return app.add_option("--shard", shard,
+                        "compute only the units K, K + N, ... of the study (K/N: one job of a job "
+                        "array); the outputs come from merging the shards' units "
+                        "(scripts/merge_units.py) and --resume");
 }
 
 }  // namespace rrl::cli

@@ -24,15 +24,6 @@
 
 namespace rrl::cli {
 
-void print_result(const std::string& text) {
-  errno = 0;
-  const bool ok =
-      std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0;
-  if (!ok)
-    throw std::runtime_error(std::string("cannot write standard output: ") +
-                             (errno ? std::strerror(errno) : "write failed"));
-}
-
 void print_error(const std::string& program, const std::string& what) {
   std::fprintf(stderr, "%s: error: %s\n", program.c_str(), io::one_line(what).c_str());
 }

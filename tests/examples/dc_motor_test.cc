@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "rrl/approx/feature_energy.h"
-#include "rrl/cli/swing_up_options.h"
 #include "rrl/plant/plant.h"
 #include "rrl/recipes/concept.h"
+#include "rrl/recipes/request.h"
 
 namespace {
 
@@ -83,25 +83,20 @@ TEST(DcMotor, RecipeLearnsWithTheDefaultRateRule) {
 TEST(DcMotor, ARobustSchemeWithoutAGammaTakesTheRule) {
   static_assert(rrl::recipes::check_recipe<dc::DcMotorRecipe>());
   static_assert(!rrl::recipes::has_printed_gamma<dc::DcMotorRecipe>);
-  rrl::cli::SwingUpOptions o;
-  o.scheme = "vg-robust";
+  rrl::recipes::LearningRequest r;  // vg-robust, no γ given
   const double rule =
       rrl::problem::robust_rule(
           dc::DcMotorSwingUp{},
           dc::DcMotorRecipe::default_settings(rrl::learn::Scheme::kValueGradientRobust).tau)
           .gamma;
-  EXPECT_EQ(
-      rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
-      rule);
+  EXPECT_EQ(rrl::recipes::robust_gamma<dc::DcMotorRecipe>(r), rule);
   EXPECT_NEAR(rule, std::sqrt(0.5 * (1 + std::sqrt(3.0) / 2) / 0.951900), 1e-5);
   EXPECT_GT(rule, rrl::problem::kGammaMargin * 0.184823);
-  o.gamma = 0.3;
-  EXPECT_EQ(
-      rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientRobust),
-      0.3);
-  o.gamma = 0.0;
-  EXPECT_TRUE(std::isinf(
-      rrl::cli::swing_up_gamma<dc::DcMotorRecipe>(o, rrl::learn::Scheme::kValueGradientStandard)));
+  r.gamma = 0.3;
+  EXPECT_EQ(rrl::recipes::robust_gamma<dc::DcMotorRecipe>(r), 0.3);
+  r.gamma = 0.0;
+  r.scheme = rrl::learn::Scheme::kValueGradientStandard;
+  EXPECT_TRUE(std::isinf(rrl::recipes::robust_gamma<dc::DcMotorRecipe>(r)));
 }
 
 // The disturber's bound in the header is the rule's: a fifth of the 5 N·m (k u_max / R) the motor

@@ -42,7 +42,7 @@ TEST(SettingsSchema, DefaultsAreWhatAnAbsentSettingMeans) {
     ASSERT_TRUE(property.contains("default")) << info.name << ": the schema has no default";
     // The if_absent text as --setting reads it, and the schema's default as a file holds it.
     learn::LearnerSettings from_text = start;
-    io::assign_setting(&from_text, info.name, info.if_absent, "if_absent");
+    io::assign_setting(&from_text, info.name, std::string(info.if_absent), "if_absent");
     json file = io::to_json(start);
     file[info.name] = property.at("default");
     EXPECT_EQ(io::to_json(io::settings_from_json(file, "schema")), io::to_json(from_text))

@@ -1,24 +1,18 @@
 #pragma once
 /// \file
-/// A program's frame (docs/RELIABILITY.md): the exit codes, one-line errors on stderr, checked
-/// writes to standard output, and run(), which parses the command line and turns what the work
-/// throws into one error line and its exit code.
+/// A program's frame (docs/RELIABILITY.md): one-line errors on stderr (the exit codes and the
+/// checked write of a result are the study layer's: study/ending.h), and run(), which parses the
+/// command line and turns what the work throws into one error line and its exit code.
 
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "rrl/cli/studies.h"
+#include "rrl/study/ending.h"
+
 namespace rrl::cli {
-
-inline constexpr int kEnvironmentFailure = 1;  ///< a write failed, memory ran out
-inline constexpr int kBadInput = 2;            ///< refused before the work
-inline constexpr int kDiverged = 3;            ///< a learner diverged (DivergenceError)
-inline constexpr int kInterrupted = 130;       ///< SIGINT or SIGTERM: what finished is kept
-
-/// Writes `text` to standard output and flushes it; std::runtime_error if it did not all arrive
-/// (a full disk, /dev/full): a result that is lost is an error, not exit 0.
-void print_result(const std::string& text);
 
 /// "PROGRAM: error: WHAT" on stderr, WHAT on one line (control characters escaped).
 void print_error(const std::string& program, const std::string& what);

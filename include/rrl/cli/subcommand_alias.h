@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "rrl/cli/studies.h"
+
 namespace rrl::cli {
 
 /// `argv` (argv[0] first) with the first `option NAME` or `option=NAME`, NAME one of `names`,

@@ -32,7 +32,6 @@
 #include <vector>
 
 #include "rrl/cli/diagnose_program.h"
-#include "rrl/cli/dispatch.h"
 #include "rrl/cli/evaluate_program.h"
 #include "rrl/cli/grid_program.h"
 #include "rrl/cli/learn_program.h"
@@ -41,7 +40,9 @@
 #include "rrl/cli/parameter_search.h"
 #include "rrl/cli/program.h"
 #include "rrl/cli/robust_rule_program.h"
+#include "rrl/cli/studies.h"
 #include "rrl/recipes/concept.h"
+#include "rrl/recipes/recipe_list.h"
 
 namespace rrl::cli {
 
@@ -61,7 +62,7 @@ template <class Recipe>
 int task_main(int argc, char** argv, const std::string& program, const std::string& description,
               const std::vector<std::string>& schemes = all_schemes()) {
   static_assert(recipes::check_recipe<Recipe>());
-  using Recipes = RecipeList<Recipe>;
+  using Recipes = recipes::RecipeList<Recipe>;
   CLI::App app{description, program};
   app.require_subcommand(1);
   SwingUpOptions learn;
@@ -70,17 +71,17 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
       *learn_command, learn, schemes,
       recipes::has_printed_gamma<Recipe> ? "the recipe's" : "none: give it for a robust scheme",
       w_max_help<typename Recipe::Problem>());
-  EvaluateOptions evaluate;
+  EvaluateRequest evaluate;
   CLI::App* evaluate_command = app.add_subcommand(
       "evaluate", "run a saved controller greedily and report t_up (or --tests N starts)");
   add_evaluate_options<Recipes>(*evaluate_command, evaluate);
-  GridOptions grid;
+  GridRequest grid;
   CLI::App* grid_command =
       app.add_subcommand("grid", "saved controllers over a grid of plant conditions and starts");
   add_grid_options<Recipes>(*grid_command, grid);
   RobustRuleOptions rule;
   CLI::App* rule_command = add_robust_rule(app, rule, robust_schemes(schemes));
-  DiagnoseOptions diagnose;
+  DiagnoseRequest diagnose;
   CLI::App* diagnose_command = add_diagnose<Recipes>(app, diagnose);
   std::vector<Search> searches = {add_max_param<Recipes>(app), add_min_param<Recipes>(app),
                                   add_map<Recipes>(app)};
@@ -89,15 +90,15 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
   return run(app, command_line, [&] {
     if (learn_command->parsed()) {
       learn.arguments = command_line;
-      return run_swing_up<Recipe>(program, learn, NoExtraFiles{});
+      return study::run_swing_up<Recipe>(program, swing_up_request(learn), study::NoExtraFiles{});
     }
     if (evaluate_command->parsed()) {
       evaluate.arguments = command_line;
-      return run_evaluate<Recipes>(evaluate);
+      return study::run_evaluate<Recipes>(evaluate);
     }
     if (grid_command->parsed()) {
       grid.arguments = command_line;
-      return run_grid<Recipes>(grid);
+      return study::run_grid<Recipes>(grid);
     }
     if (rule_command->parsed()) {
       rule.arguments = command_line;
@@ -105,7 +106,7 @@ int task_main(int argc, char** argv, const std::string& program, const std::stri
     }
     if (diagnose_command->parsed()) {
       diagnose.arguments = command_line;
-      return run_diagnose<Recipes>(diagnose);
+      return study::run_diagnose<Recipes>(diagnose);
     }
     for (const Search& s : searches)
       if (s.command->parsed()) return s.run(command_line);

@@ -3,8 +3,11 @@
 /// The learner settings in JSON and as `NAME=VALUE` text, all over the one field list of
 /// learn/settings.h: numbers as numbers, true/false as booleans, choices by name.
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "rrl/io/json.h"
@@ -55,7 +58,33 @@ void assign_text(const std::string& text, const std::string& flag, const char* n
     }
   }
 }
+/// Sets the setting from a typed value: a number for a number, a boolean for a flag, a choice's
+/// name for a choice (`text` of assign_text for any of them).
+template <class T>
+void assign_value(const std::variant<double, bool, std::string>& v, const std::string& flag,
+                  const char* name, T* value) {
+  if (const std::string* text = std::get_if<std::string>(&v))
+    return assign_text(*text, flag, name, value);
+  const std::string what = flag + " " + name;
+  if constexpr (std::is_same_v<T, double>) {
+    if (!std::holds_alternative<double>(v))
+      throw std::invalid_argument(what + ": must be a number");
+    const double d = std::get<double>(v);
+    if (!std::isfinite(d)) throw std::invalid_argument(what + ": must be finite");
+    *value = d;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (!std::holds_alternative<bool>(v))
+      throw std::invalid_argument(what + ": the value must be true or false");
+    *value = std::get<bool>(v);
+  } else {
+    throw std::invalid_argument(what + ": the value must be one of the names of " + name);
+  }
+}
 }  // namespace internal
+
+/// A learner setting's value as a request carries it (recipes/request.h): a number, a boolean,
+/// or text as `--setting NAME=TEXT` takes it (a number, true/false, a choice's name).
+using SettingValue = std::variant<double, bool, std::string>;
 
 /// The settings that files hold, as a JSON object (every field with in_files).
 inline json to_json(const learn::LearnerSettings& s) {
@@ -104,16 +133,17 @@ inline std::string settable_names() {
   return names;
 }
 
-/// Sets the setting `name` from `text` (a number of io/text.h's rule, true/false, or a choice's
-/// name); throws std::invalid_argument("<flag>...") for an unknown or unsettable name or a bad
-/// value. Does not validate the whole: call validate() after the last assignment.
+/// Sets the setting `name` from `v` (text: a number of io/text.h's rule, true/false, or a
+/// choice's name); throws std::invalid_argument("<flag>...") for an unknown or unsettable name or
+/// a bad value (a NaN or an infinity among them). Does not validate the whole: call validate()
+/// after the last assignment.
 inline void assign_setting(learn::LearnerSettings* s, const std::string& name,
-                           const std::string& text, const std::string& flag) {
+                           const SettingValue& v, const std::string& flag) {
   bool found = false;
   learn::visit_settings(*s, [&](const learn::SettingInfo& info, auto& value) {
     if (found || !info.settable || name != info.name) return;
     found = true;
-    internal::assign_text(text, flag, info.name, &value);
+    internal::assign_value(v, flag, info.name, &value);
   });
   if (!found)
     throw std::invalid_argument(flag + ": unknown setting '" + name +

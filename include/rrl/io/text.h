@@ -5,12 +5,15 @@
 /// inf or nan), whole numbers as digits; a refusal is one std::invalid_argument line.
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rrl::io {
 
@@ -104,6 +107,40 @@ inline double parse_number(const std::string& text, const std::string& what) {
   std::string why;
   if (!read_number(text, &v, &why)) throw std::invalid_argument(what + ": " + why);
   return v;
+}
+
+/// The numbers of a comma-separated list, each by the rule above and `check` (when given: the
+/// reason a value is refused, or empty); std::invalid_argument naming `what` for an empty list
+/// or an empty element ('1,,2', a leading or a trailing comma), which would otherwise be dropped
+/// or read as 0.
+inline std::vector<double> parse_number_list(
+    const std::string& text, const std::string& what,
+    const std::function<std::string(const std::string&)>& check = {}) {
+  if (text.empty()) throw std::invalid_argument(what + ": no values");
+  std::vector<double> values;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (part.empty())
+      throw std::invalid_argument(what + ": " + quoted(text) +
+                                  " has an empty value (values are separated by single commas)");
+    const std::string why = check ? check(part) : std::string();
+    if (!why.empty()) throw std::invalid_argument(what + ": " + why);
+    values.push_back(parse_number(part, what));
+    if (comma == std::string::npos) return values;
+    start = comma + 1;
+  }
+}
+
+/// The shortest text that reads back as the same double ("1.2", "1e-05", "inf", "nan"): a value
+/// as given, in messages and unit identities.
+inline std::string exact_number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
 
 /// `v` for a message, with %g (never 309 digits).

@@ -65,7 +65,7 @@ Shard parse_shard(const std::string& text);
 struct BatchOptions {
   int threads = 1;                   ///< threads of each process
   const Journal* journal = nullptr;  ///< may be null: nothing kept
-  /// The study's stop flag (cli/stop.h), may be null. The root hands out no unit once it is
+  /// The study's stop flag (study/stop.h), may be null. The root hands out no unit once it is
   /// set; after the batch every process's flag is set to the agreed "the batch was stopped".
   std::atomic<bool>* stop = nullptr;
   /// Whether every process gets the results (a study that goes on from them: Table 1's rows, the
