@@ -36,7 +36,7 @@ endif()
 rrl_add_test(learn_tests
              SOURCES learn/learner_test.cc learn/critic_test.cc learn/value_gradient_test.cc
                      learn/model_test.cc learn/controllers_test.cc learn/step_api_test.cc
-                     learn/trace_test.cc learn/angle_grid_test.cc)
+                     learn/trace_test.cc learn/angle_grid_test.cc learn/greedy_trial_test.cc)
 # Its own executable: it replaces the global operator new to count allocations.
 rrl_add_test(allocation_test SOURCES learn/allocation_test.cc)
 rrl_add_test(random_test SOURCES random_test.cc)
@@ -107,7 +107,9 @@ endif()
 # 5π/6 (tests/dc_motor_example.sh; about 60 s on 2 idle cores, most of it building the example).
 rrl_add_test(dc_motor_test SOURCES examples/dc_motor_test.cc)
 target_include_directories(dc_motor_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/dc_motor)
-rrl_add_test(study_tests SOURCES study/diagnose_test.cc study/map_report_test.cc)
+rrl_add_test(study_tests SOURCES study/diagnose_test.cc study/map_report_test.cc study/learning_test.cc)
+# The forwarding headers of 0.3 (CHANGELOG.md): an 0.2 program's includes and names.
+rrl_add_test(cli_tests SOURCES cli/forwarding_test.cc LIBS rrl::cli)
 if(NOT RRL_SANITIZE)
   add_test(NAME DcMotorExample.LearnsSwingUpWithDefaults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dc_motor_example.sh ${CMAKE_BINARY_DIR}

@@ -1,9 +1,9 @@
 #pragma once
 // What the `evaluate` program does with a controller, for Python: one greedy trial from rest at
 // theta0 on a changed plant (optionally with its trace), or N trials from the task's random
-// initial states; both on a copy of the learner through rrl::learn::run_greedy_trial, with the
-// limits of evaluate's flags (limits.h), the memory checked up front, and Ctrl-C stopping them
-// (safety.h).
+// initial states; both on a snapshot of the learner through its const queries (rrl::learn::
+// run_greedy_trial, learn/greedy_trial.h), with the limits of evaluate's flags (limits.h), the
+// memory checked up front, and Ctrl-C stopping them (safety.h).
 
 #include <limits>
 
@@ -12,29 +12,37 @@
 
 namespace rrl::python {
 
-// The copy a greedy evaluation runs on: the environment's parameters changed by `plant`, the
-// trial length by `duration` (the rules and messages of evaluate's --set and --duration);
-// `extra` bytes beyond the copy (traces, results) are checked with it.
+// What a greedy evaluation runs on: a snapshot of the learner (a copy taken at the call, so
+// that the learner is free for other threads while it runs without the GIL, and another
+// thread's learning never waits for it), the environment with the parameters `plant` changes,
+// and the trial length `duration` (the rules and messages of evaluate's --set and --duration).
 template <class Recipe>
-typename PyLearner<Recipe>::Learner evaluation_copy(const PyLearner<Recipe>& self, const char* call,
-                                                    const py::object& plant,
-                                                    const py::object& duration) {
+struct Evaluation {
+  typename PyLearner<Recipe>::Learner learner;
+  typename PyLearner<Recipe>::Plant environment;
+  learn::GreedyOptions options;
+  double duration = 0.0;  // the trial's length [s]
+};
+template <class Recipe>
+Evaluation<Recipe> evaluation(const PyLearner<Recipe>& self, const char* call,
+                              const py::object& plant, const py::object& duration) {
   using Plant = typename PyLearner<Recipe>::Plant;
   query(self, call);
   outside_trial(self, call);
   io::check_memory(learn::learner_memory_bytes(self.learner), std::string(call) + "()");
-  auto learner = self.learner;
+  Evaluation<Recipe> e{
+      self.learner, self.learner.environment(), {}, self.learner.task().trial_duration};
   if (!plant.is_none()) {
     if (!py::isinstance<py::dict>(plant))
       throw std::invalid_argument("plant must be a dict of NAME: VALUE");
-    set_parameters<Plant>(&learner.environment(), plant.cast<py::dict>());
+    set_parameters<Plant>(&e.environment, plant.cast<py::dict>());
   }
   if (!duration.is_none()) {
     const double d = number_in(duration, "duration", study::limits::kPositive);
-    learn::check_trial_steps(d, learner.settings().dt, "duration");
-    learner.task().trial_duration = d;
+    learn::check_trial_steps(d, self.learner.settings().dt, "duration");
+    e.options.duration = e.duration = d;
   }
-  return learner;
+  return e;
 }
 
 // The trace of a greedy trial: t, the states from the start and the controls of every step.
@@ -46,7 +54,8 @@ template <class Recipe>
 py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_arg,
                         const py::object& plant, const py::object& duration, bool with_trace) {
   using Learner = typename PyLearner<Recipe>::Learner;
-  Learner learner = evaluation_copy(self, "evaluate", plant, duration);
+  const Evaluation<Recipe> e = evaluation(self, "evaluate", plant, duration);
+  const Learner& learner = e.learner;
   const auto& task = learner.task();
   const double theta0 = theta0_arg.is_none()
                             ? task.test_angle
@@ -54,7 +63,7 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
   const auto x0 = task.start_at(theta0);
   GreedyTrace trace;
   if (with_trace) {  // the vectors here and the arrays they become, reserved at once
-    const double steps = std::ceil(task.trial_duration / learner.settings().dt) + 1;
+    const double steps = std::ceil(e.duration / learner.settings().dt) + 1;
     const double per_step = sizeof(double) * (1 + x0.size() + Learner::m);
     io::check_memory(learn::learner_memory_bytes(learner) + 2 * per_step * steps,
                      "evaluate(trace=True)");
@@ -64,8 +73,7 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
   }
   trace.t.push_back(0.0);
   trace.x.insert(trace.x.end(), x0.data(), x0.data() + x0.size());
-  // Called after every step (which it does not change): Ctrl-C ends the trial there, the copy
-  // is dropped.
+  // Called after every step (which it does not change): Ctrl-C ends the trial there.
   SignalPoll signals;
   const typename Learner::Observer observer = [&](double t, const auto& x, const auto& u,
                                                   const auto&) {
@@ -78,7 +86,7 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
   learn::GreedyTrial r;
   try {
     py::gil_scoped_release release;
-    r = learn::run_greedy_trial(learner, x0, observer);
+    r = learn::run_greedy_trial(learner, e.environment, x0, observer, e.options);
   } catch (const Interrupted&) {
     signals.raise();
   }
@@ -88,7 +96,7 @@ py::dict evaluate_trial(const PyLearner<Recipe>& self, const py::object& theta0_
   out["failed"] = r.trial.failed;
   out["success"] = learn::test_succeeded(task, r.trial);
   out["diverged"] = r.divergence.empty() ? py::object(py::none()) : py::str(r.divergence);
-  out["parameters"] = parameters_dict(learner.environment());
+  out["parameters"] = parameters_dict(e.environment);
   if (with_trace) {
     const py::ssize_t steps = trace.t.size(), n = x0.size(), m = Learner::m;
     py::dict tr;
@@ -107,13 +115,14 @@ py::dict evaluate_tests(const PyLearner<Recipe>& self, const py::handle& tests_a
                         const py::object& duration) {
   const int tests = int_in(tests_arg, "tests", study::limits::kTests);
   const std::uint64_t seed = whole_in(seed_arg, "seed", study::limits::kSeed);
-  auto learner = evaluation_copy(self, "evaluate_tests", plant, duration);
+  const Evaluation<Recipe> e = evaluation(self, "evaluate_tests", plant, duration);
   // theta0 and t_up of every test, here and in the arrays returned.
-  io::check_memory(learn::learner_memory_bytes(learner) + 4.0 * sizeof(double) * tests,
+  io::check_memory(learn::learner_memory_bytes(e.learner) + 4.0 * sizeof(double) * tests,
                    "evaluate_tests(tests=" + std::to_string(tests) + ")");
   std::atomic<bool> stop{false};
-  const learn::GreedyTests g =
-      interruptible(stop, [&] { return learn::run_greedy_tests(learner, tests, seed, &stop); });
+  const learn::GreedyTests g = interruptible(stop, [&] {
+    return learn::run_greedy_tests(e.learner, e.environment, tests, seed, &stop, e.options);
+  });
   py::dict out;
   out["tests"] = tests;
   out["seed"] = seed;

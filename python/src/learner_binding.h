@@ -150,7 +150,7 @@ std::string controller_text(const PyLearner<Recipe>& self, const char* call) {
   return io::controller_to_json(self.learner, self.seed).dump() + "\n";
 }
 
-// A copy of the learner (copy(), and the start of every evaluation), its memory checked first.
+// A copy of the learner (copy()), its memory checked first.
 template <class Recipe>
 PyLearner<Recipe> learner_copy(const PyLearner<Recipe>& self, const char* call) {
   query(self, call);

@@ -61,7 +61,7 @@ py::dict nominal_dict(const search::NominalSearchResult& r) {
 
 // robustness_search max-param / min-param: from the controller's nominal value up to `bound`
 // (default 10 times it) or down to it (default a tenth), checked as a value of the parameter;
-// on a copy of the controller, without the GIL, stopped by Ctrl-C between its tests.
+// on a snapshot of the controller, without the GIL, stopped by Ctrl-C between its tests.
 template <class Recipe>
 py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
                       const py::object& theta0_arg, search::Direction direction,
@@ -79,9 +79,10 @@ py::dict param_search(const PyLearner<Recipe>& self, const std::string& param,
           : std::optional(number_in(theta0_arg, "theta0", study::limits::kStartAngle));
   query(self, call);
   outside_trial(self, call);
-  // The copy here and the one each test makes of it.
-  io::check_memory(2 * learn::learner_memory_bytes(self.learner), std::string(call) + "()");
-  auto controller = self.learner;
+  // A snapshot of the controller (the learner is free for other threads meanwhile); its probes
+  // are its const queries on a changed plant (learn/greedy_trial.h), no further copy.
+  io::check_memory(learn::learner_memory_bytes(self.learner), std::string(call) + "()");
+  const auto controller = self.learner;
   search::set_range_from_nominal(controller.environment(), param, direction, bound,
                                  max ? "upper" : "lower", &s);
   const double theta0 = theta0_given ? *theta0_given : controller.task().test_angle;
@@ -135,7 +136,7 @@ void def_param_searches(py::module_& m) {
 using PendulumRecipe = recipes::PendulumSwingUpRecipe;
 
 // robustness_search min-gamma: its flags' rules, its checks before the work (the acquisition
-// test with the learners' memory for the threads: cli/min_gamma_search.h), without the GIL,
+// test with the learners' memory for the threads: study/min_gamma.h), without the GIL,
 // stopped by Ctrl-C between learning trials.
 py::dict min_gamma(const std::string& scheme, const py::object& trials,
                    const py::object& controllers, const py::object& required,

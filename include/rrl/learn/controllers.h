@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Running NGnet learners: the learning trials of one controller, many independent controllers
-/// over threads (results independent of the thread count), and greedy test trials whose
-/// divergence is a result, not an error.
+/// Running NGnet learners: the learning trials of one controller and many independent
+/// controllers over threads (results independent of the thread count); greedy test trials are
+/// learn/greedy_trial.h's.
 
 #include <atomic>
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rrl/learn/greedy_trial.h"
 #include "rrl/learn/ngnet_learner.h"
 #include "rrl/learn/success.h"
 #include "rrl/parallel.h"
@@ -58,31 +59,6 @@ void learn_trials(NGnetLearner<Task>& learner, int trials, LearnedController<Tas
     if (on_trial) on_trial(t);
   }
   out->complete = true;
-}
-
-/// What a greedy trial did. A greedy trial whose state blows up (DivergenceError) is a failed
-/// trial with t_up = 0 and the message, not an error: a controller tested on a plant it cannot
-/// handle (evaluate, the searches' probes) has found its limit.
-struct GreedyTrial {
-  TrialResult trial;
-  std::string divergence;  ///< empty unless the trial diverged
-};
-template <class Learner>
-GreedyTrial run_greedy_trial(Learner& learner, const typename Learner::State& x0,
-                             const typename Learner::Observer& observer = {},
-                             double stop_after_t_up = std::numeric_limits<double>::infinity()) {
-  GreedyTrial g;
-  try {
-    TrialOptions options;
-    options.mode = Mode::kGreedy;
-    options.stop_after_t_up = stop_after_t_up;
-    g.trial = learner.run_trial(x0, options, observer);
-  } catch (const DivergenceError& e) {
-    g.trial = TrialResult{};
-    g.trial.failed = true;
-    g.divergence = e.what();
-  }
-  return g;
 }
 
 /// How learn_controllers runs.

@@ -249,6 +249,14 @@ class Learner {
     return critic_.value(x.data(), &ws->critic);
   }
 
+  /// The reward of a step at x under u without a disturber: L(x) - Σ S_i(u_i) (3.3), what a
+  /// greedy trial is charged (its finiteness is checked every step).
+  double control_reward(const State& x, const Control& u) const {
+    double q = task_.state_reward(x);
+    for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u[i]);
+    return q;
+  }
+
   /// ∂/∂x of the greedy closed loop ẋ = f(x, u*(x), 0) at x in environment(), u* from
   /// greedy_action(): its eigenvalues are the closed loop's poles at an equilibrium.
   ///   J = ∂f/∂x + ∂f/∂u ∂u*/∂x,
@@ -356,10 +364,8 @@ class Learner {
   double reward(bool learn) const {
     const auto [charged_u, charged_w] =
         std::visit([&](const auto& p) { return p.charged(action_.u, action_.w); }, policy_);
-    const Control& u = *charged_u;
     const Disturbance& w = *charged_w;
-    double q = task_.state_reward(x_);
-    for (int i = 0; i < m; ++i) q -= task_.control_cost[i].cost(u[i]);
+    double q = control_reward(x_, *charged_u);
     if (learn && std::visit([](const auto& p) { return p.robust(); }, policy_))
       for (int j = 0; j < l; ++j) q += task_.disturbance_cost[j].cost(w[j]);
     return q;

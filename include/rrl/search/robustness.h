@@ -38,11 +38,12 @@ namespace rrl::search {
 template <class Task>
 TestOutcome test_controller(const learn::NGnetLearner<Task>& controller, const std::string& name,
                             double value, double theta0) {
-  learn::NGnetLearner<Task> learner = controller;
-  plant::set_parameter(learner.environment(), name, value);
+  typename Task::Plant environment = controller.environment();
+  plant::set_parameter(environment, name, value);
+  const Task& task = controller.task();
   const learn::TrialResult r =
-      learn::run_greedy_trial(learner, learner.task().start_at(theta0)).trial;
-  return {learn::test_succeeded(learner.task(), r), r.t_up / learner.task().trial_duration};
+      learn::run_greedy_trial(controller, environment, task.start_at(theta0)).trial;
+  return {learn::test_succeeded(task, r), r.t_up / task.trial_duration};
 }
 
 /// Which way a parameter search goes from the nominal value.

@@ -74,18 +74,17 @@ struct GridController {
 
 // Every controller file, of the task of the first; --set and --duration applied. Each is read
 // with its memory checked beside `work` (the study's results), the learners read before it and
-// a learner per thread (the units' copies; and the threads' reserved address space); then all
-// of them.
+// the threads' reserved address space; then all of them. The units share the learners (their
+// greedy trials use its const queries, learn/greedy_trial.h), copying only the plant.
 template <class Task>
 std::vector<GridController<Task>> grid_controllers(const GridRequest& o,
                                                    const MemoryBeside& work = {}) {
   std::vector<GridController<Task>> out;
   const int threads = thread_count(o.threads);
   const double reserved = io::thread_reserve_bytes(threads);
-  double held = 0, largest = 0;
+  double held = 0;
   for (const std::string& path : o.controllers) {
-    const json file =
-        read_controller_json(path, {work.bytes + held + threads * largest, work.what, reserved});
+    const json file = read_controller_json(path, {work.bytes + held, work.what, reserved});
     if (const std::string task = io::controller_task(file, path); task != Task::kName)
       throw std::invalid_argument("--controller " + path + ": a controller of task " + task +
                                   ", not " + Task::kName +
@@ -98,12 +97,11 @@ std::vector<GridController<Task>> grid_controllers(const GridRequest& o,
       learn::check_trial_steps(o.duration, c.learner.settings().dt, "--duration");
       c.learner.task().trial_duration = o.duration;
     }
-    const double bytes = learn::learner_memory_bytes(c.learner);
-    held += bytes, largest = std::max(largest, bytes);
+    held += learn::learner_memory_bytes(c.learner);
     out.push_back(std::move(c));
   }
-  io::check_memory(work.bytes + held + threads * largest,
-                   std::to_string(out.size()) + " controllers" + work.what, reserved);
+  io::check_memory(work.bytes + held, std::to_string(out.size()) + " controllers" + work.what,
+                   reserved);
   return out;
 }
 
@@ -143,17 +141,18 @@ inline std::string cell_id(int controller, const std::vector<GridAxis>& axes,
 template <class Task>
 run::Result grid_cell(const GridController<Task>& c, const std::vector<GridAxis>& axes,
                       const std::vector<double>& values, const GridRequest& o) {
-  learn::NGnetLearner<Task> learner = c.learner;
+  typename Task::Plant environment = c.learner.environment();  // the condition's plant
   for (size_t i = 0; i < axes.size(); ++i)
-    plant::set_parameter(learner.environment(), axes[i].name, values[i]);
-  const Task& task = learner.task();
+    plant::set_parameter(environment, axes[i].name, values[i]);
+  const Task& task = c.learner.task();
   learn::GreedyTests g;
   if (o.tests > 0) {
-    g = learn::run_greedy_tests(learner, o.tests, o.seed, &stop_requested());
+    g = learn::run_greedy_tests(c.learner, environment, o.tests, o.seed, &stop_requested());
     if (g.completed < o.tests) return std::nullopt;
   } else {
     const double theta0 = std::isnan(o.theta0) ? task.test_angle : o.theta0;
-    const learn::GreedyTrial r = learn::run_greedy_trial(learner, task.start_at(theta0));
+    const learn::GreedyTrial r =
+        learn::run_greedy_trial(c.learner, environment, task.start_at(theta0));
     g = {1,
          learn::test_succeeded(task, r.trial),
          r.trial.failed,

@@ -77,8 +77,9 @@ class RunReport {
  private:
   template <class Task>
   static learn::TrialResult greedy_test(const learn::NGnetLearner<Task>& controller) {
-    learn::NGnetLearner<Task> copy = controller;
-    return learn::run_greedy_trial(copy, copy.task().start_at(copy.task().test_angle)).trial;
+    return learn::run_greedy_trial(controller,
+                                   controller.task().start_at(controller.task().test_angle))
+        .trial;
   }
   void classify();
   double test_angle_ = 0.0;  ///< the task's test start: the greedy tests' θ(0)

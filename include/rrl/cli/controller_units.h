@@ -1,0 +1,9 @@
+#pragma once
+/// \file
+/// Forwarding header, kept for rrl 0.3 only: moved to rrl/study/controller_units.h (namespace
+/// rrl::study; CHANGELOG.md, 0.3.0).
+#pragma message( \
+    "rrl/cli/controller_units.h is deprecated: include rrl/study/controller_units.h (rrl::study)")
+
+#include "rrl/cli/studies.h"
+#include "rrl/study/controller_units.h"

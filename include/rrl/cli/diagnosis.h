@@ -1,0 +1,8 @@
+#pragma once
+/// \file
+/// Forwarding header, kept for rrl 0.3 only: moved to rrl/study/diagnosis.h (namespace rrl::study;
+/// CHANGELOG.md, 0.3.0).
+#pragma message("rrl/cli/diagnosis.h is deprecated: include rrl/study/diagnosis.h (rrl::study)")
+
+#include "rrl/cli/studies.h"
+#include "rrl/study/diagnosis.h"
