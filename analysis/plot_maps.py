@@ -83,8 +83,8 @@ def _boundary(ax, y, curve, color, band=True, label=None):
 def _nominal(ax, data):
     ax.plot([data["x"]["nominal"]], [data["y"]["nominal"]], marker="*", ms=15, ls="none",
             color="tab:red", mec="white", mew=1.0, zorder=5,
-            label="training plant (" + parameter_value(data["x"]["name"], data["x"]["nominal"])
-            + ", " + parameter_value(data["y"]["name"], data["y"]["nominal"]) + ")")
+            label="training plant (" + parameter_value(data["x"], data["x"]["nominal"])
+            + ", " + parameter_value(data["y"], data["y"]["nominal"]) + ")")
 
 
 def title(data):
@@ -93,8 +93,8 @@ def title(data):
     starts = (f"{s['tests']} random starts θ(0) ~ U(-π, π) per controller and point "
               f"(seed {s.get('seed', '—')})" if "tests" in s else
               f"from rest at θ(0) = {angle_text(s['theta0'])}, one trial per controller and point")
-    line1 = (f"Robustness map, {task}: success rate over {parameter_label(data['x']['name'])} "
-             f"× {parameter_label(data['y']['name'])}")
+    line1 = (f"Robustness map, {task}: success rate over {parameter_label(data['x'])} "
+             f"× {parameter_label(data['y'])}")
     dur = data.get("duration")
     line2 = (f"{starts}; greedy {dur:g} s trials, success: t_up > "
              f"{data.get('success_time') or 5:g} s, no failure" if isinstance(dur, (int, float))
@@ -120,7 +120,7 @@ def draw(data, st):
     fig, axes = plt.subplots(1, n, figsize=(5.0 * n + 1.2, 5.6), squeeze=False,
                              constrained_layout=True)
     axes = axes[0]
-    xl, yl = parameter_label(data["x"]["name"]), parameter_label(data["y"]["name"])
+    xl, yl = parameter_label(data["x"]), parameter_label(data["y"])
     mesh = None
     for g, (group, gs) in enumerate(zip(groups, st["groups"])):
         ax = axes[g]

@@ -5,13 +5,17 @@ include(GoogleTest)
 # <layer>_tests, whose cases are registered with ctest by name. SOURCES: the files; LIBS: more
 # libraries than rrl and GoogleTest.
 function(rrl_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE rrl::rrl GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 rrl_add_test(plant_tests SOURCES plant/plant_test.cc)
@@ -121,7 +125,13 @@ rrl_add_test(zoo_test SOURCES examples/zoo_test.cc)
 target_include_directories(zoo_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/zoo)
 rrl_add_test(search_tests SOURCES search/search_test.cc)
 rrl_add_test(run_tests SOURCES run/batch_test.cc)
-rrl_add_test(io_tests SOURCES io/controller_test.cc io/output_test.cc io/settings_test.cc)
+# GLIBC_TUNABLES: without the thread cache, mallinfo2 counts every chunk a learner takes
+# (io/memory_test.cc measures the learners' memory estimate against the heap; a chunk an earlier
+# test freed into the cache would be reused unseen).
+rrl_add_test(io_tests SOURCES io/controller_test.cc io/output_test.cc io/settings_test.cc
+                              io/files_test.cc io/text_test.cc io/memory_test.cc io/sha256_test.cc
+                              io/unit_file_test.cc
+             ENVIRONMENT GLIBC_TUNABLES=glibc.malloc.tcache_count=0)
 target_compile_definitions(io_tests PRIVATE RRL_SCHEMAS_DIR="${PROJECT_SOURCE_DIR}/schemas")
 
 # Hostile paths and environments (docs/RELIABILITY.md): device nodes, FIFOs and symlinks in a
@@ -218,8 +228,9 @@ rrl_concept_error_test(StateOfWrongSizeIsNamed state_type
 # Studies over MPI ranks (docs/CLUSTER.md): batches, and the programs under mpirun with 1, 2 and
 # 3 ranks against one process, kill and resume. Only where rrl was built with MPI and mpirun is
 # found; CI runs as root, which OpenMPI refuses unless told.
-add_executable(cluster_batch_check cluster_batch_check.cc)
+add_executable(cluster_batch_check run/cluster_batch_check.cc)
 target_link_libraries(cluster_batch_check PRIVATE rrl::rrl)
+target_include_directories(cluster_batch_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(cluster_batch_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 find_program(RRL_MPIRUN NAMES mpirun mpiexec)
 if(rrl_with_mpi AND RRL_MPIRUN AND RRL_BUILD_EXPERIMENTS)

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,21 @@ template <class A, class B>
       }
     }
   return ::testing::AssertionSuccess();
+}
+
+/// The message of the std::invalid_argument `f` throws ("" if none).
+template <class F>
+std::string refusal(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+/// Whether `text` holds `part`.
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 /// A fixture with a fresh scratch folder dir_ (under the system's temporary folder), removed with

@@ -84,7 +84,7 @@ def _grid_mismatch(g, grid, pair, masses, tests, seed):
             return (f"controller {k} ({path}) has scheme {c.get('scheme')} seed "
                     f"{c.get('seed')}, the folder's has {scheme} seed {entry['seed']}")
     axes = [{"name": FIG8_AXIS, "values": list(masses)}]
-    if g.get("axes") != axes:
+    if [{k: a.get(k) for k in ("name", "values")} for a in g.get("axes") or []] != axes:
         return f"axes {g.get('axes')!r}, Fig. 8 asks for {axes!r}"
     starts = {"tests": tests, "seed": seed}
     if g.get("starts") != starts:

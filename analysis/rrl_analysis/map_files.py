@@ -11,37 +11,30 @@ import numpy as np
 from .files import InputError, get, is_number, load_json
 
 FORMAT, VERSION = "rrl-robustness-map", 1
-PARAMETERS = {
-    "m": ("m", "kg", "pendulum mass"),
-    "l": ("l", "m", "length"),
-    "mu": ("μ", None, "friction"),
-    "g": ("g", "m/s²", "gravity"),
-    "mp": ("m_p", "kg", "pole mass"),
-    "mc": ("m_c", "kg", "cart mass"),
-    "mu_p": ("μ_p", None, "pole friction"),
-    "mu_c": ("μ_c", None, "cart friction"),
-}
+# How a parameter's name is shown (its unit and description are the map's own: map.json's axes,
+# from the plant's parameters()).
+SYMBOLS = {"mu": "μ", "mp": "m_p", "mc": "m_c", "mu_p": "μ_p", "mu_c": "μ_c"}
 AT_LEAST = 0.5     # a point "succeeds" for a group when its success rate is at least this
 EPS = 1e-9
 
 # ------------------------------------------------------------------------------
 
 
-def parameter_label(name, long=True):
-    """'pendulum mass m [kg]' (long) or 'm [kg]'."""
-    symbol, unit, what = PARAMETERS.get(name, (name, None, None))
+def parameter_label(axis, long=True):
+    """'pendulum mass m [kg]' (long) or 'm [kg]', from a map's axis (x or y)."""
+    symbol, unit, what = parameter_symbol(axis["name"]), axis.get("unit"), axis.get("description")
     text = f"{what} {symbol}" if long and what else symbol
     return text + (f" [{unit}]" if unit else "")
 
 
 def parameter_symbol(name):
-    return PARAMETERS.get(name, (name,))[0]
+    return SYMBOLS.get(name, name)
 
 
-def parameter_value(name, value):
-    """'m = 1 kg', 'μ = 0.01'."""
-    symbol, unit, _ = PARAMETERS.get(name, (name, None, None))
-    return f"{symbol} = {value:g}" + (f" {unit}" if unit else "")
+def parameter_value(axis, value):
+    """'m = 1 kg', 'μ = 0.01', for a map's axis (x or y)."""
+    unit = axis.get("unit")
+    return f"{parameter_symbol(axis['name'])} = {value:g}" + (f" {unit}" if unit else "")
 
 
 def angle_text(theta):
@@ -92,7 +85,8 @@ def _axis(data, key, path):
     if len(set(values)) != len(values):
         raise InputError(f"{path}: {key}.values repeats a value")
     order = np.argsort(values)
-    return {"name": a["name"], "values": [values[i] for i in order],
+    return {"name": a["name"], "unit": a.get("unit"), "description": a.get("description"),
+            "values": [values[i] for i in order],
             "nominal": _number(a.get("nominal"), f"{key}.nominal", path)}
 
 
@@ -275,7 +269,8 @@ def stats(data):
                       "fraction_points_first_ahead": float(np.mean(d > EPS)),
                       "fraction_points_second_ahead": float(np.mean(d < -EPS)),
                       "fraction_points_equal": float(np.mean(np.abs(d) <= EPS))}
-    axis = {k: {"name": data[k]["name"], "label": parameter_label(data[k]["name"]),
+    axis = {k: {"name": data[k]["name"], "unit": data[k]["unit"],
+                "description": data[k]["description"], "label": parameter_label(data[k]),
                 "lo": min(data[k]["values"]), "hi": max(data[k]["values"]),
                 "n": len(data[k]["values"]), "nominal": data[k]["nominal"]} for k in ("x", "y")}
     return {"file": os.path.abspath(data["path"]), "task": data["task"],

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from . import cartpole, cartpole_runs, pendulum, swingup
 from .files import InputError, get, load_object
-from .map_files import (AT_LEAST, EPS, PARAMETERS, parameter_symbol, parameter_value,
+from .map_files import (AT_LEAST, EPS, parameter_symbol, parameter_value,
                         read, stats)  # noqa: F401 (read, stats: the map's reader, for callers)
 from .registry import Experiment, Step, script, scripts
 from .report import bullets, seeds_range, then
@@ -114,12 +114,12 @@ def _boundary_text(st, where):
     at = [g.get("boundary_at_nominal_y") for g in groups]
     if st.get("boundary") is None or None in at:
         return "no boundary searched (--no-boundary)"
-    y_name, y_at = get(st, "y", "name", where=where), at[0]["y"]
-    where_y = (f"at the nominal {parameter_value(y_name, y_at)}"
-               if abs(y_at - st["y"]["nominal"]) <= EPS * max(1, abs(y_at)) else
-               f"at {parameter_value(y_name, y_at)} (the grid's closest to the training "
-               f"{st['y']['nominal']:g})")
-    symbol, unit, _ = PARAMETERS.get(x["name"], (x["name"], None, None))
+    y, y_at = get(st, "y", where=where), at[0]["y"]
+    where_y = (f"at the nominal {parameter_value(y, y_at)}"
+               if abs(y_at - y["nominal"]) <= EPS * max(1, abs(y_at)) else
+               f"at {parameter_value(y, y_at)} (the grid's closest to the training "
+               f"{y['nominal']:g})")
+    symbol, unit = parameter_symbol(x["name"]), x.get("unit")
     unit = f" {unit}" if unit else ""
 
     def one(g, b):

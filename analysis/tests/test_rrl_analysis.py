@@ -275,8 +275,10 @@ class RobustnessMaps(unittest.TestCase):
                 "controllers": [{"index": k, "file": f"c{k}.json", "seed": k + 1,
                                  "scheme": "vg-robust" if k < 2 else "vg-standard",
                                  "parameters": params} for k in range(3)],
-                "x": {"name": "m", "values": self.X, "nominal": 1.0},
-                "y": {"name": "mu", "values": self.Y, "nominal": 0.01},
+                "x": {"name": "m", "unit": "kg", "description": "pendulum mass",
+                      "values": self.X, "nominal": 1.0},
+                "y": {"name": "mu", "unit": "N*m*s/rad", "description": "viscous friction",
+                      "values": self.Y, "nominal": 0.01},
                 "starts": {"theta0": 2.6179938779914944},
                 "duration": 20.0, "success_time": 5.0,
                 "boundary": ({"theta0": 2.6179938779914944, "method": "nlopt-direct-l",
@@ -316,7 +318,7 @@ class RobustnessMaps(unittest.TestCase):
         text = maps.sentence(st, "x")
         self.assertIn("robust succeeds (rate ≥ 50 %) on 100 % of the map's 6 points, standard "
                       "on 33 %;", text)
-        self.assertIn("boundary m at μ = 0 (the grid's closest to the training 0.01)", text)
+        self.assertIn("boundary m at μ = 0 N*m*s/rad (the grid's closest to the training 0.01)", text)
         self.assertIn("robust 1.90 kg (1.80-2.00; 1 at the top 2, a lower bound)", text)
 
     def test_points_in_any_order_and_no_boundary(self):

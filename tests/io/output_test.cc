@@ -1,5 +1,5 @@
-// The output layer (rrl/io/output.h), the bounded reader and the number rule (rrl/io/text.h):
-// docs/RELIABILITY.md. FIFOs and symlinks are made in a scratch folder.
+// The output layer (rrl/io/output.h): result files and run folders (docs/RELIABILITY.md). FIFOs
+// and symlinks are made in a scratch folder.
 
 #include "rrl/io/output.h"
 
@@ -35,19 +35,8 @@ namespace fs = std::filesystem;
 
 using Scratch = rrl::testing::ScratchFolder;
 
-// The message of the std::invalid_argument `f` throws ("" if none).
-template <class F>
-std::string refusal(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using testing::has;
+using testing::refusal;
 
 TEST_F(Scratch, ResultFileRefusesWhatIsNotARegularFile) {
   ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
@@ -166,39 +155,6 @@ TEST_F(Scratch, KeptUnitsSurviveAFailureAndAResumeOfTheSameStudyAdoptsThem) {
   EXPECT_TRUE(fs::exists(at("run/unit-a.json")));  // refused: nothing removed
 }
 
-// FIPS 180-2's examples (appendix B) and the padding's edge (55 and 56 bytes: one or two
-// blocks of tail).
-TEST(Sha256, GivesTheStandardsDigests) {
-  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(sha256_hex(std::string(1000000, 'a')),
-            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
-  EXPECT_NE(sha256_hex(std::string(55, 'a')), sha256_hex(std::string(56, 'a')));
-}
-
-TEST(UnitFile, IsVerifiedAsTheClaimItMakes) {
-  const std::string d = study_digest("prog", {{"trials", 5}});
-  const std::string text = unit_file_text("seed-2", d, "{\"t_up\": [1.5]}");
-  EXPECT_EQ(verified_unit_result(text, "u", "seed-2", d), "{\"t_up\":[1.5]}");
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text, "u", "seed-3", d); }),
-                  "not the unit file of unit seed-3"));
-  const std::string other = study_digest("prog", {{"trials", 6}});
-  EXPECT_NE(other, d);
-  EXPECT_NE(study_digest("other", {{"trials", 5}}), d);
-  EXPECT_TRUE(
-      has(refusal([&] { verified_unit_result(text, "u", "seed-2", other); }), "another study"));
-  std::string changed = text;
-  changed.replace(changed.find("1.5"), 3, "2.5");
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result(changed, "u", "seed-2", d); }), "checksum"));
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result(text.substr(0, 40), "u", "seed-2", d); }),
-                  "not JSON"));
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result("", "u", "seed-2", d); }), "empty"));
-  const std::string v1 = R"({"format":"rrl-unit","version":1,"unit":"seed-2","result":{}})";
-  EXPECT_TRUE(has(refusal([&] { verified_unit_result(v1, "u", "seed-2", d); }), "version"));
-}
-
 TEST_F(Scratch, ARefusedResumeChangesNothingAndTheUnitIsNamed) {
   RunFolder::Options o{"--out", "prog",  {},    {"x.csv", "unit-*.json"},
                        false,   nullptr, false, {{"trials", 5}}};
@@ -305,83 +261,6 @@ TEST_F(Scratch, RunFolderRefusesAFileAndAnUnwritablePlace) {
   EXPECT_TRUE(has(refusal([&] { RunFolder f("/proc/rrl-output-test", o); }), "/proc"));
   EXPECT_EQ(read_file(at("file")), "keep");
 }
-
-TEST_F(Scratch, ReaderIsBoundedAndNamesWhatItRefuses) {
-  fs::create_directory(at("folder"));
-  EXPECT_TRUE(has(refusal([&] { read_file(at("folder")); }), "is a folder"));
-  put("big", std::string(2000, 'x'));
-  EXPECT_TRUE(has(refusal([&] { read_file(at("big"), 1000); }), "larger than"));
-  EXPECT_EQ(read_file(at("big"), 2000).size(), 2000u);
-  if (fs::exists("/dev/zero")) {
-    EXPECT_TRUE(has(refusal([&] { read_file("/dev/zero"); }), "device"));
-  }
-  // A pipe is read as it comes, and bounded the same way.
-  ASSERT_EQ(::mkfifo(at("fifo").c_str(), 0600), 0);
-  std::thread writer(
-      [&] { std::ofstream(at("fifo")) << std::string(5000, 'y'); });  // < a pipe's buffer
-  EXPECT_TRUE(has(refusal([&] { read_file(at("fifo"), 4096); }), "larger than"));
-  writer.join();
-}
-
-TEST(NumberRule, AcceptsOnlyPlainDecimalNumbers) {
-  for (const char* ok : {"1", "-2.5", "1e-3", "1E+3", ".5", "5.", "0", "-0.0"})
-    EXPECT_NO_THROW(parse_number(ok, "x")) << ok;
-  for (const char* bad : {"", " 1", "1 ", "+1", "0x10", "inf", "nan", "1e", "e5", "1.2.3", "--1"})
-    EXPECT_TRUE(has(refusal([&] { parse_number(bad, "x"); }), "is not a number")) << bad;
-  EXPECT_TRUE(has(refusal([&] { parse_number("1e999", "x"); }), "too large"));
-  EXPECT_TRUE(has(refusal([&] { parse_number("1e-400", "x"); }), "too close to 0"));
-  EXPECT_EQ(parse_number("0e-999", "x"), 0.0);
-  EXPECT_GT(parse_number("4.9e-324", "x"), 0.0);  // the smallest subnormal is a number
-  std::uint64_t whole = 0;
-  std::string why;
-  EXPECT_TRUE(read_whole("18446744073709551615", &whole, &why));
-  EXPECT_EQ(whole, UINT64_MAX);
-  EXPECT_FALSE(read_whole("18446744073709551616", &whole, &why));
-  EXPECT_TRUE(has(why, "too large")) << why;
-  EXPECT_FALSE(read_whole("-1", &whole, &why));
-  EXPECT_TRUE(has(why, "not a whole number")) << why;
-}
-
-TEST(NumberRule, MessagesStayOnOneLine) {
-  EXPECT_EQ(one_line("a\nb\tc\x1b"), "a\\nb\\tc\\x1b");
-  EXPECT_EQ(quoted(std::string(100, 'z')).size(), 60u + 5u);  // 'z...z...'
-}
-
-TEST(MemoryCheck, RefusesBeyondHalfOfWhatIsAvailable) {
-  const MemoryLimit m = available_memory();
-  ASSERT_GT(m.bytes, 0u);
-  EXPECT_NO_THROW(check_memory(0.4 * m.bytes, "run"));
-  const std::string why = refusal([&] { check_memory(0.6 * m.bytes, "run"); });
-  EXPECT_TRUE(has(why, "run would need about")) << why;
-  EXPECT_TRUE(has(why, m.source)) << why;
-}
-
-#if !defined(__SANITIZE_ADDRESS__)
-// learner_memory_bytes against the allocator's count of what constructing a learner and running
-// a trial took (mallinfo2: heap chunks and mmapped blocks). kEstimateTolerance: the estimate
-// leaves out the small vectors (axes, geometry) and the allocator's chunk overhead.
-template <class Recipe>
-void ExpectEstimateMatchesHeap(const learn::LearnerSettings& settings) {
-  constexpr double kEstimateTolerance = 0.2;
-  typename Recipe::Problem task;
-  const auto before = ::mallinfo2();
-  auto learner = learn::make_ngnet_learner(task, Recipe::architecture(), settings, 1);
-  learner.run_trial(task.initial_state(learner.rng()), {learn::Mode::kLearn, 0});
-  const auto after = ::mallinfo2();
-  const double heap = static_cast<double>(after.uordblks + after.hblkhd) -
-                      static_cast<double>(before.uordblks + before.hblkhd);
-  EXPECT_NEAR(learn::learner_memory_bytes(learner) / heap, 1.0, kEstimateTolerance)
-      << "estimate " << learn::learner_memory_bytes(learner) << " bytes, heap " << heap;
-}
-TEST(MemoryCheck, LearnerEstimateMatchesTheHeap) {
-  ExpectEstimateMatchesHeap<recipes::PendulumSwingUpRecipe>(
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust));
-  ExpectEstimateMatchesHeap<recipes::PendulumSwingUpRecipe>(
-      recipes::PendulumSwingUpRecipe::default_settings(learn::Scheme::kActorDisturberCritic));
-  ExpectEstimateMatchesHeap<recipes::CartPoleSwingUpRecipe>(
-      recipes::CartPoleSwingUpRecipe::default_settings(learn::Scheme::kValueGradientRobust));
-}
-#endif
 
 }  // namespace
 }  // namespace rrl::io

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "rrl/learn/trial.h"
+#include "run/memory_journal.h"
 
 namespace rrl::run {
 namespace {
@@ -42,18 +43,10 @@ TEST(Batch, ResultsAreByIndexForAnyThreadCount) {
 }
 
 TEST(Batch, JournalIsReadBeforeComputingAndKeepsEachFinishedUnit) {
-  std::map<std::string, std::string> kept = {{"unit-3", "earlier"}};
-  std::mutex mutex;
-  Journal j;
-  j.read = [&](const std::string& id) -> Result {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = kept.find(id);
-    return it == kept.end() ? Result() : Result(it->second);
-  };
-  j.keep = [&](const std::string& id, const std::string& text) {
-    std::lock_guard<std::mutex> lock(mutex);
-    kept[id] = text;
-  };
+  testing::MemoryJournal memory;
+  memory.kept = {{"unit-3", "earlier"}};
+  const Journal j = memory.journal();
+  auto& kept = memory.kept;
   std::atomic<int> computed{0};
   Batch b = squares(6);
   const auto compute = b.compute;

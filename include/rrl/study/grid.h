@@ -218,6 +218,16 @@ inline io::RunFolder::Options grid_folder_options(const GridRequest& o, const js
           }};
 }
 
+// An axis as grid.json and map.json record it: the parameter's name, its unit and description
+// (the plant's parameters(): what a reader labels it with) and the values.
+template <class Plant>
+json axis_json(const std::string& name, const std::vector<double>& values) {
+  for (const auto& p : Plant::parameters())
+    if (name == p.name)
+      return {{"name", name}, {"unit", p.unit}, {"description", p.description}, {"values", values}};
+  throw std::invalid_argument(std::string(Plant::kName) + ": unknown parameter '" + name + "'");
+}
+
 // grid.json without its cells: what was asked (the study, with the provenance).
 template <class Task>
 json grid_header(const std::vector<GridController<Task>>& controllers,
@@ -232,7 +242,7 @@ json grid_header(const std::vector<GridController<Task>>& controllers,
                   {"settings", io::to_json(c.learner.settings())},
                   {"parameters", io::parameters_to_json(c.learner.environment())}});
   }
-  for (const GridAxis& a : axes) as.push_back({{"name", a.name}, {"values", a.values}});
+  for (const GridAxis& a : axes) as.push_back(axis_json<typename Task::Plant>(a.name, a.values));
   const Task& task = controllers.front().learner.task();
   json starts = o.tests > 0 ? json{{"tests", o.tests}, {"seed", o.seed}}
                             : json{{"theta0", std::isnan(o.theta0) ? task.test_angle : o.theta0}};

@@ -147,10 +147,11 @@ nlohmann::json map_header(const std::vector<MapGroup>& groups,
                       {"starts", grid["starts"]},
                       {"duration", grid["duration"]},
                       {"success_time", grid["success_time"]}};
-  for (int i : {0, 1})
-    j[i == 0 ? "x" : "y"] = {{"name", axes[i].name},
-                             {"values", axes[i].values},
-                             {"nominal", plant::get_parameter(nominal, axes[i].name)}};
+  for (int i : {0, 1}) {
+    nlohmann::json& axis = j[i == 0 ? "x" : "y"];
+    axis = axis_json<typename Task::Plant>(axes[i].name, axes[i].values);
+    axis["nominal"] = plant::get_parameter(nominal, axes[i].name);
+  }
   j["boundary"] = nullptr;
   if (!o.no_boundary) {
     j["boundary"] = {{"theta0", boundary_theta0(controllers.front().learner.task(), o.cells)},

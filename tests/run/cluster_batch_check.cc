@@ -8,14 +8,13 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "rrl/run/batch.h"
 #include "rrl/run/cluster.h"
+#include "run/memory_journal.h"
 
 namespace {
 
@@ -57,18 +56,9 @@ void results_everywhere_and_on_the_root() {
 }
 
 void journal_on_the_root() {
-  std::map<std::string, std::string> kept;
-  std::mutex mutex;
-  Journal j;
-  j.read = [&](const std::string& id) -> Result {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = kept.find(id);
-    return it == kept.end() ? Result() : Result(it->second);
-  };
-  j.keep = [&](const std::string& id, const std::string& text) {
-    std::lock_guard<std::mutex> lock(mutex);
-    kept[id] = text;
-  };
+  rrl::testing::MemoryJournal memory;
+  const Journal j = memory.journal();
+  const auto& kept = memory.kept;
   BatchOptions o;
   o.journal = is_root() ? &j : nullptr;
   run_batch(squares(9), o);
