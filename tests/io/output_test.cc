@@ -4,28 +4,20 @@
 #include "rrl/io/output.h"
 
 #include <gtest/gtest.h>
-#include <malloc.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <string>
-#include <thread>
 
 #include "rrl/io/files.h"
 #include "rrl/io/json.h"
-#include "rrl/io/memory.h"
 #include "rrl/io/provenance.h"
 #include "rrl/io/sha256.h"
 #include "rrl/io/text.h"
 #include "rrl/io/unit_file.h"
-#include "rrl/learn/ngnet_learner.h"
-#include "rrl/recipes/cart_pole_swing_up.h"
-#include "rrl/recipes/pendulum_swing_up.h"
 #include "test_util.h"
 
 namespace rrl::io {

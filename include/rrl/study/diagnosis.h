@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// What `diagnose` (cli/diagnose_program.h) measures of a saved controller, and the hints it
+/// What `diagnose` (study/diagnose.h) measures of a saved controller, and the hints it
 /// draws from that, for any swing-up problem (problem/problem.h: kAngle, start_at):
 ///   - a slice of the state space: the angle × the next state (kAngle + 1) over the critic
 ///     grid's ranges, every other state at the goal start_at(0): V, the greedy u and w, and the

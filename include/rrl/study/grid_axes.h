@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The plant conditions of an evaluation grid (cli/grid_program.h): --grid NAME=V1,V2,... or
+/// The plant conditions of an evaluation grid (study/grid.h): --grid NAME=V1,V2,... or
 /// --grid NAME=LO:HI:N (N values from LO to HI, evenly spaced, both included), repeatable; the
 /// conditions are every combination, the first axis varying slowest.
 

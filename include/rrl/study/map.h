@@ -161,7 +161,7 @@ run::Batch map_batch(const std::vector<GridController<Task>>& controllers,
 }
 
 // Every controller's boundary range is checked before the work: HI above its nominal x.
-// And --xtol must resolve it (cli/search_flags.h: check_resolution).
+// And --xtol must resolve it (study/search_result.h: check_resolution).
 template <class Task>
 void check_boundary_range(const std::vector<GridController<Task>>& controllers, const GridAxis& x,
                           const SearchBudget& budget) {
