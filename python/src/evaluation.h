@@ -32,11 +32,7 @@ Evaluation<Recipe> evaluation(const PyLearner<Recipe>& self, const char* call,
   io::check_memory(learn::learner_memory_bytes(self.learner), std::string(call) + "()");
   Evaluation<Recipe> e{
       self.learner, self.learner.environment(), {}, self.learner.task().trial_duration};
-  if (!plant.is_none()) {
-    if (!py::isinstance<py::dict>(plant))
-      throw std::invalid_argument("plant must be a dict of NAME: VALUE");
-    set_parameters<Plant>(&e.environment, plant.cast<py::dict>());
-  }
+  set_parameters<Plant>(&e.environment, name_value_dict(plant, "plant"));
   if (!duration.is_none()) {
     const double d = number_in(duration, "duration", study::limits::kPositive);
     learn::check_trial_steps(d, self.learner.settings().dt, "duration");

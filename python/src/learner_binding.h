@@ -45,14 +45,19 @@ void mutation(const PyLearner<Recipe>& self, const char* call) {
   self.guard.check(PyLearner<Recipe>::kind, call, true);
 }
 
+// The dict of NAME: VALUE argument `what` (None: an empty one).
+inline py::dict name_value_dict(const py::object& values, const std::string& what) {
+  if (values.is_none()) return py::dict();
+  if (!py::isinstance<py::dict>(values))
+    throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
+  return values.cast<py::dict>();
+}
+
 // A dict of NAME: number as a request's plant values (recipes::ParameterValue).
 inline std::vector<recipes::ParameterValue> plant_values(const py::object& values,
                                                          const std::string& what) {
   std::vector<recipes::ParameterValue> out;
-  if (values.is_none()) return out;
-  if (!py::isinstance<py::dict>(values))
-    throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
-  for (const auto& [key, value] : values.cast<py::dict>()) {
+  for (const auto& [key, value] : name_value_dict(values, what)) {
     const std::string name = py::str(key);
     out.push_back({name, to_number(value, name)});
   }
@@ -64,10 +69,7 @@ inline std::vector<recipes::ParameterValue> plant_values(const py::object& value
 inline std::vector<recipes::SettingValue> setting_values(const py::object& values,
                                                          const std::string& what) {
   std::vector<recipes::SettingValue> out;
-  if (values.is_none()) return out;
-  if (!py::isinstance<py::dict>(values))
-    throw std::invalid_argument(what + " must be a dict of NAME: VALUE");
-  for (const auto& [key, value] : values.cast<py::dict>()) {
+  for (const auto& [key, value] : name_value_dict(values, what)) {
     const std::string name = py::str(key);
     if (py::isinstance<py::bool_>(value))
       out.push_back({name, value.cast<bool>()});
