@@ -93,6 +93,12 @@ def test_settings_are_those_of_the_setting_flag():
         rrl.PendulumLearner(settings={"eta": True})
     with pytest.raises(ValueError, match=r"^plant m=-1: pendulum: parameter m = -1 kg"):
         rrl.PendulumLearner(plant={"m": -1})
+    with pytest.raises(ValueError, match=r"^plant must be a dict of NAME: VALUE$"):
+        rrl.PendulumLearner(plant=[("m", 1.2)])
+    with pytest.raises(ValueError, match=r"^settings must be a dict of NAME: VALUE$"):
+        rrl.PendulumLearner(settings="eta=20")
+    with pytest.raises(ValueError, match=r"^plant must be a dict of NAME: VALUE$"):
+        rrl.PendulumLearner().evaluate(plant=1.2)
     with pytest.raises(ValueError, match=r"unknown scheme 'robust'"):
         rrl.PendulumLearner("robust")
     with pytest.raises(ValueError, match=r"^gamma: '-1' is out of range: must be > 0 and "):
